@@ -1,0 +1,10 @@
+add_executable(dynalabel-cli
+  cli/main.cpp
+  cli/cli_common.cpp
+  cli/command_simulate.cpp
+  cli/command_info.cpp
+)
+target_link_libraries(dynalabel-cli PRIVATE dynalabel_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(dynalabel-cli PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")
+dynalabel_set_warnings(dynalabel-cli)
+install(TARGETS dynalabel-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

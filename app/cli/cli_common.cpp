@@ -1,0 +1,46 @@
+#include "app/cli/cli_common.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include <unistd.h>
+
+namespace dynalabel::cli {
+
+ProgressPrinter::ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
+
+ProgressPrinter::~ProgressPrinter() {
+  if (line_open_) std::fputc('\n', stderr);
+}
+
+jobs::JobContext ProgressPrinter::context() {
+  return jobs::JobContext([this](const jobs::Progress& p) { print(p); }, jobs::CancelToken());
+}
+
+void ProgressPrinter::print(const jobs::Progress& p) {
+  if (quiet_) return;
+  const int decile = p.total ? static_cast<int>(10 * p.done / p.total) : 0;
+  if (tty_) {
+    std::fprintf(stderr, "\r%s: %zu/%zu %s\033[K", p.stage.c_str(), p.done, p.total,
+                 p.message.c_str());
+    line_open_ = true;
+    if (p.done == p.total) {
+      std::fputc('\n', stderr);
+      line_open_ = false;
+    }
+  } else if (p.stage != last_stage_ || decile != last_decile_) {
+    std::fprintf(stderr, "%s: %zu/%zu %s\n", p.stage.c_str(), p.done, p.total, p.message.c_str());
+  }
+  last_stage_ = p.stage;
+  last_decile_ = decile;
+}
+
+void printJson(const nlohmann::json& j) {
+  std::cout << j.dump() << std::endl;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace dynalabel::cli

@@ -1,0 +1,38 @@
+#pragma once
+// Shared pieces of the command-line tool: progress on stderr, JSON on stdout.
+#include <chrono>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/jobs/job.hpp"
+
+namespace dynalabel::cli {
+
+/// Prints job progress to stderr: a rewritten line on a terminal, a line per 10 % otherwise.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet = false);
+  ~ProgressPrinter();
+  jobs::JobContext context();
+
+ private:
+  void print(const jobs::Progress& p);
+  bool quiet_;
+  bool tty_;
+  std::string last_stage_;
+  int last_decile_ = -1;
+  bool line_open_ = false;
+};
+
+/// Prints `j` on stdout (one object, one line) when --json was given.
+void printJson(const nlohmann::json& j);
+
+double secondsSince(std::chrono::steady_clock::time_point start);
+
+// One registration function per command; each adds its subcommand and callback.
+void addSimulateCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
+
+}  // namespace dynalabel::cli

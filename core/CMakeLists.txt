@@ -1,0 +1,58 @@
+# dynalabel's core: no Qt, no UI. Split so heavy dependencies stay where they are needed:
+#   dynalabel_base     data model, geometry and every file format (what the fuzzers build)
+#   dynalabel_core     simulator, labeler, segmentation, evaluation, odometry, store, export, jobs
+#   dynalabel_learning 3D-MiniNet on libtorch
+
+add_library(dynalabel_base STATIC
+  common/error.cpp
+  common/file_util.cpp
+  common/text_parse.cpp
+  geometry/pose.cpp
+  geometry/trajectory.cpp
+  geometry/deskew.cpp
+  scan/scan.cpp
+  scan/sequence.cpp
+  scan/label_table.cpp
+  scan/sensor_model.cpp
+  scan/range_image.cpp
+  scan/image_coordinates.cpp
+  io/kitti_files.cpp
+  io/trajectory_io.cpp
+  io/semantic_kitti.cpp
+  io/point_fields.cpp
+  io/pcd.cpp
+  io/pcd_directory.cpp
+  io/doals_indices.cpp
+  io/rosbag/pointcloud2.cpp
+  io/rosbag/transform_tree.cpp
+  io/rosbag/doals_bag.cpp
+  io/open_sequence.cpp
+)
+dynalabel_embed_text(dynalabel_base "${PROJECT_SOURCE_DIR}/resources/label_classes.yaml" label_classes_yaml)
+target_include_directories(dynalabel_base PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(dynalabel_base
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json dynalabel_ros_deps Threads::Threads)
+dynalabel_set_warnings(dynalabel_base)
+
+if(DYNALABEL_FUZZ_ONLY)
+  return()
+endif()
+
+add_library(dynalabel_core STATIC
+  jobs/job.cpp
+  sim/primitives.cpp
+  sim/shape.cpp
+  sim/bvh.cpp
+  sim/ground.cpp
+  sim/motion.cpp
+  sim/actors.cpp
+  sim/sensor_path.cpp
+  sim/town.cpp
+  sim/lidar_simulator.cpp
+  sim/simulate_sequence.cpp
+)
+target_link_libraries(dynalabel_core
+  PUBLIC dynalabel_base Threads::Threads
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+dynalabel_set_warnings(dynalabel_core)
