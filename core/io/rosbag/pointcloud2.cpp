@@ -54,11 +54,13 @@ DecodedPoints decodePointCloud2(const sensor_msgs::PointCloud2& msg, const std::
     layout.fields.push_back({f.name, f.offset, scalarTypeOf(f.datatype, f.name, where),
                              std::max<std::size_t>(1, f.count)});
   const std::size_t width = msg.width, height = msg.height;
-  if (layout.stride == 0 && width * height > 0) failInFile(where, "point_step is 0");
-  if (width != 0 && static_cast<std::size_t>(msg.row_step) < width * layout.stride)
+  if (height == 0 || width == 0) return decodePoints(msg.data.data(), 0, layout, 0, where);
+  if (layout.stride == 0) failInFile(where, "point_step is 0");
+  // 128-bit arithmetic: width, height and steps come from the file and may be anything.
+  __extension__ using Wide = unsigned __int128;
+  if (Wide{msg.row_step} < Wide{width} * layout.stride)
     failInFile(where, "row_step is smaller than width x point_step");
-  if (height > 0 &&
-      msg.data.size() < (height - 1) * std::size_t{msg.row_step} + width * layout.stride)
+  if (Wide{msg.data.size()} < Wide{height - 1} * msg.row_step + Wide{width} * layout.stride)
     failInFile(where, "truncated: " + std::to_string(msg.data.size()) + " data bytes for " +
                           std::to_string(width) + " x " + std::to_string(height) + " points");
   std::vector<std::uint8_t> packed;

@@ -1,0 +1,9 @@
+# Google Benchmark targets: run them directly, e.g. build/tests/bench/bench_simulator.
+# Report figures as ratios against a baseline measured in the same run.
+function(dynalabel_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE dynalabel_core benchmark::benchmark benchmark::benchmark_main)
+  dynalabel_set_warnings(${name})
+endfunction()
+
+dynalabel_add_benchmark(bench_simulator bench_simulator.cpp)

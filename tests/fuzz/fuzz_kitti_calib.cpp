@@ -1,0 +1,17 @@
+// libFuzzer target: KITTI calib.txt. Bad input must raise dynalabel::Error, never crash.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/common/error.hpp"
+#include "core/io/kitti_files.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    dynalabel::io::parseKittiCalibTr(std::string_view(reinterpret_cast<const char*>(data), size),
+                                     "calib.txt");
+  } catch (const dynalabel::Error&) {
+  }
+  return 0;
+}

@@ -1,0 +1,88 @@
+#include "tests/support/test_support.hpp"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace dynalabel::test {
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+  std::string pattern = (fs::temp_directory_path() / "dynalabel-test-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+  path_ = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
+  fs::remove_all(path_, ec);
+}
+
+fs::path kittiSequence() {
+  const char* env = std::getenv("DYNALABEL_KITTI_DATA");
+  const fs::path p =
+      env ? fs::path(env) : fs::path(DYNALABEL_SHARED_DATA) / "kitti00-first6" / "sequences" / "00";
+  return fs::exists(p / "velodyne") ? p : fs::path();
+}
+
+void writeBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+namespace {
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+CommandResult runCli(const std::vector<std::string>& args) {
+  TempDir tmp;
+  std::string cmd = quote(DYNALABEL_CLI);
+  for (const auto& a : args) cmd += " " + quote(a);
+  cmd += " >" + quote((tmp / "out").string()) + " 2>" + quote((tmp / "err").string());
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(tmp / "out");
+  r.err = slurp(tmp / "err");
+  return r;
+}
+
+Scan makeTestScan(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-20.0f, 20.0f);
+  Scan s;
+  s.resize(n);
+  s.stamp_ns = 1'000'000'000LL + static_cast<std::int64_t>(seed) * 100'000'000LL;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.xyz[i] = {u(rng), u(rng), 0.1f * u(rng)};
+    s.intensity[i] = std::abs(u(rng)) * 10.0f;
+    s.time[i] = 0.1f * static_cast<float>(i) / static_cast<float>(n);
+    s.ring[i] = static_cast<std::uint16_t>(i % 64);
+    s.column[i] = static_cast<std::uint16_t>((i / 64) % 2048);
+  }
+  return s;
+}
+
+}  // namespace dynalabel::test

@@ -1,0 +1,42 @@
+#pragma once
+// Helpers shared by the tests: temporary folders, the real KITTI data, running the CLI.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/scan/scan.hpp"
+
+namespace dynalabel::test {
+
+/// A fresh folder under the system temp dir, removed with the object.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// The real KITTI sequence folder (sequences/00), or empty when the data is not present.
+std::filesystem::path kittiSequence();
+
+void writeBytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
+void writeText(const std::filesystem::path& path, const std::string& text);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+/// Runs dynalabel-cli with the given arguments (shell-quoted here).
+CommandResult runCli(const std::vector<std::string>& args);
+
+/// A small scan with every per-point array filled, for format round trips.
+Scan makeTestScan(std::size_t n, std::uint64_t seed);
+
+}  // namespace dynalabel::test

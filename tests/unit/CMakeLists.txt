@@ -1,0 +1,8 @@
+dynalabel_add_unit_test(test_geometry test_geometry.cpp)
+dynalabel_add_unit_test(test_scan_model test_scan_model.cpp)
+dynalabel_add_unit_test(test_semantic_kitti test_semantic_kitti.cpp)
+dynalabel_add_unit_test(test_kitti_real test_kitti_real.cpp LIBS nanoflann::nanoflann)
+dynalabel_add_unit_test(test_trajectory_io test_trajectory_io.cpp)
+dynalabel_add_unit_test(test_pcd test_pcd.cpp LIBS pcl_io pcl_common)
+dynalabel_add_unit_test(test_rosbag test_rosbag.cpp LIBS dynalabel_ros_deps)
+dynalabel_add_unit_test(test_simulator test_simulator.cpp)

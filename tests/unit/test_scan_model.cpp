@@ -1,0 +1,88 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/common/error.hpp"
+#include "core/scan/label_table.hpp"
+#include "core/scan/labels.hpp"
+#include "core/scan/range_image.hpp"
+#include "core/scan/scan.hpp"
+#include "core/scan/sensor_model.hpp"
+
+namespace dynalabel {
+namespace {
+
+TEST(Labels, PackClassAndInstanceLikeSemanticKitti) {
+  const Label l = label::make(251, 7);
+  EXPECT_EQ(label::classOf(l), 251);
+  EXPECT_EQ(label::instanceOf(l), 7);
+  EXPECT_EQ(l, (7u << 16) | 251u);
+  EXPECT_TRUE(label::isMoving(l));
+  EXPECT_FALSE(label::isMoving(label::make(label::kPerson)));
+  EXPECT_TRUE(label::isMovingClass(259));
+  EXPECT_FALSE(label::isMovingClass(260));
+}
+
+TEST(LabelTable, BuiltinHasTheSemanticKittiAndMosClasses) {
+  const LabelTable& t = LabelTable::builtin();
+  ASSERT_NE(t.find(0), nullptr);
+  EXPECT_EQ(t.find(9)->name, "static");
+  EXPECT_EQ(t.find(30)->name, "person");
+  EXPECT_EQ(t.find(10)->name, "car");
+  for (std::uint16_t id = 251; id <= 259; ++id) {
+    ASSERT_NE(t.find(id), nullptr) << id;
+    EXPECT_TRUE(t.find(id)->moving);
+  }
+  EXPECT_EQ(t.findByName("moving-person")->id, 254);
+  // SemanticKITTI's car colour is BGR (245, 150, 100): RGB here.
+  EXPECT_EQ(t.color(10), (std::array<std::uint8_t, 3>{100, 150, 245}));
+}
+
+TEST(LabelTable, RejectsAMovingFlagOutsideTheMovingIds) {
+  EXPECT_THROW(LabelTable::fromYaml(
+                   "classes:\n  - {id: 10, name: car, color: [1,2,3], moving: true}\n", "t.yaml"),
+               Error);
+  EXPECT_THROW(LabelTable::fromYaml("classes: [", "t.yaml"), Error);
+}
+
+TEST(SensorModel, ColumnsRunClockwiseFromTheBackAndInvertAzimuth) {
+  const SensorModel& s = SensorModel::os1_64();
+  EXPECT_EQ(s.rings, 64);
+  EXPECT_EQ(s.columns, 2048);
+  EXPECT_NEAR(s.elevation_rad.front() - s.elevation_rad.back(), 33.2 * M_PI / 180.0, 1e-9);
+  for (int c : {0, 1, 511, 1024, 2047}) EXPECT_EQ(s.columnOfAzimuth(s.azimuthOfColumn(c)), c);
+  EXPECT_EQ(s.columnOfAzimuth(0.0), 1024);  // forward is mid-sweep
+  EXPECT_LT(s.azimuthOfColumn(100), s.azimuthOfColumn(99));
+  for (int r : {0, 17, 63})
+    EXPECT_EQ(s.nearestRing(s.elevation_rad[static_cast<std::size_t>(r)] + 1e-4), r);
+  EXPECT_EQ(s.nearestRing(1.0), 0);
+  EXPECT_EQ(s.nearestRing(-1.0), 63);
+}
+
+TEST(SensorModel, KittiTimesAreRelativeToMidSweep) {
+  const SensorModel& s = SensorModel::hdl_64();
+  EXPECT_NEAR(s.timeOfAzimuth(0.0), 0.0, 1e-9);  // facing forward at the stamp
+  EXPECT_NEAR(s.timeOfAzimuth(M_PI - 1e-9), -0.05, 1e-6);
+}
+
+TEST(RangeImage, KeepsTheClosestPointPerPixelAndCountsCollisions) {
+  Scan scan;
+  scan.resize(3);
+  scan.xyz[0] = {5, 0, 0};
+  scan.xyz[1] = {3, 0, 0};
+  scan.xyz[2] = {0, 0, 0};  // no return: not placed
+  for (std::size_t i = 0; i < 3; ++i) {
+    scan.ring[i] = 2;
+    scan.column[i] = 10;
+  }
+  const RangeImage image = RangeImage::fromScan(scan, 4, 16);
+  EXPECT_EQ(image.index(2, 10), 1);
+  EXPECT_FLOAT_EQ(image.range(2, 10), 3.0f);
+  EXPECT_EQ(image.collisions(), 1u);
+  EXPECT_EQ(image.filledPixels(), 1u);
+  EXPECT_TRUE(image.empty(0, 0));
+  EXPECT_EQ(image.wrapColumn(-1), 15);
+}
+
+}  // namespace
+}  // namespace dynalabel
