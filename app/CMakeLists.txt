@@ -3,6 +3,8 @@ add_executable(dynalabel-cli
   cli/cli_common.cpp
   cli/command_simulate.cpp
   cli/command_info.cpp
+  cli/command_label.cpp
+  cli/command_eval.cpp
 )
 target_link_libraries(dynalabel-cli PRIVATE dynalabel_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dynalabel-cli PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")

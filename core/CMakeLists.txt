@@ -27,6 +27,7 @@ add_library(dynalabel_base STATIC
   io/rosbag/transform_tree.cpp
   io/rosbag/doals_bag.cpp
   io/open_sequence.cpp
+  io/label_folder.cpp
 )
 dynalabel_embed_text(dynalabel_base "${PROJECT_SOURCE_DIR}/resources/label_classes.yaml" label_classes_yaml)
 target_include_directories(dynalabel_base PUBLIC "${PROJECT_SOURCE_DIR}")
@@ -51,8 +52,19 @@ add_library(dynalabel_core STATIC
   sim/town.cpp
   sim/lidar_simulator.cpp
   sim/simulate_sequence.cpp
+  occupancy/labeler_config.cpp
+  occupancy/voxel_grid.cpp
+  occupancy/prepared_scan.cpp
+  occupancy/integrator.cpp
+  occupancy/labeler.cpp
+  segmentation/ground_removal.cpp
+  segmentation/euclidean_clustering.cpp
+  segmentation/range_image_clustering.cpp
+  segmentation/dynamic_clusters.cpp
+  evaluation/segmentation_metrics.cpp
 )
 target_link_libraries(dynalabel_core
   PUBLIC dynalabel_base Threads::Threads
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)
 dynalabel_set_warnings(dynalabel_core)

@@ -2,7 +2,7 @@
 set(DYNALABEL_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with the real test data (kitti00-first6); tests that need it skip when absent")
 
-add_library(dynalabel_test_support STATIC support/test_support.cpp)
+add_library(dynalabel_test_support STATIC support/test_support.cpp support/synthetic_scenes.cpp)
 target_link_libraries(dynalabel_test_support PUBLIC dynalabel_core GTest::gtest)
 target_compile_definitions(dynalabel_test_support PUBLIC
   DYNALABEL_SHARED_DATA="${DYNALABEL_SHARED_DATA}"

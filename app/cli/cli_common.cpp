@@ -3,18 +3,34 @@
 #include <cstdio>
 #include <iostream>
 
+#include <csignal>
+
 #include <unistd.h>
 
 namespace dynalabel::cli {
+namespace {
+// Ctrl-C asks the running job to stop at its next check; what it wrote so far stays.
+jobs::CancelToken* g_interrupt_token = nullptr;
+extern "C" void onInterrupt(int) {
+  if (g_interrupt_token) g_interrupt_token->cancel();
+}
+}  // namespace
 
-ProgressPrinter::ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
+ProgressPrinter::ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {
+  g_interrupt_token = &cancel_;
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
 
 ProgressPrinter::~ProgressPrinter() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  g_interrupt_token = nullptr;
   if (line_open_) std::fputc('\n', stderr);
 }
 
 jobs::JobContext ProgressPrinter::context() {
-  return jobs::JobContext([this](const jobs::Progress& p) { print(p); }, jobs::CancelToken());
+  return jobs::JobContext([this](const jobs::Progress& p) { print(p); }, cancel_);
 }
 
 void ProgressPrinter::print(const jobs::Progress& p) {

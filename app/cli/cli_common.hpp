@@ -10,7 +10,8 @@
 
 namespace dynalabel::cli {
 
-/// Prints job progress to stderr: a rewritten line on a terminal, a line per 10 % otherwise.
+/// Prints job progress to stderr (a rewritten line on a terminal, a line per 10 % otherwise)
+/// and turns Ctrl-C / SIGTERM into a cancellation of the job while it lives.
 class ProgressPrinter {
  public:
   explicit ProgressPrinter(bool quiet = false);
@@ -21,6 +22,7 @@ class ProgressPrinter {
   void print(const jobs::Progress& p);
   bool quiet_;
   bool tty_;
+  jobs::CancelToken cancel_;
   std::string last_stage_;
   int last_decile_ = -1;
   bool line_open_ = false;
@@ -34,5 +36,7 @@ double secondsSince(std::chrono::steady_clock::time_point start);
 // One registration function per command; each adds its subcommand and callback.
 void addSimulateCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
+void addLabelCommand(CLI::App& app);
+void addEvalCommand(CLI::App& app);
 
 }  // namespace dynalabel::cli

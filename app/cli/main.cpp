@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   dynalabel::cli::addSimulateCommand(app);
   dynalabel::cli::addInfoCommand(app);
+  dynalabel::cli::addLabelCommand(app);
+  dynalabel::cli::addEvalCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

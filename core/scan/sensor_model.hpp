@@ -1,8 +1,9 @@
 #pragma once
 // Spinning LiDAR geometry: beam elevations, columns per sweep, sweep timing.
 //
-// Conventions shared by every sensor: column 0 looks backwards (azimuth pi) and columns advance
-// clockwise seen from above, in the order the sensor measures them; ring 0 is the top beam.
+// Conventions shared by every sensor: column 0 looks backwards (azimuth +-pi) and columns
+// advance in the order the sensor measures them (clockwise seen from above for Ouster,
+// counter-clockwise for the Velodyne HDL-64 of KITTI); ring 0 is the top beam.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,13 +24,14 @@ struct SensorModel {
   std::vector<double> elevation_rad;  ///< per ring, top to bottom
   double min_range_m = 0.3;
   double max_range_m = 120.0;
+  bool clockwise = true;  ///< rotation seen from above
 
   static const SensorModel& os1_64();
   static const SensorModel& hdl_64();
   /// "os1-64" or "hdl-64"; nullptr for any other name.
   static const SensorModel* byName(std::string_view name);
   /// Loads a custom sensor: name, rings, columns, period_s, column0_time_s and either
-  /// elevation_deg (list, top first) or fov_up_deg/fov_down_deg (uniform spacing).
+  /// elevation_deg (list, top first) or fov_up_deg/fov_down_deg (uniform spacing), clockwise.
   static SensorModel fromYaml(const std::string& path);
 
   double columnDuration() const { return period_s / columns; }

@@ -1,6 +1,6 @@
 #pragma once
-// A handheld sensor carried around a closed loop at walking speed, with the sway, bob and
-// small rotations of a person's gait. Poses are analytic, so they are exact at every instant.
+// A handheld sensor carried along a path at walking speed, with the sway, bob and small
+// rotations of a person's gait. Poses are analytic, so they are exact at every instant.
 #include <vector>
 
 #include "core/geometry/pose.hpp"
@@ -8,17 +8,11 @@
 
 namespace dynalabel::sim {
 
-struct SensorPathConfig {
-  Eigen::Vector2d center = Eigen::Vector2d::Zero();
-  double radius_x = 15.0;
-  double radius_y = 10.0;
-  double wobble = 1.0;       ///< metres of radial wobble, makes the loop turn unevenly
-  double speed = 1.2;        ///< m/s
-  double height = 1.7;       ///< above the ground
-  double start_angle = 0.0;  ///< where on the loop the walk starts (radians)
-  bool clockwise = false;
-  double sway = 0.03;  ///< lateral sway amplitude, metres
-  double bob = 0.02;   ///< vertical bob amplitude, metres
+struct GaitConfig {
+  double speed = 1.2;   ///< m/s
+  double height = 1.7;  ///< above the ground
+  double sway = 0.03;   ///< lateral sway amplitude, metres
+  double bob = 0.02;    ///< vertical bob amplitude, metres
   double roll_deg = 1.5;
   double pitch_deg = 1.0;
   double yaw_deg = 2.0;
@@ -28,19 +22,28 @@ struct SensorPathConfig {
 class SensorPath {
  public:
   SensorPath() = default;
-  SensorPath(const SensorPathConfig& config, const Ground& ground);
+  /// Walks `waypoints` (a polyline; `closed` joins its ends and walks it repeatedly).
+  SensorPath(std::vector<Eigen::Vector2d> waypoints, bool closed, const GaitConfig& gait,
+             const Ground& ground);
+  /// A smooth closed loop: an ellipse with radial wobble, walked from `start_angle`.
+  static SensorPath loop(const Eigen::Vector2d& center, double radius_x, double radius_y,
+                         double wobble, double start_angle, bool clockwise, const GaitConfig& gait,
+                         const Ground& ground);
+
   /// World <- sensor at time t (seconds since the start of the sequence).
   Pose poseAt(double t) const;
-  /// Points along the loop (for keeping obstacles off the walkway).
+  /// Points along the path (for keeping obstacles off the walkway).
   std::vector<Eigen::Vector2d> samples(double spacing) const;
+  double length() const { return length_; }
 
  private:
-  Eigen::Vector2d loopPoint(double u) const;
-  double parameterAtDistance(double s) const;
+  Eigen::Vector2d pointAt(double s) const;  ///< position at arc length s
 
-  SensorPathConfig config_;
+  std::vector<Eigen::Vector2d> points_;
+  std::vector<double> arc_;  ///< arc length at each point
+  bool closed_ = false;
+  GaitConfig gait_;
   Ground ground_;
-  std::vector<double> u_table_, s_table_;
   double length_ = 0.0;
 };
 

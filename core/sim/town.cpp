@@ -43,14 +43,14 @@ class TownBuilder {
     world_.ground.wavelength = rng_.uniform(18.0, 30.0);
     world_.ground.reflectivity = 0.22;
 
-    SensorPathConfig path;
-    path.radius_x = rng_.uniform(13.0, 17.0);
-    path.radius_y = rng_.uniform(8.0, 11.0);
-    path.wobble = rng_.uniform(0.5, 1.5);
-    path.start_angle = rng_.uniform(0.0, 2.0 * kPi);
-    path.clockwise = rng_.chance(0.5);
-    path.height = rng_.uniform(1.6, 1.8);
-    world_.sensor_path = SensorPath(path, world_.ground);
+    GaitConfig gait;
+    gait.height = rng_.uniform(1.6, 1.8);
+    const double rx = rng_.uniform(13.0, 17.0), ry = rng_.uniform(8.0, 11.0),
+                 wobble = rng_.uniform(0.5, 1.5);
+    const double start = rng_.uniform(0.0, 2.0 * kPi);
+    const bool clockwise = rng_.chance(0.5);
+    world_.sensor_path = SensorPath::loop(Eigen::Vector2d::Zero(), rx, ry, wobble, start, clockwise,
+                                          gait, world_.ground);
     walkway_ = world_.sensor_path.samples(0.5);
 
     addBuildings();

@@ -7,3 +7,4 @@ function(dynalabel_add_benchmark name)
 endfunction()
 
 dynalabel_add_benchmark(bench_simulator bench_simulator.cpp)
+dynalabel_add_benchmark(bench_labeler bench_labeler.cpp)

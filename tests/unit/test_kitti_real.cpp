@@ -93,6 +93,34 @@ TEST_F(KittiReal, RecoversAllSixtyFourRingsFromTheScanOrder) {
   EXPECT_LT(static_cast<double>(isolated_holes) / image.filledPixels(), 0.01);
 }
 
+/// Median range jump between consecutive points of a ring where the azimuth wraps behind the car:
+/// the sweep's seam, where its first and last points meet 0.1 s (0.86 m of driving) apart.
+double rearSeamJump(const Scan& s) {
+  std::vector<double> jumps;
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    if (s.ring[k] != s.ring[k - 1]) continue;
+    const double y0 = std::atan2(s.xyz[k - 1].y(), s.xyz[k - 1].x()),
+                 y1 = std::atan2(s.xyz[k].y(), s.xyz[k].x());
+    if (y0 > 2.5 && y1 < -2.5) jumps.push_back(std::abs(s.xyz[k].norm() - s.xyz[k - 1].norm()));
+  }
+  std::nth_element(jumps.begin(), jumps.begin() + jumps.size() / 2, jumps.end());
+  return jumps[jumps.size() / 2];
+}
+
+TEST_F(KittiReal, DeskewingClosesTheSweepSeam) {
+  double raw = 0.0, deskewed = 0.0;
+  for (std::size_t i = 1; i < 5; ++i) {
+    Scan s = sequence_->readScan(i);
+    raw += rearSeamJump(s) / 4.0;
+    deskew(s, sequence_->trajectory());
+    deskewed += rearSeamJump(s) / 4.0;
+  }
+  std::cout << "median range jump at the sweep seam: raw " << raw << " m, deskewed " << deskewed
+            << " m\n";
+  EXPECT_GT(raw, 0.5);
+  EXPECT_LT(deskewed, 0.3 * raw);
+}
+
 struct Cloud {
   std::vector<Eigen::Vector3f> pts;
   std::size_t kdtree_get_point_count() const { return pts.size(); }

@@ -62,7 +62,11 @@ TEST(SensorModel, ColumnsRunClockwiseFromTheBackAndInvertAzimuth) {
 TEST(SensorModel, KittiTimesAreRelativeToMidSweep) {
   const SensorModel& s = SensorModel::hdl_64();
   EXPECT_NEAR(s.timeOfAzimuth(0.0), 0.0, 1e-9);  // facing forward at the stamp
-  EXPECT_NEAR(s.timeOfAzimuth(M_PI - 1e-9), -0.05, 1e-6);
+  // The HDL-64 turns counter-clockwise: the sweep starts behind the car on its right side.
+  EXPECT_NEAR(s.timeOfAzimuth(-M_PI + 1e-9), -0.05, 1e-6);
+  EXPECT_NEAR(s.timeOfAzimuth(M_PI - 1e-9), 0.05, 1e-6);
+  EXPECT_LT(s.timeOfAzimuth(-0.1), s.timeOfAzimuth(0.1));
+  EXPECT_GT(SensorModel::os1_64().timeOfAzimuth(-0.1), SensorModel::os1_64().timeOfAzimuth(0.1));
 }
 
 TEST(RangeImage, KeepsTheClosestPointPerPixelAndCountsCollisions) {

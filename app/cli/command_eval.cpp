@@ -1,0 +1,68 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/cli_common.hpp"
+#include "core/common/error.hpp"
+#include "core/evaluation/segmentation_metrics.hpp"
+#include "core/io/label_folder.hpp"
+#include "core/scan/sequence.hpp"
+
+namespace dynalabel::cli {
+
+void addEvalCommand(CLI::App& app) {
+  struct Options {
+    std::string pred, gt;
+    evaluation::EvalOptions eval;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd =
+      app.add_subcommand("eval", "IoU, precision and recall of moving points against ground truth");
+  cmd->add_option("--pred", opt->pred, "Folder of predicted .label files (or holding labels/)")
+      ->required();
+  cmd->add_option(
+         "--gt", opt->gt,
+         "Sequence with ground truth (SemanticKITTI labels, DOALS indices.csv, PCD label field)")
+      ->required();
+  cmd->add_option("--min-range", opt->eval.min_range_m, "Ignore points closer than this (m)")
+      ->capture_default_str();
+  cmd->add_option("--max-range", opt->eval.max_range_m, "Ignore points farther than this (m)")
+      ->capture_default_str();
+  cmd->add_flag(
+      "--persons-dynamic", opt->eval.persons_dynamic,
+      "Count standing persons (class 30) as dynamic, as appearance-based annotation does");
+  cmd->add_flag("--json", opt->json, "Print JSON on stdout");
+  cmd->callback([opt] {
+    const auto sequence = openSequence(opt->gt);
+    const io::LabelFolder pred(opt->pred);
+    std::vector<evaluation::ScanMetrics> scans;
+    for (std::size_t i = 0; i < sequence->size(); ++i) {
+      if (!sequence->hasLabels(i)) continue;
+      const Scan scan = sequence->readScan(i);
+      const auto truth = sequence->readLabels(i);
+      scans.push_back(
+          evaluation::evaluateScan(scan, pred.read(i, scan.size()), *truth, opt->eval, i));
+    }
+    if (scans.empty()) fail(opt->gt + ": no scan has ground-truth labels");
+    const auto metrics = evaluation::summarize(std::move(scans));
+    if (opt->json) {
+      printJson(evaluation::toJson(metrics, opt->eval));
+      return;
+    }
+    std::printf("%6s %8s %10s %8s %10s\n", "scan", "IoU", "precision", "recall", "points");
+    for (const auto& s : metrics.scans)
+      std::printf("%6zu %8.3f %10.3f %8.3f %10zu\n", s.scan, s.confusion.iou(),
+                  s.confusion.precision(), s.confusion.recall(), s.evaluated_points);
+    std::printf(
+        "DOALS protocol (%.1f-%.1f m, %zu scans): IoU %.3f +- %.3f, precision %.3f +- %.3f, recall "
+        "%.3f +- %.3f\n",
+        opt->eval.min_range_m, opt->eval.max_range_m, metrics.scans.size(), metrics.iou.mean,
+        metrics.iou.std, metrics.precision.mean, metrics.precision.std, metrics.recall.mean,
+        metrics.recall.std);
+    std::printf("SemanticKITTI-MOS protocol (pooled): IoU %.3f, precision %.3f, recall %.3f\n",
+                metrics.pooled.iou(), metrics.pooled.precision(), metrics.pooled.recall());
+  });
+}
+
+}  // namespace dynalabel::cli

@@ -1,0 +1,84 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/cli_common.hpp"
+#include "core/common/file_util.hpp"
+#include "core/io/label_folder.hpp"
+#include "core/io/semantic_kitti.hpp"
+#include "core/occupancy/labeler.hpp"
+#include "core/scan/sequence.hpp"
+
+namespace dynalabel::cli {
+
+void addLabelCommand(CLI::App& app) {
+  struct Options {
+    std::string path, out, config;
+    int threads = -1;
+    bool naive = false, json = false, flags = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "label", "Label moving objects automatically (occupancy grid, two passes)");
+  cmd->add_option("path", opt->path, "Sequence (SemanticKITTI folder, PCD folder or .bag)")
+      ->required();
+  cmd->add_option("--out", opt->out, "Output folder: labels/NNNNNN.label and labeler.json")
+      ->required();
+  cmd->add_option("--config", opt->config, "Labeler parameters (YAML or JSON)");
+  cmd->add_option("--threads", opt->threads,
+                  "Threads (1: single-threaded; default from config: all cores)");
+  cmd->add_flag("--naive", opt->naive, "Naive ray-tracing baseline: one pass, no blocked voxels");
+  cmd->add_flag("--flags", opt->flags,
+                "Also write flags/NNNNNN.bin: per-point candidate/ground/cluster bits");
+  cmd->add_flag("--json", opt->json, "Print a JSON summary on stdout");
+  cmd->callback([opt] {
+    occupancy::LabelerConfig config = opt->config.empty()
+                                          ? occupancy::LabelerConfig{}
+                                          : occupancy::LabelerConfig::fromFile(opt->config);
+    if (opt->naive) {
+      config.two_passes = false;
+      config.block_discontinuities = false;
+      config.block_neighbours = false;
+    }
+    if (opt->threads >= 0) config.threads = opt->threads;
+    const auto sequence = openSequence(opt->path);
+    const io::LabelFolder out(std::filesystem::path(opt->out) / "labels");
+    occupancy::Labeler labeler(*sequence, config);
+    occupancy::LabelerStats stats;
+    {
+      ProgressPrinter progress(opt->json);
+      const std::filesystem::path flags_dir = std::filesystem::path(opt->out) / "flags";
+      if (opt->flags) std::filesystem::create_directories(flags_dir);
+      stats = labeler.run(progress.context(), [&](occupancy::LabeledScan&& s) {
+        out.write(s.index, s.labels);
+        if (opt->flags)
+          writeFileAtomically(flags_dir / (io::SemanticKittiWriter::scanName(s.index) + ".bin"),
+                              s.flags.data(), s.flags.size());
+      });
+    }
+    const nlohmann::json result = {{"sequence", sequence->info().path},
+                                   {"scans", stats.scans},
+                                   {"labels", out.path().string()},
+                                   {"seconds_per_scan", stats.seconds_per_scan},
+                                   {"free_space_seconds", stats.free_space_seconds},
+                                   {"occupancy_seconds", stats.occupancy_seconds},
+                                   {"dynamic_points", stats.dynamic_points},
+                                   {"dynamic_objects", stats.dynamic_objects},
+                                   {"voxel_blocks", stats.voxel_blocks},
+                                   {"grid_megabytes", static_cast<double>(stats.grid_bytes) / 1e6},
+                                   {"free_voxels", stats.free_voxels},
+                                   {"occupied_voxels", stats.occupied_voxels},
+                                   {"labeler", labeler.config().toJson()}};
+    writeFileAtomically(std::filesystem::path(opt->out) / "labeler.json", result.dump(2) + "\n");
+    if (opt->json) {
+      printJson(result);
+    } else {
+      std::cerr << "labelled " << stats.scans << " scans in " << stats.seconds_per_scan
+                << " s/scan: " << stats.dynamic_objects << " moving objects, "
+                << stats.dynamic_points << " points; grid "
+                << static_cast<double>(stats.grid_bytes) / 1e6 << " MB\n";
+    }
+  });
+}
+
+}  // namespace dynalabel::cli

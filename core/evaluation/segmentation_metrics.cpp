@@ -1,0 +1,105 @@
+#include "core/evaluation/segmentation_metrics.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+
+namespace dynalabel::evaluation {
+namespace {
+
+Summary summaryOf(const std::vector<double>& values) {
+  Summary s;
+  if (values.empty()) return s;
+  for (double v : values) s.mean += v;
+  s.mean /= static_cast<double>(values.size());
+  for (double v : values) s.std += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(s.std / static_cast<double>(values.size()));
+  return s;
+}
+
+}  // namespace
+
+ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels& truth,
+                         const EvalOptions& options, std::size_t index) {
+  if (predicted.size() != scan.size() || truth.size() != scan.size())
+    fail("scan " + std::to_string(index) + ": " + std::to_string(predicted.size()) +
+         " predicted and " + std::to_string(truth.size()) + " true labels for " +
+         std::to_string(scan.size()) + " points");
+  ScanMetrics m;
+  m.scan = index;
+  const float lo2 = static_cast<float>(options.min_range_m * options.min_range_m);
+  const float hi2 = static_cast<float>(options.max_range_m * options.max_range_m);
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const std::uint16_t gt_class = label::classOf(truth[i]);
+    if (gt_class == label::kUnlabeled) continue;
+    const float r2 = scan.xyz[i].squaredNorm();
+    if (r2 < lo2 || r2 > hi2) continue;
+    const bool gt =
+        label::isMovingClass(gt_class) || (options.persons_dynamic && gt_class == label::kPerson);
+    const bool pred = label::isMoving(predicted[i]);
+    ++m.evaluated_points;
+    if (gt && pred)
+      ++m.confusion.tp;
+    else if (!gt && pred)
+      ++m.confusion.fp;
+    else if (gt && !pred)
+      ++m.confusion.fn;
+    else
+      ++m.confusion.tn;
+  }
+  return m;
+}
+
+SequenceMetrics summarize(std::vector<ScanMetrics> scans) {
+  SequenceMetrics m;
+  std::vector<double> iou, precision, recall;
+  for (const auto& s : scans) {
+    m.pooled += s.confusion;
+    iou.push_back(s.confusion.iou());
+    precision.push_back(s.confusion.precision());
+    recall.push_back(s.confusion.recall());
+  }
+  m.iou = summaryOf(iou);
+  m.precision = summaryOf(precision);
+  m.recall = summaryOf(recall);
+  m.scans = std::move(scans);
+  return m;
+}
+
+nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool per_scan) {
+  nlohmann::json j = {
+      {"protocol",
+       {{"min_range_m", options.min_range_m},
+        {"max_range_m", options.max_range_m},
+        {"persons_dynamic", options.persons_dynamic}}},
+      {"scans_evaluated", m.scans.size()},
+      {"mean_iou", m.iou.mean},
+      {"std_iou", m.iou.std},
+      {"mean_precision", m.precision.mean},
+      {"std_precision", m.precision.std},
+      {"mean_recall", m.recall.mean},
+      {"std_recall", m.recall.std},
+      {"pooled_iou", m.pooled.iou()},
+      {"pooled_precision", m.pooled.precision()},
+      {"pooled_recall", m.pooled.recall()},
+      {"pooled",
+       {{"tp", m.pooled.tp}, {"fp", m.pooled.fp}, {"fn", m.pooled.fn}, {"tn", m.pooled.tn}}}};
+  if (per_scan) {
+    nlohmann::json scans = nlohmann::json::array();
+    for (const auto& s : m.scans)
+      scans.push_back({{"scan", s.scan},
+                       {"iou", s.confusion.iou()},
+                       {"precision", s.confusion.precision()},
+                       {"recall", s.confusion.recall()},
+                       {"tp", s.confusion.tp},
+                       {"fp", s.confusion.fp},
+                       {"fn", s.confusion.fn},
+                       {"points", s.evaluated_points}});
+    j["scans"] = scans;
+  }
+  return j;
+}
+
+}  // namespace dynalabel::evaluation

@@ -1,0 +1,62 @@
+#pragma once
+// Moving-object segmentation metrics: IoU, precision and recall of the moving class per scan,
+// summarised by two protocols — DOALS (points 0.5-20 m from the sensor, mean and standard
+// deviation of per-scan values, a metric with a zero denominator counts as 1) and
+// SemanticKITTI-MOS (one confusion matrix pooled over all scans).
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/scan/labels.hpp"
+#include "core/scan/scan.hpp"
+
+namespace dynalabel::evaluation {
+
+struct EvalOptions {
+  double min_range_m = 0.5;
+  double max_range_m = 20.0;
+  bool persons_dynamic = false;  ///< count ground-truth class 30 (standing person) as dynamic
+};
+
+struct Confusion {
+  std::uint64_t tp = 0, fp = 0, fn = 0, tn = 0;
+  Confusion& operator+=(const Confusion& o) {
+    tp += o.tp, fp += o.fp, fn += o.fn, tn += o.tn;
+    return *this;
+  }
+  /// Ratios with a zero denominator are 1 (nothing to find and nothing wrongly found).
+  double iou() const { return ratio(tp, tp + fp + fn); }
+  double precision() const { return ratio(tp, tp + fp); }
+  double recall() const { return ratio(tp, tp + fn); }
+  static double ratio(std::uint64_t num, std::uint64_t den) {
+    return den == 0 ? 1.0 : static_cast<double>(num) / static_cast<double>(den);
+  }
+};
+
+struct ScanMetrics {
+  std::size_t scan = 0;
+  Confusion confusion;
+  std::size_t evaluated_points = 0;
+};
+
+struct Summary {
+  double mean = 0.0, std = 0.0;
+};
+
+struct SequenceMetrics {
+  std::vector<ScanMetrics> scans;
+  Summary iou, precision, recall;  ///< DOALS: over scans
+  Confusion pooled;                ///< SemanticKITTI-MOS: over all points
+};
+
+/// Compares predicted with ground-truth labels of one scan. Points whose ground truth is
+/// unlabeled (class 0) or outside the range interval are left out. Throws Error on a size mismatch.
+ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels& truth,
+                         const EvalOptions& options, std::size_t index = 0);
+
+SequenceMetrics summarize(std::vector<ScanMetrics> scans);
+
+nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool per_scan = true);
+
+}  // namespace dynalabel::evaluation

@@ -1,0 +1,134 @@
+#include "core/occupancy/labeler_config.hpp"
+
+#include <functional>
+#include <map>
+
+#include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+
+namespace dynalabel::occupancy {
+namespace {
+
+/// One table of (name, member) drives reading, writing and the unknown-key check.
+template <typename F>
+void forEachField(LabelerConfig& c, F&& f) {
+  f("voxel_size_m", c.voxel_size_m);
+  f("min_range_m", c.min_range_m);
+  f("max_range_m", c.max_range_m);
+  f("deskew", c.deskew);
+  f("two_passes", c.two_passes);
+  f("block_discontinuities", c.block_discontinuities);
+  f("block_neighbours", c.block_neighbours);
+  f("candidate_window_scans", c.candidate_window_scans);
+  f("ground_candidate_max_angle_deg", c.ground_candidate_max_angle_deg);
+  f("ground_ransac_threshold_m", c.ground_ransac_threshold_m);
+  f("ground_ransac_iterations", c.ground_ransac_iterations);
+  f("ground_max_slope_deg", c.ground_max_slope_deg);
+  f("candidate_cluster_radius_m", c.candidate_cluster_radius_m);
+  f("min_seed_cluster_diameter_m", c.min_seed_cluster_diameter_m);
+  f("segmentation_angle_deg", c.segmentation_angle_deg);
+  f("min_candidate_ratio", c.min_candidate_ratio);
+  f("min_cluster_points", c.min_cluster_points);
+  f("threads", c.threads);
+}
+
+nlohmann::json yamlToJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : node) j[kv.first.as<std::string>()] = yamlToJson(kv.second);
+    return j;
+  }
+  if (node.IsScalar()) {
+    const std::string s = node.as<std::string>();
+    if (s == "true" || s == "false") return s == "true";
+    try {
+      std::size_t used = 0;
+      const double d = std::stod(s, &used);
+      if (used == s.size()) {
+        if (s.find_first_of(".eE") == std::string::npos) return static_cast<long long>(d);
+        return d;
+      }
+    } catch (...) {
+    }
+    return s;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+LabelerConfig LabelerConfig::naiveBaseline() {
+  LabelerConfig c;
+  c.two_passes = false;
+  c.block_discontinuities = false;
+  c.block_neighbours = false;
+  return c;
+}
+
+nlohmann::json LabelerConfig::toJson() const {
+  nlohmann::json j;
+  LabelerConfig copy = *this;
+  forEachField(copy, [&](const char* name, auto& value) { j[name] = value; });
+  return j;
+}
+
+LabelerConfig LabelerConfig::fromJson(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object()) failInFile(source, "labeler config must be a map of parameters");
+  LabelerConfig c;
+  std::map<std::string, bool> known;
+  forEachField(c, [&](const char* name, auto& value) {
+    known[name] = true;
+    if (!j.contains(name)) return;
+    try {
+      value = j.at(name).get<std::decay_t<decltype(value)>>();
+    } catch (const nlohmann::json::exception&) {
+      failInFile(source, std::string("parameter '") + name + "' has the wrong type");
+    }
+  });
+  for (const auto& [key, unused] : j.items())
+    if (!known.count(key)) failInFile(source, "unknown parameter '" + key + "'");
+  c.validate(source);
+  return c;
+}
+
+LabelerConfig LabelerConfig::fromFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    failInFile(path, "cannot open labeler config");
+  } catch (const YAML::Exception& e) {
+    failInFile(path, std::string("invalid YAML/JSON: ") + e.what());
+  }
+  // A config saved with a result holds the parameters under "labeler".
+  if (root.IsMap() && root["labeler"]) root = root["labeler"];
+  return fromJson(yamlToJson(root), path);
+}
+
+void LabelerConfig::validate(const std::string& source) const {
+  auto require = [&](bool ok, const char* what) {
+    if (!ok) failInFile(source, what);
+  };
+  require(voxel_size_m >= 0.05 && voxel_size_m <= 2.0, "voxel_size_m must be in [0.05, 2]");
+  require(min_range_m >= 0.0 && max_range_m > min_range_m, "need 0 <= min_range_m < max_range_m");
+  require(max_range_m <= 300.0, "max_range_m must be <= 300");
+  require(candidate_window_scans >= 0 && candidate_window_scans <= 100,
+          "candidate_window_scans in [0, 100]");
+  require(ground_candidate_max_angle_deg > 0 && ground_candidate_max_angle_deg < 90,
+          "ground angle in (0, 90)");
+  require(ground_ransac_threshold_m > 0, "ground_ransac_threshold_m must be positive");
+  require(ground_ransac_iterations >= 1 && ground_ransac_iterations <= 100000,
+          "ground_ransac_iterations in [1, 1e5]");
+  require(ground_max_slope_deg > 0 && ground_max_slope_deg < 90, "ground_max_slope_deg in (0, 90)");
+  require(candidate_cluster_radius_m > 0, "candidate_cluster_radius_m must be positive");
+  require(min_seed_cluster_diameter_m >= 0, "min_seed_cluster_diameter_m must be >= 0");
+  require(segmentation_angle_deg > 0 && segmentation_angle_deg < 90,
+          "segmentation_angle_deg in (0, 90)");
+  require(min_candidate_ratio >= 0 && min_candidate_ratio <= 1, "min_candidate_ratio in [0, 1]");
+  require(min_cluster_points >= 1, "min_cluster_points must be >= 1");
+  require(threads >= 0 && threads <= 256, "threads in [0, 256]");
+}
+
+}  // namespace dynalabel::occupancy

@@ -1,0 +1,45 @@
+#pragma once
+// Every parameter of the occupancy labeler, with the paper's values as defaults. The config is
+// loadable from YAML or JSON and recorded (as JSON) with every label set it produces.
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace dynalabel::occupancy {
+
+struct LabelerConfig {
+  // Voxel integration
+  double voxel_size_m = 0.3;  ///< paper: 0.3 m
+  double min_range_m = 0.5;   ///< closer returns (the person carrying the sensor) are ignored
+  double max_range_m = 30.0;  ///< rays are integrated up to this range (voxblox-style limit)
+  bool deskew = true;         ///< undistort by per-point time and interpolated poses
+  bool two_passes = true;     ///< free-space pass over the whole sequence first
+  bool block_discontinuities = true;  ///< range-image discontinuities block voxels behind r1
+  bool block_neighbours = true;       ///< voxels next to currently occupied ones are blocked
+  int candidate_window_scans = 5;     ///< candidates of t-5..t count for scan t
+  // Ground and ceiling removal
+  double ground_candidate_max_angle_deg = 30.0;  ///< RANSAC input: elevation angle below this
+  double ground_ransac_threshold_m = 0.25;
+  int ground_ransac_iterations = 100;
+  double ground_max_slope_deg = 10.0;  ///< Bogoslavskyi growth: walkable slopes stay below ~10 deg
+  // Two-stage clustering and validation
+  double candidate_cluster_radius_m = 0.6;  ///< 2 x voxel size
+  double min_seed_cluster_diameter_m = 0.2;
+  double segmentation_angle_deg = 10.0;  ///< Bogoslavskyi's beta threshold
+  double min_candidate_ratio = 0.6;
+  int min_cluster_points = 5;
+  // Execution
+  int threads = 0;  ///< 0: all cores; 1: single-threaded (benchmarks)
+
+  /// The naive ray-tracing baseline: one pass, no blocked voxels.
+  static LabelerConfig naiveBaseline();
+
+  nlohmann::json toJson() const;
+  /// Reads a YAML or JSON file; unknown keys are an error (a typo must not go unnoticed).
+  static LabelerConfig fromFile(const std::string& path);
+  static LabelerConfig fromJson(const nlohmann::json& j, const std::string& source);
+  /// Throws Error when a value is out of its meaningful range.
+  void validate(const std::string& source) const;
+};
+
+}  // namespace dynalabel::occupancy

@@ -1,0 +1,131 @@
+#include "core/occupancy/prepared_scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.hpp"
+#include "core/geometry/deskew.hpp"
+
+namespace dynalabel::occupancy {
+namespace {
+
+/// Keeps, per voxel key, the point with the smallest range (open addressing, reused per call).
+std::vector<std::int32_t> closestPerVoxel(const std::vector<VoxelIndex>& voxel,
+                                          const std::vector<float>& range,
+                                          const std::vector<std::uint8_t>& use) {
+  std::size_t capacity = 1;
+  while (capacity < 2 * voxel.size() + 16) capacity <<= 1;
+  std::vector<std::int32_t> slot(capacity, -1);
+  auto hash = [](const VoxelIndex& v) {
+    std::uint64_t h = static_cast<std::uint32_t>(v.x()) * 73856093ULL ^
+                      static_cast<std::uint32_t>(v.y()) * 19349663ULL ^
+                      static_cast<std::uint32_t>(v.z()) * 83492791ULL;
+    h ^= h >> 29;
+    return static_cast<std::size_t>(h * 0x9E3779B97F4A7C15ULL >> 17);
+  };
+  const std::size_t mask = capacity - 1;
+  for (std::size_t i = 0; i < voxel.size(); ++i) {
+    if (!use[i]) continue;
+    for (std::size_t s = hash(voxel[i]) & mask;; s = (s + 1) & mask) {
+      const std::int32_t j = slot[s];
+      if (j < 0) {
+        slot[s] = static_cast<std::int32_t>(i);
+        break;
+      }
+      if (voxel[static_cast<std::size_t>(j)] == voxel[i]) {
+        if (range[i] < range[static_cast<std::size_t>(j)]) slot[s] = static_cast<std::int32_t>(i);
+        break;
+      }
+    }
+  }
+  std::vector<std::int32_t> rays;
+  for (std::int32_t j : slot)
+    if (j >= 0) rays.push_back(j);
+  std::sort(rays.begin(), rays.end());  // deterministic order
+  return rays;
+}
+
+}  // namespace
+
+PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const LabelerConfig& config,
+                         const Eigen::Vector3d& grid_offset) {
+  PreparedScan p;
+  p.index = index;
+  p.scan = sequence.readScan(index);
+  Scan& scan = p.scan;
+  if (config.deskew) deskew(scan, sequence.trajectory());
+  const std::size_t n = scan.size();
+  const SensorModel& sensor = sequence.sensor();
+  p.image = RangeImage::fromScan(scan, sensor.rings, sensor.columns);
+
+  Pose to_grid = scan.pose;
+  to_grid.translation() -= grid_offset;
+  const Eigen::Matrix3f rotation = to_grid.linear().cast<float>();
+  const Eigen::Vector3f translation = to_grid.translation().cast<float>();
+  p.origin = translation;
+  p.points.resize(n);
+  p.range.resize(n);
+  p.in_range.assign(n, 0);
+  p.voxel.assign(n, VoxelIndex::Zero());
+  const float min_r = static_cast<float>(config.min_range_m),
+              max_r = static_cast<float>(config.max_range_m);
+  const float inv_voxel = static_cast<float>(1.0 / config.voxel_size_m);
+  std::vector<std::uint8_t> beyond(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float r = scan.hasReturn(i) ? scan.range(i) : 0.0f;
+    p.range[i] = r;
+    p.points[i] = rotation * scan.xyz[i] + translation;
+    if (r >= min_r && r <= max_r) {
+      p.in_range[i] = 1;
+      const Eigen::Vector3f q = p.points[i] * inv_voxel;
+      p.voxel[i] =
+          VoxelIndex(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
+                     static_cast<int>(std::floor(q.z())));
+    } else if (r > max_r) {
+      beyond[i] = 1;
+    }
+  }
+  p.ray_points = closestPerVoxel(p.voxel, p.range, p.in_range);
+
+  // Clearing rays for far returns, one per voxel at the cut.
+  std::vector<VoxelIndex> cut_voxel(n, VoxelIndex::Zero());
+  std::vector<float> cut_range(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!beyond[i]) continue;
+    const Eigen::Vector3f end = p.origin + (p.points[i] - p.origin) * (max_r / p.range[i]);
+    const Eigen::Vector3f q = end * inv_voxel;
+    cut_voxel[i] =
+        VoxelIndex(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
+                   static_cast<int>(std::floor(q.z())));
+  }
+  for (std::int32_t i : closestPerVoxel(cut_voxel, cut_range, beyond)) {
+    const auto k = static_cast<std::size_t>(i);
+    p.clearing_ends.push_back(p.origin + (p.points[k] - p.origin) * (max_r / p.range[k]));
+  }
+
+  if (config.block_discontinuities) {
+    // p2's ray is blocked beyond r1 when a range-image neighbour p1 is nearer by > voxel size.
+    const float jump = static_cast<float>(config.voxel_size_m);
+    const RangeImage& im = p.image;
+    for (int r = 0; r < im.rows(); ++r) {
+      for (int c = 0; c < im.cols(); ++c) {
+        const std::int32_t i2 = im.index(r, c);
+        if (i2 == RangeImage::kEmpty) continue;
+        const float r2 = im.range(r, c);
+        float r1 = r2;
+        const int neighbours[4][2] = {{r - 1, c}, {r + 1, c}, {r, c - 1}, {r, c + 1}};
+        for (const auto& nb : neighbours) {
+          if (nb[0] < 0 || nb[0] >= im.rows()) continue;
+          const int cc = im.wrapColumn(nb[1]);
+          if (im.empty(nb[0], cc)) continue;
+          const float rn = im.range(nb[0], cc);
+          if (rn >= min_r && r2 - rn > jump) r1 = std::min(r1, rn);
+        }
+        if (r1 < r2 && r1 < max_r) p.blocked_segments.push_back({i2, r1});
+      }
+    }
+  }
+  return p;
+}
+
+}  // namespace dynalabel::occupancy

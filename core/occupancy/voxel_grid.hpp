@@ -1,0 +1,100 @@
+#pragma once
+// Sparse voxel grid in blocks of 16^3 voxels found through a hash map on block coordinates
+// (voxblox's layout). Each voxel holds its persistent occupancy state and the per-scan marks
+// the integrator needs: marks carry the scan index they belong to, so nothing is cleared
+// between scans.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace dynalabel::occupancy {
+
+enum class VoxelState : std::uint8_t { Unobserved = 0, Free = 1, Occupied = 2 };
+
+struct Voxel {
+  std::int32_t mark_scan = -1;       ///< scan the marks below belong to
+  std::int32_t candidate_scan = -1;  ///< last scan in which it turned free -> occupied
+  std::int32_t dynamic_scan = -1;    ///< last scan in which its points were labelled dynamic
+  VoxelState state = VoxelState::Unobserved;
+  std::uint8_t marks = 0;  ///< kOccupiedNow | kBlockedNow, valid when mark_scan matches
+  bool ever_free = false;  ///< set free by a ray in either pass (known free space)
+
+  static constexpr std::uint8_t kOccupiedNow = 1;
+  static constexpr std::uint8_t kBlockedNow = 2;
+
+  bool has(std::uint8_t mark, std::int32_t scan) const {
+    return mark_scan == scan && (marks & mark);
+  }
+  void mark(std::uint8_t mark, std::int32_t scan) {
+    if (mark_scan != scan) {
+      mark_scan = scan;
+      marks = 0;
+    }
+    marks |= mark;
+  }
+};
+
+using VoxelIndex = Eigen::Vector3i;
+
+class VoxelGrid {
+ public:
+  static constexpr int kBlockBits = 4;
+  static constexpr int kBlockSide = 1 << kBlockBits;  // 16
+  static constexpr int kBlockVoxels = kBlockSide * kBlockSide * kBlockSide;
+
+  explicit VoxelGrid(double voxel_size);
+  VoxelGrid(const VoxelGrid&) = delete;
+  VoxelGrid& operator=(const VoxelGrid&) = delete;
+
+  double voxelSize() const { return voxel_size_; }
+  VoxelIndex indexOf(const Eigen::Vector3f& p) const {
+    return {floorDiv(p.x()), floorDiv(p.y()), floorDiv(p.z())};
+  }
+
+  /// The voxel, allocating its block when needed.
+  Voxel& at(const VoxelIndex& v);
+  /// The voxel or nullptr when its block was never allocated.
+  const Voxel* find(const VoxelIndex& v) const;
+
+  /// Marks the 3 x 3 x 3 neighbourhood of v (v included).
+  void markNeighbourhood(const VoxelIndex& v, std::uint8_t mark, std::int32_t scan);
+
+  std::size_t blockCount() const { return blocks_.size(); }
+  std::size_t memoryBytes() const;
+  std::size_t countVoxels(VoxelState state) const;
+
+ private:
+  struct Block {
+    Voxel voxels[kBlockVoxels];
+  };
+  int floorDiv(float x) const { return static_cast<int>(std::floor(x * inv_voxel_size_)); }
+  static std::uint64_t blockKey(int bx, int by, int bz) {
+    constexpr std::uint64_t kMask = (1u << 21) - 1;
+    return ((static_cast<std::uint64_t>(bx) & kMask) << 42) |
+           ((static_cast<std::uint64_t>(by) & kMask) << 21) |
+           (static_cast<std::uint64_t>(bz) & kMask);
+  }
+  static std::size_t voxelOffset(const VoxelIndex& v) {
+    constexpr int m = kBlockSide - 1;
+    return static_cast<std::size_t>(((v.x() & m) << (2 * kBlockBits)) |
+                                    ((v.y() & m) << kBlockBits) | (v.z() & m));
+  }
+  std::int32_t findSlot(std::uint64_t key) const;
+  Block* blockFor(const VoxelIndex& v, bool allocate);
+  void grow();
+
+  double voxel_size_;
+  float inv_voxel_size_;
+  // Open addressing: key -> block number; empty slots hold kEmptyKey.
+  static constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::int32_t> values_;
+  std::vector<std::unique_ptr<Block>> blocks_;
+  // One-entry cache: consecutive lookups along a ray mostly stay in one block.
+  std::uint64_t cached_key_ = kEmptyKey;
+  Block* cached_block_ = nullptr;
+};
+
+}  // namespace dynalabel::occupancy

@@ -1,0 +1,117 @@
+// The voxel integration rules on hand-made scans: free space, stops, blocked voxels, candidates.
+#include <gtest/gtest.h>
+
+#include "core/occupancy/integrator.hpp"
+#include "core/occupancy/prepared_scan.hpp"
+
+namespace dynalabel::occupancy {
+namespace {
+
+/// A scan of points given by (ring, column, range); the sensor sits at the origin.
+std::unique_ptr<InMemorySequence> scanOf(const std::vector<std::tuple<int, int, float>>& pixels) {
+  const SensorModel& os1 = SensorModel::os1_64();
+  Scan s;
+  s.stamp_ns = 100'000'000;
+  for (const auto& [r, c, range] : pixels) {
+    s.xyz.push_back((os1.beamDirection(r, c) * range).cast<float>());
+    s.intensity.push_back(1.0f);
+    s.time.push_back(0.0f);
+    s.ring.push_back(static_cast<std::uint16_t>(r));
+    s.column.push_back(static_cast<std::uint16_t>(c));
+  }
+  return std::make_unique<InMemorySequence>(os1, std::vector<Scan>{s});
+}
+
+LabelerConfig plain() {
+  LabelerConfig c;
+  c.deskew = false;
+  c.block_neighbours = false;
+  return c;
+}
+
+VoxelState stateAt(const VoxelGrid& grid, const Eigen::Vector3f& p) {
+  const Voxel* v = grid.find(grid.indexOf(p));
+  return v ? v->state : VoxelState::Unobserved;
+}
+
+TEST(Integrator, RaysFreeSpaceUpToThePointAndStopAtVoxelsOccupiedNow) {
+  // Column 1024 looks forward (+x). Ring 31 is about level.
+  const auto seq = scanOf({{31, 1024, 6.0f}, {32, 1024, 3.0f}});
+  LabelerConfig config = plain();
+  config.block_discontinuities = false;
+  const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+  VoxelGrid grid(config.voxel_size_m);
+  Integrator integrator(grid, config);
+  integrator.integrate(p, Pass::Occupancy, 1, 0);
+  const Eigen::Vector3f dir = p.points[0] / p.range[0];
+  EXPECT_EQ(stateAt(grid, dir * 1.0f), VoxelState::Free);
+  EXPECT_EQ(stateAt(grid, dir * 5.0f), VoxelState::Free);
+  EXPECT_EQ(stateAt(grid, p.points[0]), VoxelState::Occupied);
+  EXPECT_EQ(stateAt(grid, dir * 8.0f), VoxelState::Unobserved);  // behind the point: unknown
+}
+
+TEST(Integrator, ADiscontinuityBlocksTheFarRayBeyondTheNearRange) {
+  // Two neighbouring pixels: p1 at 4 m, p2 at 8 m. Along p2's ray, only the part before 4 m
+  // may be freed; the voxels beyond are partially occluded by p1's surface. Columns 1023 and
+  // 1024 straddle y = 0, so p2's ray passes beside p1's voxel, not through it.
+  for (bool blocking : {true, false}) {
+    LabelerConfig config = plain();
+    config.block_discontinuities = blocking;
+    const auto seq = scanOf({{31, 1023, 4.0f}, {31, 1024, 8.0f}});
+    const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+    EXPECT_EQ(p.blocked_segments.size(), blocking ? 1u : 0u);
+    VoxelGrid grid(config.voxel_size_m);
+    Integrator integrator(grid, config);
+    integrator.integrate(p, Pass::FreeSpace, 1, 0);
+    const Eigen::Vector3f dir = p.points[1] / p.range[1];
+    EXPECT_EQ(stateAt(grid, dir * 3.0f), VoxelState::Free);
+    EXPECT_EQ(stateAt(grid, dir * 6.0f), blocking ? VoxelState::Unobserved : VoxelState::Free)
+        << blocking;
+  }
+}
+
+TEST(Integrator, BlockedVoxelsKeepTheirStateAndFreeToOccupiedMakesCandidates) {
+  LabelerConfig config = plain();
+  VoxelGrid grid(config.voxel_size_m);
+  Integrator integrator(grid, config);
+  // Scan A sees a wall at 8 m: the space in front becomes free.
+  const auto wall = scanOf({{31, 1024, 8.0f}});
+  const PreparedScan a = prepareScan(*wall, 0, config, Eigen::Vector3d::Zero());
+  integrator.integrate(a, Pass::Occupancy, 1, 0);
+  // Scan B sees an object at 5 m on the same ray: a free voxel turns occupied, a candidate.
+  const auto object = scanOf({{31, 1024, 5.0f}});
+  const PreparedScan b = prepareScan(*object, 0, config, Eigen::Vector3d::Zero());
+  integrator.integrate(b, Pass::Occupancy, 2, 1);
+  EXPECT_EQ(integrator.candidatePoints(b, 1), std::vector<std::uint8_t>{1});
+  // Still a candidate four scans later (window t-5..t), no longer after six.
+  integrator.integrate(b, Pass::Occupancy, 3, 5);
+  EXPECT_EQ(integrator.candidatePoints(b, 5), std::vector<std::uint8_t>{1});
+  integrator.integrate(b, Pass::Occupancy, 4, 7);
+  EXPECT_EQ(integrator.candidatePoints(b, 7), std::vector<std::uint8_t>{0});
+  // Labelled dynamic at 7 and known to have been free: it stays a candidate at 8.
+  integrator.markDynamic(b, {1}, 7);
+  integrator.integrate(b, Pass::Occupancy, 5, 8);
+  EXPECT_EQ(integrator.candidatePoints(b, 8), std::vector<std::uint8_t>{1});
+  // The wall itself was seen first and never free: not a candidate.
+  EXPECT_EQ(integrator.candidatePoints(a, 8), std::vector<std::uint8_t>{0});
+}
+
+TEST(Integrator, VoxelsNextToCurrentPointsAreNotFreed) {
+  LabelerConfig config = plain();
+  config.block_neighbours = true;
+  VoxelGrid grid(config.voxel_size_m);
+  Integrator integrator(grid, config);
+  const auto seq = scanOf({{31, 1024, 6.0f}});
+  const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+  integrator.integrate(p, Pass::FreeSpace, 1, 0);
+  const Eigen::Vector3f dir = p.points[0] / p.range[0];
+  EXPECT_EQ(stateAt(grid, dir * 5.0f), VoxelState::Free);
+  // The voxel just in front of the point's voxel is its neighbour: blocked, left unobserved.
+  const VoxelIndex end = grid.indexOf(p.points[0]);
+  const VoxelIndex before = end - VoxelIndex(1, 0, 0);
+  ASSERT_NE(grid.find(before), nullptr);
+  EXPECT_EQ(grid.find(before)->state, VoxelState::Unobserved);
+}
+
+}  // namespace
+}  // namespace dynalabel::occupancy

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+#include "core/evaluation/segmentation_metrics.hpp"
+
+namespace dynalabel::evaluation {
+namespace {
+
+Scan line(std::vector<float> ranges) {
+  Scan s;
+  s.resize(ranges.size());
+  for (std::size_t i = 0; i < ranges.size(); ++i) s.xyz[i] = {ranges[i], 0, 0};
+  return s;
+}
+
+TEST(SegmentationMetrics, CountsTheConfusionInsideTheRangeInterval) {
+  const Scan s = line({1, 2, 3, 4, 5, 30, 0.2f, 6});
+  const Label M = label::make(251), S = label::make(9), P = label::make(label::kPerson),
+              U = label::make(0);
+  const Labels truth{M, M, S, S, P, M, M, U};
+  const Labels pred{M, S, M, S, M, S, S, M};
+  const ScanMetrics m = evaluateScan(s, pred, truth, EvalOptions{}, 3);
+  // In range 0.5..20 and labelled: points 0..4. tp = {0}, fn = {1}, fp = {2, 4 (person)}, tn = {3}.
+  EXPECT_EQ(m.confusion.tp, 1u);
+  EXPECT_EQ(m.confusion.fn, 1u);
+  EXPECT_EQ(m.confusion.fp, 2u);
+  EXPECT_EQ(m.confusion.tn, 1u);
+  EXPECT_EQ(m.evaluated_points, 5u);
+  EXPECT_DOUBLE_EQ(m.confusion.iou(), 0.25);
+  EXPECT_DOUBLE_EQ(m.confusion.precision(), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(m.confusion.recall(), 0.5);
+  EvalOptions persons;
+  persons.persons_dynamic = true;
+  EXPECT_EQ(evaluateScan(s, pred, truth, persons).confusion.tp, 2u);
+  EvalOptions far;
+  far.max_range_m = 50;
+  EXPECT_EQ(evaluateScan(s, pred, truth, far).confusion.fn, 2u);
+  EXPECT_THROW(evaluateScan(s, Labels(3), truth, EvalOptions{}), Error);
+}
+
+TEST(SegmentationMetrics, EmptyDenominatorsCountAsOneAndSummariesFollowBothProtocols) {
+  Confusion none;
+  EXPECT_DOUBLE_EQ(none.iou(), 1.0);
+  EXPECT_DOUBLE_EQ(none.precision(), 1.0);
+  ScanMetrics a, b;
+  a.confusion = {3, 1, 0, 10};  // iou 0.75
+  b.confusion = {1, 0, 3, 10};  // iou 0.25
+  const auto m = summarize({a, b});
+  EXPECT_DOUBLE_EQ(m.iou.mean, 0.5);
+  EXPECT_DOUBLE_EQ(m.iou.std, 0.25);
+  EXPECT_DOUBLE_EQ(m.pooled.iou(), 4.0 / 8.0);
+  EXPECT_DOUBLE_EQ(m.recall.mean, (1.0 + 0.25) / 2);
+  const auto j = toJson(m, EvalOptions{});
+  for (const char* key :
+       {"mean_iou", "std_iou", "pooled_iou", "mean_precision", "mean_recall", "scans"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["scans"].size(), 2u);
+}
+
+}  // namespace
+}  // namespace dynalabel::evaluation

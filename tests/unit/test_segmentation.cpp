@@ -1,0 +1,178 @@
+// Ground removal, the two clustering stages and validation, on constructed point sets.
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "core/occupancy/prepared_scan.hpp"
+#include "core/scan/range_image.hpp"
+#include "core/segmentation/dynamic_clusters.hpp"
+#include "core/segmentation/euclidean_clustering.hpp"
+#include "core/segmentation/ground_removal.hpp"
+#include "core/segmentation/range_image_clustering.hpp"
+#include "core/sim/lidar_simulator.hpp"
+#include "tests/support/synthetic_scenes.hpp"
+
+namespace dynalabel::segmentation {
+namespace {
+
+TEST(EuclideanClustering, SplitsGroupsFartherApartThanTheRadius) {
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 10; ++i) pts.emplace_back(0.1f * i, 0.0f, 0.0f);        // a chain 0.1 m apart
+  for (int i = 0; i < 5; ++i) pts.emplace_back(5.0f + 0.5f * i, 0.0f, 0.0f);  // 0.5 m apart
+  pts.emplace_back(20.0f, 0.0f, 0.0f);
+  std::vector<std::int32_t> members(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) members[i] = static_cast<std::int32_t>(i);
+  const auto ids = euclideanClusters(pts, members, 0.6f);
+  EXPECT_EQ(ids[0], 0);
+  EXPECT_EQ(ids[9], 0);
+  EXPECT_EQ(ids[10], 1);
+  EXPECT_EQ(ids[14], 1);
+  EXPECT_EQ(ids[15], 2);
+  EXPECT_NEAR(clusterDiameter(pts, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}), 0.9f, 1e-5f);
+  EXPECT_EQ(clusterDiameter(pts, {15}), 0.0f);
+  EXPECT_EQ(euclideanClusters(pts, {0, 10}, 0.6f), (std::vector<std::int32_t>{0, 1}));
+}
+
+/// A sensor scan of a scene, as the labeler would prepare it (sensor at the world origin).
+struct Snapshot {
+  occupancy::PreparedScan scan;
+  Labels truth;
+};
+
+Snapshot snapshot(test::SyntheticScene& scene, double t = 0.1) {
+  sim::LidarNoise noise;
+  noise.range_sigma_m = 0.01;
+  noise.dropout = 0.0;
+  const sim::LidarSimulator lidar(scene.world(), SensorModel::os1_64(), noise, 3);
+  sim::SimulatedScan s = lidar.simulate(0, t);
+  InMemorySequence seq(SensorModel::os1_64(), {s.scan}, {s.labels});
+  occupancy::LabelerConfig config;
+  config.deskew = false;
+  return {occupancy::prepareScan(seq, 0, config, Eigen::Vector3d::Zero()), s.labels};
+}
+
+TEST(GroundRemoval, FindsATiltedGroundButNotTheObjectsOnIt) {
+  test::SyntheticScene scene;
+  scene.world().ground.slope_x = 0.05;  // 3 degrees
+  scene.addBox({6, 0, 0.75}, {1.0, 1.0, 1.5});
+  scene.addBox({0, 7, 1.5}, {4.0, 0.4, 3.0});
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  GroundParams params;
+  const auto surface = detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, params);
+  std::size_t ground_ok = 0, ground_total = 0, object_as_ground = 0, object_total = 0;
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (!p.in_range[i]) continue;
+    const auto& q = p.points[i];
+    const double ground_z = scene.world().ground.height(q.x(), q.y());
+    if (q.z() < ground_z + 0.05) {
+      ++ground_total;
+      ground_ok += surface[i] == Surface::Ground;
+    } else if (q.z() > ground_z + 0.4) {
+      ++object_total;
+      object_as_ground += surface[i] != Surface::None;
+      if (surface[i] != Surface::None)
+        std::cout << "object point as ground: " << q.transpose() << " ring " << p.scan.ring[i]
+                  << "\n";
+    }
+  }
+  EXPECT_GT(ground_ok, 0.95 * ground_total);
+  EXPECT_EQ(object_as_ground, 0u);
+  EXPECT_GT(object_total, 1000u);
+}
+
+TEST(GroundRemoval, FindsACeilingAboveTheSensor) {
+  test::SyntheticScene scene;
+  scene.addBox({0, 0, 3.6}, {30.0, 30.0, 0.2});  // a roof 2 m above the sensor
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  const auto surface =
+      detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, GroundParams{});
+  std::size_t ceiling = 0, roof_points = 0;
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (!p.in_range[i] || p.points[i].z() < 3.0f) continue;
+    ++roof_points;
+    ceiling += surface[i] == Surface::Ceiling;
+  }
+  EXPECT_GT(roof_points, 1000u);
+  EXPECT_GT(ceiling, 0.95 * roof_points);
+}
+
+TEST(RangeImageClustering, SeparatesObjectsAtDifferentDepths) {
+  test::SyntheticScene scene;
+  scene.addBox({5, 0, 1.0}, {0.6, 0.6, 2.0});    // a pillar ...
+  scene.addBox({5.5, 0, 1.0}, {0.2, 6.0, 2.0});  // ... just in front of a wall (0.2 m gap)
+  scene.addBox({-5, 0, 1.0}, {0.6, 0.6, 2.0});   // a lone pillar behind
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  std::vector<std::uint8_t> usable(p.points.size(), 1), no_growth(p.points.size(), 0);
+  // Seed with one point of the front pillar.
+  std::int32_t seed = -1;
+  for (std::size_t i = 0; i < p.points.size(); ++i)
+    if (p.in_range[i] && std::abs(p.points[i].x() - 4.7f) < 0.02f &&
+        std::abs(p.points[i].z() - 1.5f) < 0.2f)
+      seed = static_cast<std::int32_t>(i);
+  ASSERT_GE(seed, 0);
+  const auto cluster = growClustersFromSeeds(p.scan.xyz, p.range, p.image, usable, no_growth,
+                                             {seed}, 10.0f, p.scan.ring, p.scan.column);
+  std::size_t pillar = 0, wall = 0, other = 0;
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (cluster[i] != 0) continue;
+    const auto& q = p.points[i];
+    if (q.x() < 5.31f && std::abs(q.y()) < 0.31f && q.z() > 0.05f)
+      ++pillar;
+    else if (q.x() > 5.39f)
+      ++wall;
+    else
+      ++other;
+  }
+  EXPECT_GT(pillar, 200u);
+  EXPECT_EQ(wall, 0u) << "the wall 0.2 m behind is another object";
+}
+
+TEST(ClusterValidation, NeedsMostPointsToBeCandidatesAndAMinimumSize) {
+  test::SyntheticScene scene;
+  scene.addBox({4, 0, 0.9}, {0.5, 0.5, 1.8});
+  scene.addBox({-4, 0, 0.9}, {0.5, 0.5, 1.8});
+  scene.addBox({0, 4, 0.05}, {0.08, 0.08, 0.1});  // a tiny thing
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  std::vector<Surface> surface(p.points.size(), Surface::None);
+  for (std::size_t i = 0; i < p.points.size(); ++i)
+    if (p.in_range[i] && p.points[i].z() < 0.02f) surface[i] = Surface::Ground;
+  std::vector<std::uint8_t> candidates(p.points.size(), 0);
+  std::size_t front = 0, front_marked = 0;
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (!p.in_range[i] || p.points[i].z() < 0.02f) continue;
+    if (p.points[i].x() > 3.0f) {  // the front box: 70 % of it candidate
+      ++front;
+      candidates[i] = (front % 10) < 7;
+      front_marked += candidates[i];
+    } else if (p.points[i].x() < -3.0f) {
+      candidates[i] = (i % 10) < 4;  // the back box: 40 %
+    } else if (p.points[i].y() > 3.0f) {
+      candidates[i] = 1;
+    }
+  }
+  occupancy::LabelerConfig config;
+  config.min_cluster_points = 5;
+  const auto seg = segmentDynamicObjects(p, candidates, surface, config);
+  std::size_t front_dynamic = 0, back_dynamic = 0, tiny_dynamic = 0;
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (seg.object[i] < 0) continue;
+    if (p.points[i].x() > 3.0f)
+      ++front_dynamic;
+    else if (p.points[i].x() < -3.0f)
+      ++back_dynamic;
+    else
+      ++tiny_dynamic;
+  }
+  EXPECT_EQ(front_dynamic, front);  // the whole object, not just its candidates
+  EXPECT_EQ(back_dynamic, 0u);
+  EXPECT_EQ(tiny_dynamic, 0u);  // below the seed diameter / point count
+  EXPECT_EQ(seg.objects, 1u);
+  EXPECT_GT(front_marked, 0u);
+}
+
+}  // namespace
+}  // namespace dynalabel::segmentation
