@@ -12,6 +12,7 @@ add_library(dynalabel_base STATIC
   geometry/deskew.cpp
   scan/scan.cpp
   scan/sequence.cpp
+  scan/sequence_with_trajectory.cpp
   scan/label_table.cpp
   scan/sensor_model.cpp
   scan/range_image.cpp
@@ -52,6 +53,8 @@ add_library(dynalabel_core STATIC
   sim/town.cpp
   sim/lidar_simulator.cpp
   sim/simulate_sequence.cpp
+  registration/point_to_plane_icp.cpp
+  registration/trajectory_refinement.cpp
   occupancy/labeler_config.cpp
   occupancy/voxel_grid.cpp
   occupancy/prepared_scan.cpp
@@ -66,5 +69,5 @@ add_library(dynalabel_core STATIC
 target_link_libraries(dynalabel_core
   PUBLIC dynalabel_base Threads::Threads
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp nanoflann::nanoflann Ceres::ceres)
 dynalabel_set_warnings(dynalabel_core)

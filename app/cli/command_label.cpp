@@ -16,6 +16,7 @@ void addLabelCommand(CLI::App& app) {
     std::string path, out, config;
     int threads = -1;
     bool naive = false, json = false, flags = false;
+    std::string refine;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -28,6 +29,8 @@ void addLabelCommand(CLI::App& app) {
   cmd->add_option("--threads", opt->threads,
                   "Threads (1: single-threaded; default from config: all cores)");
   cmd->add_flag("--naive", opt->naive, "Naive ray-tracing baseline: one pass, no blocked voxels");
+  cmd->add_option("--refine-poses", opt->refine,
+                  "auto (refine when ICP disagrees with the poses), always or never");
   cmd->add_flag("--flags", opt->flags,
                 "Also write flags/NNNNNN.bin: per-point candidate/ground/cluster bits");
   cmd->add_flag("--json", opt->json, "Print a JSON summary on stdout");
@@ -41,6 +44,8 @@ void addLabelCommand(CLI::App& app) {
       config.block_neighbours = false;
     }
     if (opt->threads >= 0) config.threads = opt->threads;
+    if (!opt->refine.empty()) config.refine_poses = opt->refine;
+    config.validate("--refine-poses");
     const auto sequence = openSequence(opt->path);
     const io::LabelFolder out(std::filesystem::path(opt->out) / "labels");
     occupancy::Labeler labeler(*sequence, config);
@@ -68,6 +73,9 @@ void addLabelCommand(CLI::App& app) {
                                    {"grid_megabytes", static_cast<double>(stats.grid_bytes) / 1e6},
                                    {"free_voxels", stats.free_voxels},
                                    {"occupied_voxels", stats.occupied_voxels},
+                                   {"poses_refined", stats.poses_refined},
+                                   {"pose_median_correction_m", stats.pose_median_correction_m},
+                                   {"pose_check_seconds", stats.pose_check_seconds},
                                    {"labeler", labeler.config().toJson()}};
     writeFileAtomically(std::filesystem::path(opt->out) / "labeler.json", result.dump(2) + "\n");
     if (opt->json) {
@@ -77,6 +85,7 @@ void addLabelCommand(CLI::App& app) {
                 << " s/scan: " << stats.dynamic_objects << " moving objects, "
                 << stats.dynamic_points << " points; grid "
                 << static_cast<double>(stats.grid_bytes) / 1e6 << " MB\n";
+      if (!stats.pose_summary.empty()) std::cerr << stats.pose_summary << "\n";
     }
   });
 }

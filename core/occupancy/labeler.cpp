@@ -7,6 +7,8 @@
 #include "core/common/parallel.hpp"
 #include "core/occupancy/integrator.hpp"
 #include "core/occupancy/prepared_scan.hpp"
+#include "core/registration/trajectory_refinement.hpp"
+#include "core/scan/sequence_with_trajectory.hpp"
 #include "core/segmentation/dynamic_clusters.hpp"
 #include "core/segmentation/ground_removal.hpp"
 
@@ -35,7 +37,24 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
     fail(sequence_.info().path + ": the labeler needs sensor poses and this sequence has none");
   LabelerStats stats;
   stats.scans = n;
-  const Eigen::Vector3d offset = sequence_.trajectory()[0].pose.translation();
+  const auto check_start = std::chrono::steady_clock::now();
+  std::unique_ptr<SequenceWithTrajectory> refined;
+  if (config_.refine_poses != "never" && n >= 2) {
+    registration::RefinementOptions options;
+    registration::RefinementReport report;
+    std::optional<Trajectory> better;
+    if (config_.refine_poses == "always")
+      better = registration::refineTrajectory(sequence_, options, report, context);
+    else
+      better = registration::refineTrajectoryIfInconsistent(sequence_, options, report, context);
+    if (better) refined = std::make_unique<SequenceWithTrajectory>(sequence_, std::move(*better));
+    stats.pose_median_correction_m = report.median_correction_m;
+    stats.poses_refined = report.refined;
+    stats.pose_summary = report.summary();
+  }
+  stats.pose_check_seconds = secondsSince(check_start);
+  const Sequence& sequence = refined ? static_cast<const Sequence&>(*refined) : sequence_;
+  const Eigen::Vector3d offset = sequence.trajectory()[0].pose.translation();
   VoxelGrid grid(config_.voxel_size_m);
   Integrator integrator(grid, config_);
   // Workers prepare scans (read, deskew, rays, ground) while this thread integrates in order.
@@ -45,7 +64,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
   const auto start = std::chrono::steady_clock::now();
   if (config_.two_passes) {
     OrderedPrefetcher<PreparedScan> prepared(n, workers, lookahead, [&](std::size_t i) {
-      return prepareScan(sequence_, i, config_, offset);
+      return prepareScan(sequence, i, config_, offset);
     });
     for (std::size_t i = 0; i < n; ++i) {
       context.throwIfCancelled();
@@ -59,7 +78,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
 
   const auto occupancy_start = std::chrono::steady_clock::now();
   OrderedPrefetcher<OccupancyInput> prepared(n, workers, lookahead, [&](std::size_t i) {
-    OccupancyInput in{prepareScan(sequence_, i, config_, offset), {}};
+    OccupancyInput in{prepareScan(sequence, i, config_, offset), {}};
     segmentation::GroundParams gp;
     gp.candidate_max_angle_deg = config_.ground_candidate_max_angle_deg;
     gp.ransac_threshold_m = config_.ground_ransac_threshold_m;

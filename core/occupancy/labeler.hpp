@@ -31,6 +31,10 @@ struct LabelerStats {
   std::size_t occupied_voxels = 0;
   std::size_t dynamic_points = 0;
   std::size_t dynamic_objects = 0;
+  double pose_check_seconds = 0.0;
+  double pose_median_correction_m = 0.0;  ///< ICP vs given motion between sampled scan pairs
+  bool poses_refined = false;
+  std::string pose_summary;
 };
 
 class Labeler {

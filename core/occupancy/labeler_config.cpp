@@ -18,6 +18,7 @@ void forEachField(LabelerConfig& c, F&& f) {
   f("min_range_m", c.min_range_m);
   f("max_range_m", c.max_range_m);
   f("deskew", c.deskew);
+  f("refine_poses", c.refine_poses);
   f("two_passes", c.two_passes);
   f("block_discontinuities", c.block_discontinuities);
   f("block_neighbours", c.block_neighbours);
@@ -129,6 +130,8 @@ void LabelerConfig::validate(const std::string& source) const {
   require(min_candidate_ratio >= 0 && min_candidate_ratio <= 1, "min_candidate_ratio in [0, 1]");
   require(min_cluster_points >= 1, "min_cluster_points must be >= 1");
   require(threads >= 0 && threads <= 256, "threads in [0, 256]");
+  require(refine_poses == "auto" || refine_poses == "always" || refine_poses == "never",
+          "refine_poses must be auto, always or never");
 }
 
 }  // namespace dynalabel::occupancy

@@ -13,7 +13,10 @@ struct LabelerConfig {
   double min_range_m = 0.5;   ///< closer returns (the person carrying the sensor) are ignored
   double max_range_m = 30.0;  ///< rays are integrated up to this range (voxblox-style limit)
   bool deskew = true;         ///< undistort by per-point time and interpolated poses
-  bool two_passes = true;     ///< free-space pass over the whole sequence first
+  /// "auto": check a few scan pairs with ICP and refine the poses when they disagree with the
+  /// scans (> 5 cm); "always"; "never" (use the given poses as they are).
+  std::string refine_poses = "auto";
+  bool two_passes = true;             ///< free-space pass over the whole sequence first
   bool block_discontinuities = true;  ///< range-image discontinuities block voxels behind r1
   bool block_neighbours = true;       ///< voxels next to currently occupied ones are blocked
   int candidate_window_scans = 5;     ///< candidates of t-5..t count for scan t

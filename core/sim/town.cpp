@@ -357,13 +357,15 @@ class TownBuilder {
       motion.phase_s = rng.uniform(0.0, 10.0);
       const double lift = 0.5 * size + rng.uniform(0.0, 1.5);
       motion.a = Eigen::Vector3d(p->x(), p->y(), lift);
-      if (rng.chance(0.4)) {  // vertical
-        motion.b = motion.a + Eigen::Vector3d(0.0, 0.0, rng.uniform(1.0, 3.0));
+      if (rng.chance(0.4)) {  // vertical, travelling at least twice its own size
+        motion.b =
+            motion.a + Eigen::Vector3d(0.0, 0.0, rng.uniform(std::max(1.5, 2.0 * size), 3.5));
       } else {
         Eigen::Vector2d q = *p;
         for (int tries = 0; tries < 30; ++tries) {
           const double a = rng.uniform(0.0, 2.0 * kPi);
-          q = *p + rng.uniform(4.0, 12.0) * Eigen::Vector2d(std::cos(a), std::sin(a));
+          q = *p + rng.uniform(std::max(4.0, 4.0 * size), 12.0) *
+                       Eigen::Vector2d(std::cos(a), std::sin(a));
           if (!footprints_.segmentBlocked(*p, q, 0.6 * size + 0.3)) break;
           q = *p;
         }

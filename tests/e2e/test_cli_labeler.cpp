@@ -104,7 +104,9 @@ TEST(CliLabelerReal, FindsTheKittiMotorcyclistAndLeavesParkedCarsStatic) {
   const fs::path kitti = test::kittiSequence();
   if (kitti.empty()) GTEST_SKIP() << "real KITTI data not found";
   test::TempDir tmp;
-  runJson({"label", kitti.string(), "--out", (tmp / "out").string(), "--json"});
+  const json label = runJson({"label", kitti.string(), "--out", (tmp / "out").string(), "--json"});
+  // The sample's poses disagree with its scans by ~15 cm per scan: the labeler notices and refines.
+  EXPECT_TRUE(label["poses_refined"].get<bool>());
   const auto sequence = openSequence(kitti.string());
   const io::LabelFolder pred(tmp / "out");
   std::size_t cars = 0, cars_moving = 0, moto = 0, moto_found = 0;
@@ -127,6 +129,12 @@ TEST(CliLabelerReal, FindsTheKittiMotorcyclistAndLeavesParkedCarsStatic) {
             << " found, parked-car points moving " << cars_moving << "/" << cars << "\n";
   EXPECT_GT(static_cast<double>(moto_found) / static_cast<double>(moto), 0.8);
   EXPECT_LT(static_cast<double>(cars_moving) / static_cast<double>(cars), 0.01);
+  // Moving-class IoU over the three labelled scans, the motorcyclist (24 m) inside the range.
+  const json eval = runJson({"eval", "--pred", (tmp / "out").string(), "--gt", kitti.string(),
+                             "--max-range", "30", "--json"});
+  std::cout << "KITTI moving IoU (0.5-30 m): " << eval["mean_iou"] << " pooled "
+            << eval["pooled_iou"] << "\n";
+  EXPECT_GE(eval["pooled_iou"].get<double>(), 0.5);
 }
 
 }  // namespace
