@@ -7,12 +7,14 @@ trap 'rm -rf "$root"' EXIT
 cd "$build"
 cpack -G DEB >"$root/cpack.log" 2>&1 || { cat "$root/cpack.log"; exit 1; }
 deb=$(ls -t dynalabel-cli_*.deb | head -1)
-dpkg-deb --info "$deb" | grep -q "Package: dynalabel-cli"
+info=$(dpkg-deb --info "$deb")
+[[ "$info" == *"Package: dynalabel-cli"* ]] || { echo "unexpected package info: $info"; exit 1; }
 dpkg-deb -x "$deb" "$root/fs"
 version=$("$root/fs/usr/bin/dynalabel-cli" --version)
 echo "$version"
 [[ "$version" == dynalabel-cli* ]]
-if ls dynalabel_*.deb >/dev/null 2>&1; then
-  gui=$(ls -t dynalabel_*.deb | head -1)
-  dpkg-deb -c "$gui" | grep -q "usr/share/applications/dynalabel.desktop"
+gui=$(ls -t dynalabel_*.deb 2>/dev/null | head -1 || true)
+if [ -n "$gui" ]; then
+  contents=$(dpkg-deb -c "$gui")
+  [[ "$contents" == *"usr/share/applications/dynalabel.desktop"* ]] || { echo "no desktop file in $gui"; exit 1; }
 fi
