@@ -5,6 +5,8 @@ add_executable(dynalabel-cli
   cli/command_info.cpp
   cli/command_label.cpp
   cli/command_eval.cpp
+  cli/command_import.cpp
+  cli/command_export.cpp
 )
 target_link_libraries(dynalabel-cli PRIVATE dynalabel_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dynalabel-cli PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")

@@ -65,9 +65,14 @@ add_library(dynalabel_core STATIC
   segmentation/range_image_clustering.cpp
   segmentation/dynamic_clusters.cpp
   evaluation/segmentation_metrics.cpp
+  store/sqlite.cpp
+  store/schema.cpp
+  store/label_codec.cpp
+  store/project.cpp
+  export/dataset_export.cpp
 )
 target_link_libraries(dynalabel_core
   PUBLIC dynalabel_base Threads::Threads
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp nanoflann::nanoflann Ceres::ceres)
+  PRIVATE yaml-cpp nanoflann::nanoflann Ceres::ceres SQLite::SQLite3 PkgConfig::ZSTD)
 dynalabel_set_warnings(dynalabel_core)

@@ -38,5 +38,7 @@ void addSimulateCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
 void addLabelCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
+void addImportCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
 
 }  // namespace dynalabel::cli

@@ -7,24 +7,28 @@
 #include "core/evaluation/segmentation_metrics.hpp"
 #include "core/io/label_folder.hpp"
 #include "core/scan/sequence.hpp"
+#include "core/store/project.hpp"
 
 namespace dynalabel::cli {
 
 void addEvalCommand(CLI::App& app) {
   struct Options {
-    std::string pred, gt;
+    std::string pred, gt, project;
+    std::int64_t pred_set = -1, gt_set = -1;
     evaluation::EvalOptions eval;
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("eval", "IoU, precision and recall of moving points against ground truth");
-  cmd->add_option("--pred", opt->pred, "Folder of predicted .label files (or holding labels/)")
-      ->required();
+  cmd->add_option("--pred", opt->pred, "Folder of predicted .label files (or holding labels/)");
   cmd->add_option(
-         "--gt", opt->gt,
-         "Sequence with ground truth (SemanticKITTI labels, DOALS indices.csv, PCD label field)")
-      ->required();
+      "--gt", opt->gt,
+      "Sequence with ground truth (SemanticKITTI labels, DOALS indices.csv, PCD label field)");
+  cmd->add_option("--project", opt->project,
+                  "Compare two label sets of a project instead (stored in its metrics)");
+  cmd->add_option("--pred-set", opt->pred_set, "Predicted label set id (with --project)");
+  cmd->add_option("--gt-set", opt->gt_set, "Ground-truth label set id (with --project)");
   cmd->add_option("--min-range", opt->eval.min_range_m, "Ignore points closer than this (m)")
       ->capture_default_str();
   cmd->add_option("--max-range", opt->eval.max_range_m, "Ignore points farther than this (m)")
@@ -34,18 +38,41 @@ void addEvalCommand(CLI::App& app) {
       "Count standing persons (class 30) as dynamic, as appearance-based annotation does");
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
-    const auto sequence = openSequence(opt->gt);
-    const io::LabelFolder pred(opt->pred);
     std::vector<evaluation::ScanMetrics> scans;
-    for (std::size_t i = 0; i < sequence->size(); ++i) {
-      if (!sequence->hasLabels(i)) continue;
-      const Scan scan = sequence->readScan(i);
-      const auto truth = sequence->readLabels(i);
-      scans.push_back(
-          evaluation::evaluateScan(scan, pred.read(i, scan.size()), *truth, opt->eval, i));
+    std::unique_ptr<store::Project> project;
+    if (!opt->project.empty()) {
+      if (opt->pred_set < 0 || opt->gt_set < 0) fail("--project needs --pred-set and --gt-set");
+      project = std::make_unique<store::Project>(opt->project, store::Project::Mode::Open);
+      const auto pred_set = project->labelSet(opt->pred_set),
+                 gt_set = project->labelSet(opt->gt_set);
+      if (pred_set.sequence_id != gt_set.sequence_id)
+        fail("the two label sets belong to different sequences");
+      const auto sequence = openSequence(project->sequence(pred_set.sequence_id).path);
+      for (std::size_t i = 0; i < sequence->size(); ++i) {
+        const auto truth = project->loadLabels(gt_set.id, i);
+        const auto pred = project->loadLabels(pred_set.id, i);
+        if (!truth || !pred) continue;
+        scans.push_back(
+            evaluation::evaluateScan(sequence->readScan(i), *pred, *truth, opt->eval, i));
+      }
+    } else {
+      if (opt->pred.empty() || opt->gt.empty())
+        fail("give --pred and --gt, or --project with --pred-set and --gt-set");
+      const auto sequence = openSequence(opt->gt);
+      const io::LabelFolder pred(opt->pred);
+      for (std::size_t i = 0; i < sequence->size(); ++i) {
+        if (!sequence->hasLabels(i)) continue;
+        const Scan scan = sequence->readScan(i);
+        const auto truth = sequence->readLabels(i);
+        scans.push_back(
+            evaluation::evaluateScan(scan, pred.read(i, scan.size()), *truth, opt->eval, i));
+      }
     }
-    if (scans.empty()) fail(opt->gt + ": no scan has ground-truth labels");
+    if (scans.empty()) fail("no scan has both predicted and ground-truth labels");
     const auto metrics = evaluation::summarize(std::move(scans));
+    if (project)
+      project->storeMetrics(opt->pred_set, opt->gt_set, metrics,
+                            evaluation::toJson(metrics, opt->eval, false)["protocol"].dump());
     if (opt->json) {
       printJson(evaluation::toJson(metrics, opt->eval));
       return;

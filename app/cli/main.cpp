@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   dynalabel::cli::addInfoCommand(app);
   dynalabel::cli::addLabelCommand(app);
   dynalabel::cli::addEvalCommand(app);
+  dynalabel::cli::addImportCommand(app);
+  dynalabel::cli::addExportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -57,10 +57,6 @@ VoxelGrid::Block* VoxelGrid::blockFor(const VoxelIndex& v, bool allocate) {
   return cached_block_;
 }
 
-Voxel& VoxelGrid::at(const VoxelIndex& v) {
-  return blockFor(v, true)->voxels[voxelOffset(v)];
-}
-
 const Voxel* VoxelGrid::find(const VoxelIndex& v) const {
   const std::uint64_t key = blockKey(v.x() >> kBlockBits, v.y() >> kBlockBits, v.z() >> kBlockBits);
   const std::int32_t slot = findSlot(key);

@@ -53,8 +53,13 @@ class VoxelGrid {
     return {floorDiv(p.x()), floorDiv(p.y()), floorDiv(p.z())};
   }
 
-  /// The voxel, allocating its block when needed.
-  Voxel& at(const VoxelIndex& v);
+  /// The voxel, allocating its block when needed. Inline: the integrator's innermost call.
+  Voxel& at(const VoxelIndex& v) {
+    const std::uint64_t key =
+        blockKey(v.x() >> kBlockBits, v.y() >> kBlockBits, v.z() >> kBlockBits);
+    Block* block = key == cached_key_ ? cached_block_ : blockFor(v, true);
+    return block->voxels[voxelOffset(v)];
+  }
   /// The voxel or nullptr when its block was never allocated.
   const Voxel* find(const VoxelIndex& v) const;
 

@@ -52,6 +52,8 @@ class InMemorySequence : public Sequence {
   Scan readScan(std::size_t i) const override { return scans_.at(i); }
   bool hasLabels(std::size_t i) const override { return i < labels_.size() && !labels_[i].empty(); }
   std::optional<Labels> readLabels(std::size_t i) const override;
+  /// Where the sequence is said to live (for registering it in a project).
+  void setPath(std::string path) { info_.path = std::move(path); }
 
  private:
   SequenceInfo info_;

@@ -8,3 +8,4 @@ endfunction()
 
 dynalabel_add_benchmark(bench_simulator bench_simulator.cpp)
 dynalabel_add_benchmark(bench_labeler bench_labeler.cpp)
+dynalabel_add_benchmark(bench_store bench_store.cpp)

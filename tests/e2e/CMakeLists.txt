@@ -3,3 +3,4 @@ add_test(NAME package_installs_and_runs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(package_installs_and_runs PROPERTIES LABELS e2e TIMEOUT 600)
 dynalabel_add_unit_test(test_cli_labeler test_cli_labeler.cpp LABEL e2e)
+dynalabel_add_unit_test(test_cli_project test_cli_project.cpp LABEL e2e)

@@ -1,0 +1,147 @@
+// The project workflow from the command line: import, label into the project, evaluate stored
+// sets, export curated datasets in every format and read them back.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/common/file_util.hpp"
+#include "core/scan/sequence.hpp"
+#include "core/store/project.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace dynalabel {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::runCli;
+
+json runJson(const std::vector<std::string>& args) {
+  const auto r = runCli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? json::parse(r.out) : json{};
+}
+
+class ProjectWorkflow : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir;
+    runJson(
+        {"simulate", "--out", (*dir_ / "hall").string(), "--scans", "12", "--seed", "3", "--json"});
+    runJson({"simulate", "--out", (*dir_ / "plaza").string(), "--scans", "10", "--seed", "4",
+             "--scenario", "mixed", "--json"});
+    project_ = (*dir_ / "p.dlproj").string();
+    gt_hall_ = runJson({"import", (*dir_ / "hall").string(), "--project", project_, "--location",
+                        "hall", "--labels-as", "ground_truth", "--json"})["label_set_id"];
+    gt_plaza_ = runJson({"import", (*dir_ / "plaza").string(), "--project", project_, "--location",
+                         "plaza", "--labels-as", "ground_truth", "--json"})["label_set_id"];
+    auto_hall_ = runJson(
+        {"label", (*dir_ / "hall").string(), "--project", project_, "--json"})["label_set_id"];
+    auto_plaza_ = runJson(
+        {"label", (*dir_ / "plaza").string(), "--project", project_, "--json"})["label_set_id"];
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static test::TempDir* dir_;
+  static std::string project_;
+  static std::int64_t gt_hall_, gt_plaza_, auto_hall_, auto_plaza_;
+};
+test::TempDir* ProjectWorkflow::dir_ = nullptr;
+std::string ProjectWorkflow::project_;
+std::int64_t ProjectWorkflow::gt_hall_ = 0, ProjectWorkflow::gt_plaza_ = 0,
+             ProjectWorkflow::auto_hall_ = 0, ProjectWorkflow::auto_plaza_ = 0;
+
+TEST_F(ProjectWorkflow, ImportLabelAndEvaluateInsideTheProject) {
+  store::Project p(project_, store::Project::Mode::ReadOnly);
+  ASSERT_EQ(p.sequences().size(), 2u);
+  EXPECT_EQ(p.labelSet(auto_hall_).kind, store::LabelSetKind::Auto);
+  EXPECT_TRUE(json::parse(p.labelSet(auto_hall_).params)["complete"].get<bool>());
+  EXPECT_EQ(p.jobs().back().state, "done");
+  const json eval =
+      runJson({"eval", "--project", project_, "--pred-set", std::to_string(auto_hall_), "--gt-set",
+               std::to_string(gt_hall_), "--json"});
+  EXPECT_EQ(eval["scans"].size(), 12u);
+  const auto stored =
+      store::Project(project_, store::Project::Mode::ReadOnly).metrics(auto_hall_, gt_hall_);
+  ASSERT_EQ(stored.size(), 13u);  // 12 scans and the pooled summary
+  EXPECT_NEAR(stored.back().iou, eval["pooled_iou"].get<double>(), 1e-9);
+  const auto mixed = runCli({"eval", "--project", project_, "--pred-set",
+                             std::to_string(auto_hall_), "--gt-set", std::to_string(gt_plaza_)});
+  EXPECT_EQ(mixed.exit_code, 1);
+  EXPECT_NE(mixed.err.find("different sequences"), std::string::npos);
+}
+
+TEST_F(ProjectWorkflow, SemanticKittiExportRoundTripsAndDescribesItself) {
+  const std::string out = (*dir_ / "export-kitti").string();
+  const json e = runJson({"export", "--project", project_, "--out", out, "--split",
+                          "leave-one-location-out", "--json"});
+  EXPECT_EQ(e["sequences"], 2);
+  EXPECT_EQ(e["scans"], 22);
+  const json manifest = json::parse(readTextFile(fs::path(out) / "manifest.json"));
+  ASSERT_EQ(manifest["sequences"].size(), 2u);
+  EXPECT_EQ(manifest["sequences"][0]["location"], "hall");
+  EXPECT_EQ(manifest["sequences"][0]["label_set"][0]["kind"], "auto");
+  EXPECT_TRUE(manifest["sequences"][0]["label_set"][0]["params"].contains("labeler"));
+  EXPECT_EQ(manifest["sequences"][0]["scans"][3]["review"], "todo");
+  ASSERT_EQ(manifest["splits"].size(), 2u);
+  EXPECT_EQ(manifest["splits"][0]["test"][0], "sequences/00");
+  // Re-import the exported sequence: its labels are the exported set's labels, point for point.
+  const std::string reimport = (*dir_ / "reimport.dlproj").string();
+  const json r = runJson({"import", out + "/sequences/00", "--project", reimport, "--labels-as",
+                          "ground_truth", "--json"});
+  store::Project original(project_, store::Project::Mode::ReadOnly),
+      again(reimport, store::Project::Mode::ReadOnly);
+  for (std::size_t i = 0; i < 12; ++i)
+    EXPECT_EQ(*again.loadLabels(r["label_set_id"], i), *original.loadLabels(auto_hall_, i)) << i;
+  // A non-empty folder is refused unless forced; nothing half-written stays behind.
+  const auto refused = runCli({"export", "--project", project_, "--out", out});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("not empty"), std::string::npos);
+  runJson({"export", "--project", project_, "--out", out, "--force", "--json"});
+  for (const auto& entry : fs::directory_iterator(dir_->path()))
+    EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos)
+        << entry.path();
+}
+
+TEST_F(ProjectWorkflow, OnlyAcceptedScansAndRangeLimitsCurateTheExport) {
+  {
+    store::Project p(project_, store::Project::Mode::Open);
+    const auto hall =
+        p.findSequence(openSequence((*dir_ / "hall").string())->info().path).value().id;
+    p.setReview(hall, 2, store::ReviewStatus::Accepted, "rev", "");
+    p.setReview(hall, 5, store::ReviewStatus::Accepted, "rev", "");
+    p.setReview(hall, 6, store::ReviewStatus::Rejected, "rev", "legs");
+  }
+  const std::string out = (*dir_ / "export-accepted").string();
+  runJson({"export", "--project", project_, "--out", out, "--set", std::to_string(auto_hall_),
+           "--only-accepted", "--max-range", "10", "--json"});
+  const auto seq = openSequence(out);
+  ASSERT_EQ(seq->size(), 2u);
+  const json manifest = json::parse(readTextFile(fs::path(out) / "manifest.json"));
+  EXPECT_EQ(manifest["sequences"][0]["scans"][1]["source"], 5);
+  EXPECT_EQ(manifest["sequences"][0]["scans"][1]["review"], "accepted");
+  const Scan s = seq->readScan(0);
+  const auto labels = seq->readLabels(0);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.range(i) > 10.0f) {
+      EXPECT_EQ(label::classOf((*labels)[i]), label::kUnlabeled);
+    }
+}
+
+TEST_F(ProjectWorkflow, DoalsAndPcdExportsAreReadable) {
+  const std::string pcd = (*dir_ / "export-pcd").string();
+  runJson({"export", "--project", project_, "--out", pcd, "--format", "pcd", "--set",
+           std::to_string(auto_plaza_), "--json"});
+  const auto seq = openSequence(pcd + "/00");
+  EXPECT_EQ(seq->info().format, "pcd");
+  ASSERT_EQ(seq->size(), 10u);
+  store::Project p(project_, store::Project::Mode::ReadOnly);
+  EXPECT_EQ(*seq->readLabels(4), *p.loadLabels(auto_plaza_, 4));
+  EXPECT_TRUE(seq->info().has_poses);
+  const std::string doals = (*dir_ / "export-doals").string();
+  runJson({"export", "--project", project_, "--out", doals, "--format", "doals", "--json"});
+  EXPECT_TRUE(fs::exists(fs::path(doals) / "00" / "indices.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(doals) / "01" / "poses.tum"));
+}
+
+}  // namespace
+}  // namespace dynalabel

@@ -1,0 +1,294 @@
+// The project store on real SQLite files: label sets, copy-on-write, the journal, reviews,
+// metrics, migration, bad files, concurrency.
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "core/common/error.hpp"
+#include "core/scan/sequence.hpp"
+#include "core/store/label_codec.hpp"
+#include "core/store/project.hpp"
+#include "core/store/schema.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace dynalabel::store {
+namespace {
+
+/// A registered 3-scan sequence in a fresh project.
+struct Fixture {
+  test::TempDir tmp;
+  std::unique_ptr<InMemorySequence> sequence;
+  std::string project_path;
+  Fixture() {
+    std::vector<Scan> scans;
+    for (std::size_t i = 0; i < 3; ++i) scans.push_back(test::makeTestScan(1000, i));
+    sequence = std::make_unique<InMemorySequence>(SensorModel::os1_64(), std::move(scans));
+    sequence->setPath((tmp / "seq").string());
+    project_path = (tmp / "p.dlproj").string();
+  }
+  Labels labels(std::size_t scan) const {
+    Labels l(1000, label::make(label::kStatic));
+    for (std::size_t k = 0; k < 50; ++k) l[100 + k + scan] = label::make(label::kMoving, 3);
+    return l;
+  }
+};
+
+TEST(LabelCodec, RoundTripsAndCompressesTypicalScans) {
+  Labels l(131072, label::make(9));
+  for (std::size_t k = 0; k < 131072; k += 97)
+    l[k] = label::make(251, static_cast<std::uint16_t>(k % 7));
+  const auto blob = encodeLabels(l);
+  EXPECT_EQ(decodeLabels(blob, "test"), l);
+  EXPECT_LT(blob.size(), 131072u * 4u / 20u);
+  std::vector<PointChange> changes{{1, 9, 251}, {5, 251, 9}};
+  EXPECT_EQ(decodeChanges(encodeChanges(changes), "test"), changes);
+  EXPECT_THROW(decodeLabels({1, 2, 3}, "x"), Error);
+  auto damaged = blob;
+  damaged[damaged.size() / 2] ^= 0xFF;
+  EXPECT_THROW(decodeLabels(damaged, "x"), Error);
+}
+
+TEST(Project, StoresSequencesLabelSetsAndLabels) {
+  Fixture f;
+  Project p(f.project_path, Project::Mode::CreateOrOpen);
+  EXPECT_EQ(p.schemaVersion(), kSchemaVersion);
+  const auto seq = p.addSequence(*f.sequence, "hall");
+  EXPECT_EQ(p.addSequence(*f.sequence, "hall"), seq);  // registered once
+  const SequenceRecord r = p.sequence(seq);
+  EXPECT_EQ(r.scans, 3u);
+  EXPECT_EQ(r.location, "hall");
+  EXPECT_EQ(r.checksum, fingerprint(*f.sequence));
+  EXPECT_EQ(p.scanStamps(seq).size(), 3u);
+  const auto gt = p.createLabelSet(seq, LabelSetKind::GroundTruth, "truth", "sim", R"({"seed":1})");
+  for (std::size_t i = 0; i < 3; ++i) p.storeLabels(gt, i, f.labels(i));
+  EXPECT_EQ(*p.loadLabels(gt, 1), f.labels(1));
+  p.storeLabels(gt, 1, f.labels(2));
+  EXPECT_EQ(p.labelRevision(gt, 1), 2u);
+  EXPECT_EQ(p.labelSet(gt).params, R"({"seed":1})");
+  EXPECT_EQ(p.labelSets(seq).size(), 1u);
+}
+
+TEST(Project, ManualSetsAreCopyOnWriteChildren) {
+  Fixture f;
+  Project p(f.project_path, Project::Mode::CreateOrOpen);
+  const auto seq = p.addSequence(*f.sequence, "");
+  const auto automatic = p.createLabelSet(seq, LabelSetKind::Auto, "auto", "labeler", "{}");
+  for (std::size_t i = 0; i < 3; ++i) p.storeLabels(automatic, i, f.labels(i));
+  const auto manual = p.createManualSet(automatic, "ann");
+  EXPECT_EQ(*p.loadLabels(manual, 2), f.labels(2));  // read through to the parent
+  EXPECT_TRUE(p.scansWithOwnLabels(manual).empty());
+  EXPECT_THROW(p.applyEdit(automatic, 0, {1}, {label::make(251)}, "ann", "x"),
+               Error);  // auto sets are not edited
+  p.applyEdit(manual, 1, {0, 1, 2}, {label::make(251, 9)}, "ann", "brush");
+  EXPECT_EQ(p.scansWithOwnLabels(manual), std::vector<std::size_t>{1});
+  EXPECT_EQ((*p.loadLabels(manual, 1))[2], label::make(251, 9));
+  EXPECT_EQ((*p.loadLabels(automatic, 1))[2], label::make(9));  // the parent is untouched
+  EXPECT_THROW(p.deleteLabelSet(automatic), Error);
+}
+
+TEST(Project, UndoAndRedoSurviveAReopen) {
+  Fixture f;
+  std::int64_t manual = 0;
+  {
+    Project p(f.project_path, Project::Mode::CreateOrOpen);
+    const auto seq = p.addSequence(*f.sequence, "");
+    const auto automatic = p.createLabelSet(seq, LabelSetKind::Auto, "auto", "labeler", "{}");
+    p.storeLabels(automatic, 0, f.labels(0));
+    manual = p.createManualSet(automatic, "ann");
+    EXPECT_GT(p.applyEdit(manual, 0, {10, 11}, {label::make(251)}, "ann", "paint"), 0);
+    EXPECT_GT(p.applyEdit(manual, 0, {120}, {label::make(9)}, "bob", "erase"), 0);
+    EXPECT_EQ(p.applyEdit(manual, 0, {120}, {label::make(9)}, "bob", "again"),
+              0);  // nothing changed
+  }
+  {
+    Project p(f.project_path, Project::Mode::Open);
+    ASSERT_EQ(p.history(manual).size(), 2u);
+    const auto undone = p.undo(manual);
+    ASSERT_TRUE(undone);
+    EXPECT_EQ(undone->description, "erase");
+    EXPECT_EQ((*p.loadLabels(manual, 0))[120], label::make(251, 3));
+  }
+  {
+    Project p(f.project_path, Project::Mode::Open);
+    EXPECT_TRUE(p.history(manual)[1].undone);
+    ASSERT_TRUE(p.undo(manual));
+    EXPECT_FALSE(p.undo(manual));
+    EXPECT_EQ(*p.loadLabels(manual, 0), f.labels(0));
+    ASSERT_TRUE(p.redo(manual));
+    EXPECT_EQ((*p.loadLabels(manual, 0))[10], label::make(251));
+    // A new edit drops the redo branch ("erase" is gone).
+    p.applyEdit(manual, 0, {500}, {label::make(251)}, "ann", "lasso");
+    EXPECT_FALSE(p.redo(manual));
+    const auto h = p.history(manual);
+    ASSERT_EQ(h.size(), 2u);
+    EXPECT_EQ(h[1].description, "lasso");
+    const auto point = p.pointHistory(manual, 0, 10);
+    ASSERT_EQ(point.size(), 1u);
+    EXPECT_EQ(point[0].before, label::make(9));
+    EXPECT_EQ(point[0].after, label::make(251));
+    EXPECT_EQ(point[0].author, "ann");
+  }
+}
+
+TEST(Project, ReviewsMetricsTrajectoriesAndJobs) {
+  Fixture f;
+  Project p(f.project_path, Project::Mode::CreateOrOpen);
+  const auto seq = p.addSequence(*f.sequence, "");
+  EXPECT_EQ(p.review(seq, 2).status, ReviewStatus::Todo);
+  p.setReview(seq, 2, ReviewStatus::Rejected, "rev", "legs missing");
+  p.setReview(seq, 2, ReviewStatus::Accepted, "rev", "fixed");
+  EXPECT_EQ(p.review(seq, 2).status, ReviewStatus::Accepted);
+  EXPECT_EQ(p.review(seq, 2).comment, "fixed");
+  EXPECT_EQ(p.reviews(seq).size(), 1u);
+  const auto a = p.createLabelSet(seq, LabelSetKind::Auto, "a", "", "{}");
+  const auto b = p.createLabelSet(seq, LabelSetKind::GroundTruth, "b", "", "{}");
+  evaluation::ScanMetrics s0;
+  s0.scan = 0;
+  s0.confusion = {3, 1, 0, 10};
+  p.storeMetrics(a, b, evaluation::summarize({s0}), R"({"max_range_m":20})");
+  const auto m = p.metrics(a, b);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_DOUBLE_EQ(m[0].iou, 0.75);
+  EXPECT_FALSE(m[1].scan.has_value());
+  Trajectory t(
+      {{0, poseFromXyzRpy(1, 2, 3, 0, 0, 0.5)}, {100'000'000, poseFromXyzRpy(2, 2, 3, 0, 0, 0.6)}});
+  const auto tid = p.storeTrajectory(seq, "loam", "odometry", a, t, "{}");
+  EXPECT_TRUE(p.loadTrajectory(tid)[1].pose.isApprox(t[1].pose, 1e-6));
+  EXPECT_EQ(p.trajectories(seq).front().label_set_id, a);
+  const auto job = p.createJob("label", "{}");
+  p.updateJob(job, "running", 0.5, "pass 1");
+  EXPECT_EQ(p.job(job).state, "running");
+  EXPECT_THROW(p.updateJob(job, "exploded", 0, ""), Error);  // the schema checks states
+}
+
+TEST(Project, MigratesAVersionOneProject) {
+  test::TempDir tmp;
+  const std::string path = (tmp / "old.dlproj").string();
+  {
+    Database db(path, Database::Access::ReadWriteCreate);
+    db.exec(schemaVersion1());
+    db.exec("PRAGMA user_version = 1");
+    db.exec(
+        "INSERT INTO sequences(path, checksum, format, sensor, scan_count) VALUES ('/data/a', 'x', "
+        "'pcd', 'os1-64', 2)");
+    db.exec("INSERT INTO label_sets(sequence_id, kind, name) VALUES (1, 'auto', 'old auto')");
+  }
+  Project p(path, Project::Mode::Open);
+  EXPECT_EQ(p.schemaVersion(), 2);
+  EXPECT_EQ(p.sequences().at(0).path, "/data/a");
+  EXPECT_EQ(p.labelSet(1).name, "old auto");
+  EXPECT_FALSE(p.labelSet(1).model_id.has_value());
+  EXPECT_NO_THROW(p.createJob("label", "{}"));  // a table version 1 did not have
+  EXPECT_TRUE(p.integrityOk());
+}
+
+std::string openError(const std::string& path, Project::Mode mode = Project::Mode::Open) {
+  try {
+    Project p(path, mode);
+    p.sequences();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Project, BadFilesGiveClearErrors) {
+  test::TempDir tmp;
+  EXPECT_NE(openError((tmp / "missing.dlproj").string()).find("no such project file"),
+            std::string::npos);
+  test::writeText(tmp / "garbage.dlproj", std::string(4096, 'x'));
+  EXPECT_NE(openError((tmp / "garbage.dlproj").string()).find("damaged or not a dynalabel project"),
+            std::string::npos);
+  {
+    Database db((tmp / "newer.dlproj").string(), Database::Access::ReadWriteCreate);
+    db.exec("PRAGMA user_version = 99");
+  }
+  EXPECT_NE(openError((tmp / "newer.dlproj").string()).find("newer dynalabel"), std::string::npos);
+  {
+    Database db((tmp / "other.dlproj").string(), Database::Access::ReadWriteCreate);
+    db.exec("CREATE TABLE something(x)");
+  }
+  EXPECT_NE(openError((tmp / "other.dlproj").string()).find("not a dynalabel project"),
+            std::string::npos);
+  // A valid project cut in half.
+  Fixture f;
+  {
+    Project p(f.project_path, Project::Mode::CreateOrOpen);
+    const auto seq = p.addSequence(*f.sequence, "");
+    const auto s = p.createLabelSet(seq, LabelSetKind::Auto, "a", "", "{}");
+    for (std::size_t i = 0; i < 3; ++i) p.storeLabels(s, i, f.labels(i));
+    p.database().exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  }
+  std::filesystem::resize_file(f.project_path, std::filesystem::file_size(f.project_path) / 2);
+  const std::string cut = openError(f.project_path);
+  EXPECT_FALSE(cut.empty());
+}
+
+TEST(Project, ReadOnlyAndLockedProjectsSayWhy) {
+  Fixture f;
+  {
+    Project p(f.project_path, Project::Mode::CreateOrOpen);
+    p.addSequence(*f.sequence, "");
+  }
+  Project reader(f.project_path, Project::Mode::ReadOnly);
+  EXPECT_EQ(reader.sequences().size(), 1u);
+  try {
+    reader.createLabelSet(1, LabelSetKind::Auto, "x", "", "{}");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("read-only"), std::string::npos) << e.what();
+  }
+  Project holder(f.project_path, Project::Mode::Open);
+  holder.database().exec("BEGIN EXCLUSIVE");
+  Project writer(f.project_path, Project::Mode::Open);
+  writer.database().setBusyTimeout(200);
+  try {
+    writer.createLabelSet(1, LabelSetKind::Auto, "x", "", "{}");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("locked by another program"), std::string::npos)
+        << e.what();
+  }
+  holder.database().exec("ROLLBACK");
+  EXPECT_NO_THROW(writer.createLabelSet(1, LabelSetKind::Auto, "x", "", "{}"));
+}
+
+TEST(Project, AJobAndTheUiWriteAtTheSameTime) {
+  Fixture f;
+  std::int64_t automatic = 0, manual = 0;
+  {
+    Project p(f.project_path, Project::Mode::CreateOrOpen);
+    const auto seq = p.addSequence(*f.sequence, "");
+    automatic = p.createLabelSet(seq, LabelSetKind::Auto, "auto", "", "{}");
+    p.storeLabels(automatic, 0, f.labels(0));
+    manual = p.createManualSet(automatic, "ann");
+  }
+  std::atomic<bool> failed{false};
+  std::thread job([&] {
+    try {
+      Project p(f.project_path, Project::Mode::Open);
+      const auto seq = p.sequences().at(0).id;
+      const auto out = p.createLabelSet(seq, LabelSetKind::Auto, "second run", "", "{}");
+      for (int k = 0; k < 150; ++k)
+        p.storeLabels(out, static_cast<std::size_t>(k % 3),
+                      f.labels(static_cast<std::size_t>(k % 3)));
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "job: " << e.what();
+      failed = true;
+    }
+  });
+  {
+    Project ui(f.project_path, Project::Mode::Open);
+    for (std::uint32_t k = 0; k < 150; ++k) {
+      ui.applyEdit(manual, 0, {k}, {label::make(251)}, "ann", "click");
+      EXPECT_TRUE(ui.loadLabels(manual, 0).has_value());
+    }
+    EXPECT_EQ(ui.history(manual).size(), 150u);
+  }
+  job.join();
+  EXPECT_FALSE(failed);
+}
+
+}  // namespace
+}  // namespace dynalabel::store
