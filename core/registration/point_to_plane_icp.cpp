@@ -133,6 +133,9 @@ IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const Pl
     result.correspondences = used;
     if (used < 6) break;
     result.rms_m = std::sqrt(sq / static_cast<double>(used));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> info(H.bottomRightCorner<3, 3>());
+    result.translation_conditioning =
+        info.eigenvalues()(0) / std::max(info.eigenvalues()(2), 1e-12);
     const Eigen::Matrix<double, 6, 1> xi = H.ldlt().solve(-g);
     T = expSe3(xi) * T;
     if (xi.tail<3>().norm() < options.converged_translation_m && xi.head<3>().norm() < 1e-5) break;

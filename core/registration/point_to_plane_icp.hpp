@@ -44,6 +44,9 @@ struct IcpResult {
   std::size_t correspondences = 0;
   double rms_m = 0.0;
   int iterations = 0;
+  /// Smallest over largest eigenvalue of the translational information: near 0 when the scene
+  /// leaves a direction unconstrained (a single wall, a long corridor).
+  double translation_conditioning = 0.0;
 };
 
 IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const PlanarTarget& target,

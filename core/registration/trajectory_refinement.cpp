@@ -45,7 +45,9 @@ std::optional<Pose> icpRelative(const Sequence& sequence, std::size_t i,
   PlanarTarget target(voxelDownsample(scanPoints(sequence, i - 1, o), o.target_voxel_m));
   const auto source = voxelDownsample(scanPoints(sequence, i, o), o.source_voxel_m);
   const IcpResult r = alignPointToPlane(source, target, given);
-  if (r.correspondences < 100) return std::nullopt;
+  // Too few matches, or a scene that leaves a direction free: ICP knows no better than the poses.
+  if (r.correspondences < 100 || r.translation_conditioning < o.min_conditioning)
+    return std::nullopt;
   if ((r.target_from_source.translation() - given.translation()).norm() > o.max_correction_m)
     return std::nullopt;
   return r.target_from_source;

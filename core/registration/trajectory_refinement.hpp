@@ -20,7 +20,9 @@ struct RefinementOptions {
   double edge_rotation_sigma_deg = 0.1;
   double prior_translation_sigma_m = 1.0;  ///< the given poses
   double prior_rotation_sigma_deg = 2.0;
-  double max_correction_m = 1.0;   ///< an ICP result farther from the given motion is not trusted
+  double max_correction_m = 1.0;  ///< an ICP result farther from the given motion is not trusted
+  double min_conditioning =
+      0.02;  ///< ICP in a degenerate scene (one wall, a corridor) is not trusted
   double auto_threshold_m = 0.05;  ///< auto mode refines when sampled corrections exceed this
   int auto_samples = 8;
 };
