@@ -12,3 +12,11 @@ target_link_libraries(dynalabel-cli PRIVATE dynalabel_core CLI11::CLI11 nlohmann
 target_compile_definitions(dynalabel-cli PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")
 dynalabel_set_warnings(dynalabel-cli)
 install(TARGETS dynalabel-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
+
+if(DYNALABEL_BUILD_GUI)
+  add_executable(dynalabel gui/main.cpp)
+  target_link_libraries(dynalabel PRIVATE dynalabel_ui)
+  target_compile_definitions(dynalabel PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")
+  dynalabel_set_warnings(dynalabel)
+  install(TARGETS dynalabel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gui)
+endif()

@@ -79,7 +79,10 @@ void addLabelCommand(CLI::App& app) {
         if (opt->flags && out)
           writeFileAtomically(flags_dir / (io::SemanticKittiWriter::scanName(s.index) + ".bin"),
                               s.flags.data(), s.flags.size());
-        if (project) project->storeLabels(set, s.index, s.labels);
+        if (project) {
+          project->storeLabels(set, s.index, s.labels);
+          project->storeFlags(set, s.index, s.flags);
+        }
       });
     } catch (const std::exception& e) {
       // What was labelled so far stays in the project; the job says how it ended.

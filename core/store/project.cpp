@@ -323,6 +323,24 @@ std::vector<std::size_t> Project::scansWithOwnLabels(std::int64_t set) {
   return out;
 }
 
+void Project::storeFlags(std::int64_t set, std::size_t scan,
+                         const std::vector<std::uint8_t>& flags) {
+  // Flags are labels with a narrower range: the same run-length codec fits them.
+  const auto blob = encodeLabels(Labels(flags.begin(), flags.end()));
+  Transaction t(db_);
+  Statement q(db_, "INSERT OR REPLACE INTO label_flags(set_id, scan, data) VALUES (?,?,?)");
+  q.bind(1, set).bind(2, scan).bindBlob(3, blob.data(), blob.size()).run();
+  t.commit();
+}
+
+std::optional<std::vector<std::uint8_t>> Project::loadFlags(std::int64_t set, std::size_t scan) {
+  Statement q(db_, "SELECT data FROM label_flags WHERE set_id = ? AND scan = ?");
+  q.bind(1, set).bind(2, scan);
+  if (!q.step()) return std::nullopt;
+  const Labels values = decodeLabels(q.blob(0), path() + ": flags of set " + std::to_string(set));
+  return std::vector<std::uint8_t>(values.begin(), values.end());
+}
+
 void Project::applyChanges(std::int64_t set, std::size_t scan,
                            const std::vector<PointChange>& changes, bool forward) {
   auto labels = loadLabels(set, scan);

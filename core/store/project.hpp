@@ -129,6 +129,9 @@ class Project {
   bool hasOwnLabels(std::int64_t set, std::size_t scan);
   std::size_t labelRevision(std::int64_t set, std::size_t scan);
   std::vector<std::size_t> scansWithOwnLabels(std::int64_t set);
+  /// The labeler's per-point flags (segmentation::flag bits) for an automatic set.
+  void storeFlags(std::int64_t set, std::size_t scan, const std::vector<std::uint8_t>& flags);
+  std::optional<std::vector<std::uint8_t>> loadFlags(std::int64_t set, std::size_t scan);
 
   // The edit journal
   /// Sets `indices` to `new_labels` (one each, or one for all) in a manual set, journalled, in

@@ -76,8 +76,8 @@ CREATE TABLE metrics (
 CREATE INDEX metrics_by_pair ON metrics(pred_set, truth_set, scan);
 )sql";
 
-// Version 2 records trajectories, background jobs and trained models, and which model made a
-// label set.
+// Version 2 records trajectories, background jobs, trained models (and which model made a
+// label set) and the labeler's per-point diagnostics (candidate, ground, cluster flags).
 constexpr const char* kMigrate1To2 = R"sql(
 ALTER TABLE label_sets ADD COLUMN model_id INTEGER;
 CREATE TABLE trajectories (
@@ -101,6 +101,12 @@ CREATE TABLE jobs (
   result TEXT NOT NULL DEFAULT '{}',
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   updated_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+CREATE TABLE label_flags (
+  set_id INTEGER NOT NULL REFERENCES label_sets(id) ON DELETE CASCADE,
+  scan INTEGER NOT NULL,
+  data BLOB NOT NULL,
+  PRIMARY KEY (set_id, scan)
 );
 CREATE TABLE models (
   id INTEGER PRIMARY KEY,

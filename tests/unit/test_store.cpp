@@ -66,6 +66,10 @@ TEST(Project, StoresSequencesLabelSetsAndLabels) {
   p.storeLabels(gt, 1, f.labels(2));
   EXPECT_EQ(p.labelRevision(gt, 1), 2u);
   EXPECT_EQ(p.labelSet(gt).params, R"({"seed":1})");
+  const std::vector<std::uint8_t> flags{1, 0, 3, 32};
+  p.storeFlags(gt, 0, flags);
+  EXPECT_EQ(*p.loadFlags(gt, 0), flags);
+  EXPECT_FALSE(p.loadFlags(gt, 1).has_value());
   EXPECT_EQ(p.labelSets(seq).size(), 1u);
 }
 

@@ -1,0 +1,10 @@
+# Widget tests: a real X server (Xvfb, started by scripts/test) and Mesa render VTK.
+set(CMAKE_AUTOMOC ON)
+add_executable(test_gui test_gui.cpp)
+target_link_libraries(test_gui PRIVATE dynalabel_ui Qt6::Test)
+add_test(NAME gui COMMAND test_gui)
+set_tests_properties(gui PROPERTIES LABELS ui TIMEOUT 900
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;DYNALABEL_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
+add_test(NAME german_translation_complete
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/translation_complete.sh ${PROJECT_SOURCE_DIR}/translations/dynalabel_de.ts)
+set_tests_properties(german_translation_complete PROPERTIES LABELS ui)

@@ -1,0 +1,273 @@
+// The GUI as a user drives it (Qt Test, a real X server via Xvfb, VTK rendering with Mesa):
+// the demo with its background labeler, painting in both views, undo/redo, reopening the
+// project, review actions, the aggregated view's level of detail, switching language, and
+// screenshots checked for content.
+#include <QDir>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "core/scan/label_table.hpp"
+#include "ui/app_settings.hpp"
+#include "ui/jobs/job_runner.hpp"
+#include "ui/main_window.hpp"
+#include "ui/panels/review_dock.hpp"
+#include "ui/session/project_session.hpp"
+#include "ui/translations.hpp"
+#include "ui/views/point_cloud_view.hpp"
+
+using namespace dynalabel;
+using namespace dynalabel::ui;
+
+class GuiTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir dir_;
+  std::unique_ptr<MainWindow> window_;
+  QString project_;
+
+  QString artifact(const QString& name) const {
+    const QString base = qEnvironmentVariable("DYNALABEL_TEST_ARTIFACTS",
+                                              QDir::current().filePath("test-artifacts"));
+    QDir().mkpath(base);
+    return QDir(base).filePath(name);
+  }
+
+  /// A point of the shown scan that is static now, seen in both views (near, not ground).
+  std::size_t staticPoint() {
+    const auto data = window_->session().scanData();
+    const auto& labels = window_->session().labels();
+    for (std::size_t i = 0; i < data->scan.size(); ++i) {
+      const float r = data->scan.range(i);
+      if (r > 4.0f && r < 10.0f && data->world[i].z() > data->sensor.z() - 1.0f &&
+          label::classOf(labels[i]) == label::kStatic &&
+          data->image.index(data->scan.ring[i], data->scan.column[i]) ==
+              static_cast<std::int32_t>(i))
+        return i;
+    }
+    return 0;
+  }
+
+  static double colourfulness(const QImage& image, QRect area, QColor target, int tolerance) {
+    std::size_t hits = 0, total = 0;
+    area = area.intersected(image.rect());
+    for (int y = area.top(); y <= area.bottom(); y += 2)
+      for (int x = area.left(); x <= area.right(); x += 2) {
+        const QColor c = image.pixelColor(x, y);
+        ++total;
+        if (std::abs(c.red() - target.red()) + std::abs(c.green() - target.green()) +
+                std::abs(c.blue() - target.blue()) <
+            tolerance)
+          ++hits;
+      }
+    return total ? static_cast<double>(hits) / static_cast<double>(total) : 0.0;
+  }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    qApp->setProperty("dynalabel.testing", true);
+    AppSettings::setDemoShown(true);
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1500, 950);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    // Help -> Open demo: simulate, import, label in the background, then the IoU review.
+    window_->startDemo(dir_.filePath("demo"));
+    QTRY_VERIFY_WITH_TIMEOUT(window_->reviewDock()->rows() == 40, 240000);
+    window_->jobs().waitForAll();
+    project_ = window_->session().projectPath();
+  }
+
+  void demoLabelledEveryScanInTheBackground() {
+    auto& p = window_->session().project();
+    const auto sets = p.labelSets(window_->session().sequenceId());
+    QCOMPARE(static_cast<int>(sets.size()), 2);
+    QVERIFY(sets[1].kind == store::LabelSetKind::Auto);
+    for (std::size_t i = 0; i < 40; ++i) QVERIFY(p.loadLabels(sets[1].id, i).has_value());
+    QCOMPARE(window_->session().shownSet(), sets[1].id);
+    QVERIFY(p.jobs().back().state == "done");
+    QCOMPARE(static_cast<int>(p.metrics(sets[1].id, sets[0].id).size()), 41);
+  }
+
+  void paintingInTheRangeImageIsJournalled() {
+    window_->session().setScan(5);
+    window_->setTool(Tool::Brush);
+    const std::size_t point = staticPoint();
+    const auto data = window_->session().scanData();
+    const QPoint at = window_->rangeView()
+                          ->widgetPosition(data->scan.ring[point], data->scan.column[point])
+                          .toPoint();
+    QTest::mousePress(window_->rangeView(), Qt::LeftButton, Qt::NoModifier, at);
+    QTest::mouseMove(window_->rangeView(), at + QPoint(3, 0));
+    QTest::mouseRelease(window_->rangeView(), Qt::LeftButton, Qt::NoModifier, at + QPoint(3, 0));
+    QVERIFY(label::isMoving(window_->session().labels()[point]));
+    QVERIFY(window_->session().editSet().has_value());
+    const auto manual = *window_->session().editSet();
+    QVERIFY(window_->session().project().labelSet(manual).kind == store::LabelSetKind::Manual);
+    QCOMPARE(static_cast<int>(window_->session().project().history(manual).size()), 1);
+    QCOMPARE(window_->session().undoStack()->count(), 1);
+  }
+
+  void paintingInThe3dViewIsJournalled() {
+    window_->session().setScan(6);
+    window_->setTool(Tool::Brush);
+    auto* view = window_->cloudView();
+    std::size_t point = 0;
+    QPoint at;
+    // A static point whose screen position is inside the view.
+    const auto data = window_->session().scanData();
+    for (std::size_t i = 0; i < data->scan.size(); i += 37) {
+      if (label::classOf(window_->session().labels()[i]) != label::kStatic ||
+          data->scan.range(i) < 3.0f)
+        continue;
+      const QPointF p = view->widgetPosition(i);
+      if (std::isnan(p.x()) || !view->rect().adjusted(20, 20, -20, -20).contains(p.toPoint()))
+        continue;
+      point = i;
+      at = p.toPoint();
+      break;
+    }
+    QVERIFY(point > 0);
+    QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, at);
+    QTest::mouseMove(view, at + QPoint(2, 2));
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, at + QPoint(2, 2));
+    QVERIFY(label::isMoving(window_->session().labels()[point]));
+    QCOMPARE(window_->session().undoStack()->count(), 2);
+    std::printf("brush update: range image %.2f ms, 3D colours %.2f ms\n",
+                window_->rangeView()->lastUpdateMs(), view->lastUpdateMs());
+  }
+
+  void undoAndRedoGoThroughTheJournal() {
+    auto* stack = window_->session().undoStack();
+    const auto manual = *window_->session().editSet();
+    const Labels painted = window_->session().labels();
+    stack->undo();
+    QVERIFY(window_->session().labels() != painted);
+    QVERIFY(window_->session().project().history(manual).back().undone);
+    stack->redo();
+    QCOMPARE(window_->session().labels(), painted);
+    QVERIFY(!window_->session().project().history(manual).back().undone);
+  }
+
+  void clusterPickSelectsAWholeObject() {
+    window_->session().setScan(8);
+    const auto data = window_->session().scanData();
+    const auto& labels = window_->session().labels();
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (label::isMoving(labels[i]) &&
+          data->image.index(data->scan.ring[i], data->scan.column[i]) ==
+              static_cast<std::int32_t>(i) &&
+          data->scan.range(i) < 12.0f &&
+          data->world[i].z() > data->sensor.z() - 0.8f) {  // on a body, above the feet
+        moving = i;
+        break;
+      }
+    QVERIFY(moving > 0);
+    window_->setTool(Tool::ClusterPick);
+    const QPoint at = window_->rangeView()
+                          ->widgetPosition(data->scan.ring[moving], data->scan.column[moving])
+                          .toPoint();
+    QTest::mouseClick(window_->rangeView(), Qt::LeftButton, Qt::NoModifier, at);
+    QVERIFY(window_->session().selection().points.size() > 30);
+    window_->session().undoStack()->undo();  // keep the scan as the labeler made it
+    window_->setTool(Tool::Navigate);
+  }
+
+  void reviewActionsAreStored() {
+    window_->session().setScan(3);
+    auto* accept = window_->reviewDock()->findChild<QPushButton*>("accept");
+    QVERIFY(accept);
+    QTest::mouseClick(accept, Qt::LeftButton);
+    QVERIFY(window_->session().project().review(window_->session().sequenceId(), 3).status ==
+            store::ReviewStatus::Accepted);
+  }
+
+  void aggregatedViewUsesALevelOfDetailWhileMoving() {
+    auto* view = window_->cloudView();
+    window_->session().setScan(25);
+    view->setAggregation(20);
+    const std::size_t full = view->shownPoints();
+    QVERIFY(full > 500000);
+    QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, view->rect().center());
+    QTest::mouseMove(view, view->rect().center() + QPoint(30, 10));
+    QVERIFY(view->showingLevelOfDetail());
+    QVERIFY(view->shownPoints() <= 300000);
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier,
+                        view->rect().center() + QPoint(30, 10));
+    QTRY_VERIFY(!view->showingLevelOfDetail());
+    QCOMPARE(view->shownPoints(), full);
+    const QImage frame = view->grabFrame();
+    frame.save(artifact("aggregated.png"));
+    QVERIFY(colourfulness(frame, frame.rect(), QColor(235, 40, 40), 60) >
+            0.0005);  // moving points in red
+    view->setAggregation(1);
+  }
+
+  void screenshotsShowTheScanAndItsLabels() {
+    window_->session().setScan(10);
+    QTest::qWait(200);
+    const QImage screen = window_->screen()->grabWindow(0).toImage();
+    screen.save(artifact("main-window.png"));
+    const QImage cloud = window_->cloudView()->grabFrame();
+    cloud.save(artifact("cloud-view.png"));
+    // Not blank: many different grey levels of points over the background.
+    QVERIFY(colourfulness(cloud, cloud.rect(), QColor(15, 18, 25), 30) < 0.97);
+    // Label colours where they belong: red pixels in the range image and in the 3D view.
+    const QRect range_area(window_->rangeView()->mapTo(window_.get(), QPoint(0, 0)),
+                           window_->rangeView()->size());
+    const QColor moving = toQColor(labelColor(label::make(label::kMoving)));
+    QVERIFY(colourfulness(window_->rangeView()->grab().toImage(), window_->rangeView()->rect(),
+                          moving, 90) > 0.001);
+    QVERIFY(colourfulness(cloud, cloud.rect(), moving, 90) > 0.0005);
+    (void)range_area;
+  }
+
+  void reopeningTheProjectFindsTheEdits() {
+    const auto manual = *window_->session().editSet();
+    window_->close();
+    window_.reset();
+    window_ = std::make_unique<MainWindow>();
+    window_->show();
+    QVERIFY(window_->openProject(project_));
+    QCOMPARE(window_->session().shownSet(), manual);
+    // Two brush strokes applied, the cluster pick undone (still redoable).
+    QCOMPARE(window_->session().undoStack()->count(), 3);
+    QCOMPARE(window_->session().undoStack()->index(), 2);
+    // Undo after the restart still works, through the journal.
+    window_->session().undoStack()->undo();
+    QVERIFY(window_->session().project().history(manual).back().undone);
+    window_->session().undoStack()->redo();
+  }
+
+  void switchingLanguageTranslatesTheInterface() {
+    QCOMPARE(installTranslation(*qApp, "de"), QString("de"));
+    {
+      MainWindow german;
+      QStringList menus;
+      for (QAction* a : german.menuBar()->actions()) menus << a->text();
+      QVERIFY2(menus.contains("&Datei"), qPrintable(menus.join(", ")));
+      QVERIFY(menus.contains("&Hilfe"));
+    }
+    QCOMPARE(installTranslation(*qApp, "en"), QString("en"));
+    MainWindow english;
+    QCOMPARE(english.menuBar()->actions().first()->text(), QString("&File"));
+  }
+
+  void cleanupTestCase() {
+    if (window_) {
+      window_->jobs().waitForAll();
+      window_->close();
+    }
+    window_.reset();
+  }
+};
+
+QTEST_MAIN(GuiTest)
+#include "test_gui.moc"

@@ -1,0 +1,804 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>Jobs</name>
+    <message>
+        <source>label set %1: %2 moving objects, %3 s per scan</source>
+        <translation>Markierungssatz %1: %2 bewegte Objekte, %3 s pro Scan</translation>
+    </message>
+    <message>
+        <source>mean IoU %1, pooled IoU %2</source>
+        <translation>mittlerer IoU %1, gesamter IoU %2</translation>
+    </message>
+    <message>
+        <source>exported %1 scans of %2 sequences</source>
+        <translation>%1 Scans aus %2 Sequenzen exportiert</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui</name>
+    <message>
+        <source>Review and correct labels of moving objects in LiDAR sequences</source>
+        <translation>Markierungen bewegter Objekte in LiDAR-Sequenzen prüfen und korrigieren</translation>
+    </message>
+    <message>
+        <source>Start the built-in demo</source>
+        <translation>Die eingebaute Demo starten</translation>
+    </message>
+    <message>
+        <source>Where to put the demo</source>
+        <translation>Ablageort der Demo</translation>
+    </message>
+    <message>
+        <source>Project file to open</source>
+        <translation>Zu öffnende Projektdatei</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::ExportDialog</name>
+    <message>
+        <source>Export curated dataset</source>
+        <translation>Kuratierten Datensatz exportieren</translation>
+    </message>
+    <message>
+        <source>SemanticKITTI layout</source>
+        <translation>SemanticKITTI-Struktur</translation>
+    </message>
+    <message>
+        <source>DOALS indices.csv</source>
+        <translation>DOALS indices.csv</translation>
+    </message>
+    <message>
+        <source>PCD files with labels</source>
+        <translation>PCD-Dateien mit Markierungen</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <source>Per sequence: newest manual, else automatic</source>
+        <translation>Je Sequenz: neuester manueller, sonst automatischer</translation>
+    </message>
+    <message>
+        <source>%1: %2 (sequence %3)</source>
+        <translation>%1: %2 (Sequenz %3)</translation>
+    </message>
+    <message>
+        <source>Label set</source>
+        <translation>Markierungssatz</translation>
+    </message>
+    <message>
+        <source>Only scans whose review is accepted</source>
+        <translation>Nur Scans mit angenommener Prüfung</translation>
+    </message>
+    <message>
+        <source>No split</source>
+        <translation>Keine Aufteilung</translation>
+    </message>
+    <message>
+        <source>Leave one location out</source>
+        <translation>Je ein Ort zum Testen</translation>
+    </message>
+    <message>
+        <source>One fold per sequence</source>
+        <translation>Eine Aufteilung je Sequenz</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>Aufteilung</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>unbegrenzt</translation>
+    </message>
+    <message>
+        <source>Labels only from</source>
+        <translation>Markierungen erst ab</translation>
+    </message>
+    <message>
+        <source>up to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen …</translation>
+    </message>
+    <message>
+        <source>Export into</source>
+        <translation>Exportieren nach</translation>
+    </message>
+    <message>
+        <source>Folder</source>
+        <translation>Ordner</translation>
+    </message>
+    <message>
+        <source>Replace the folder if it is not empty</source>
+        <translation>Ordner ersetzen, wenn er nicht leer ist</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::HistoryDock</name>
+    <message>
+        <source>Edit history</source>
+        <translation>Bearbeitungsverlauf</translation>
+    </message>
+    <message>
+        <source>&lt;original labels&gt;</source>
+        <translation>&lt;ursprüngliche Markierungen&gt;</translation>
+    </message>
+    <message>
+        <source>Every edit is saved in the project as you make it.</source>
+        <translation>Jede Änderung wird sofort im Projekt gespeichert.</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::JobRunner</name>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::JobsDock</name>
+    <message>
+        <source>Background jobs</source>
+        <translation>Hintergrundaufgaben</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>starting</source>
+        <translation>startet</translation>
+    </message>
+    <message>
+        <source> · about %1 s left</source>
+        <translation> · noch etwa %1 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3%4 %5</source>
+        <translation>%1: %2 von %3%4 %5</translation>
+    </message>
+    <message>
+        <source>done: %1</source>
+        <translation>fertig: %1</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fehlgeschlagen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::MainWindow</name>
+    <message>
+        <source>&amp;New project...</source>
+        <translation>&amp;Neues Projekt …</translation>
+    </message>
+    <message>
+        <source>&amp;Open project...</source>
+        <translation>Projekt ö&amp;ffnen …</translation>
+    </message>
+    <message>
+        <source>&amp;Add sequence...</source>
+        <translation>Sequenz &amp;hinzufügen …</translation>
+    </message>
+    <message>
+        <source>&amp;Export dataset...</source>
+        <translation>Datensatz &amp;exportieren …</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Settings...</source>
+        <translation>&amp;Einstellungen …</translation>
+    </message>
+    <message>
+        <source>Run &amp;labeler</source>
+        <translation>&amp;Automatische Markierung starten</translation>
+    </message>
+    <message>
+        <source>Next scan</source>
+        <translation>Nächster Scan</translation>
+    </message>
+    <message>
+        <source>Previous scan</source>
+        <translation>Vorheriger Scan</translation>
+    </message>
+    <message>
+        <source>Ten scans forward</source>
+        <translation>Zehn Scans vor</translation>
+    </message>
+    <message>
+        <source>Ten scans back</source>
+        <translation>Zehn Scans zurück</translation>
+    </message>
+    <message>
+        <source>First scan</source>
+        <translation>Erster Scan</translation>
+    </message>
+    <message>
+        <source>Last scan</source>
+        <translation>Letzter Scan</translation>
+    </message>
+    <message>
+        <source>Play / pause</source>
+        <translation>Abspielen / Pause</translation>
+    </message>
+    <message>
+        <source>Erase to static</source>
+        <translation>Als statisch markieren</translation>
+    </message>
+    <message>
+        <source>Label as moving</source>
+        <translation>Als bewegt markieren</translation>
+    </message>
+    <message>
+        <source>Open &amp;demo</source>
+        <translation>&amp;Demo öffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>&amp;About dynalabel</source>
+        <translation>&amp;Über dynalabel</translation>
+    </message>
+    <message>
+        <source>About dynalabel</source>
+        <translation>Über dynalabel</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;dynalabel&lt;/b&gt;&lt;br&gt;Automatic labels of moving objects in LiDAR sequences, their review and correction, curated dataset export.&lt;br&gt;Method: occupancy grid based detection with two-stage clustering (DOALS).</source>
+        <translation>&lt;b&gt;dynalabel&lt;/b&gt;&lt;br&gt;Automatische Markierung bewegter Objekte in LiDAR-Sequenzen, ihre Prüfung und Korrektur, Export kuratierter Datensätze.&lt;br&gt;Verfahren: Erkennung über ein Belegungsgitter mit zweistufiger Clusterbildung (DOALS).</translation>
+    </message>
+    <message>
+        <source>Navigate</source>
+        <translation>Navigieren</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>Pinsel</translation>
+    </message>
+    <message>
+        <source>Lasso</source>
+        <translation>Lasso</translation>
+    </message>
+    <message>
+        <source>Rectangle</source>
+        <translation>Rechteck</translation>
+    </message>
+    <message>
+        <source>Cluster pick</source>
+        <translation>Cluster wählen</translation>
+    </message>
+    <message>
+        <source>Tools</source>
+        <translation>Werkzeuge</translation>
+    </message>
+    <message>
+        <source> Brush radius </source>
+        <translation> Pinselradius </translation>
+    </message>
+    <message>
+        <source> Class </source>
+        <translation> Klasse </translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source> Instance </source>
+        <translation> Instanz </translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source> Colour </source>
+        <translation> Farbe </translation>
+    </message>
+    <message>
+        <source>Labels</source>
+        <translation>Markierungen</translation>
+    </message>
+    <message>
+        <source>Intensity</source>
+        <translation>Intensität</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>Entfernung</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <source>Difference of two sets</source>
+        <translation>Unterschied zweier Sätze</translation>
+    </message>
+    <message>
+        <source> Scans shown </source>
+        <translation> Angezeigte Scans </translation>
+    </message>
+    <message>
+        <source>Aggregate this many scans in the world frame (moving red, static grey)</source>
+        <translation>So viele Scans im Weltkoordinatensystem zusammen zeigen (bewegt rot, statisch grau)</translation>
+    </message>
+    <message>
+        <source> Camera </source>
+        <translation> Kamera </translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Umkreisen</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Von oben</translation>
+    </message>
+    <message>
+        <source>Follow sensor</source>
+        <translation>Sensor folgen</translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>Timeline</source>
+        <translation>Zeitleiste</translation>
+    </message>
+    <message>
+        <source>Filters</source>
+        <translation>Filter</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Height from</source>
+        <translation>Höhe von</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>Recent projects</source>
+        <translation>Zuletzt geöffnete Projekte</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>Hide classes</source>
+        <translation>Klassen ausblenden</translation>
+    </message>
+    <message>
+        <source>&amp;Jobs</source>
+        <translation>Auf&amp;gaben</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>New project</source>
+        <translation>Neues Projekt</translation>
+    </message>
+    <message>
+        <source>dynalabel projects (*.dlproj)</source>
+        <translation>dynalabel-Projekte (*.dlproj)</translation>
+    </message>
+    <message>
+        <source>Open project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <source>Open or create a project first.</source>
+        <translation>Bitte zuerst ein Projekt öffnen oder anlegen.</translation>
+    </message>
+    <message>
+        <source>Add a sequence folder (SemanticKITTI or PCD)</source>
+        <translation>Sequenzordner hinzufügen (SemanticKITTI oder PCD)</translation>
+    </message>
+    <message>
+        <source>Location</source>
+        <translation>Ort</translation>
+    </message>
+    <message>
+        <source>Where was it recorded? (for dataset splits)</source>
+        <translation>Wo wurde aufgenommen? (für die Aufteilung des Datensatzes)</translation>
+    </message>
+    <message>
+        <source>Open or create a project before adding sequences.</source>
+        <translation>Vor dem Hinzufügen von Sequenzen ein Projekt öffnen oder anlegen.</translation>
+    </message>
+    <message>
+        <source>Choose a folder to export into.</source>
+        <translation>Bitte einen Zielordner für den Export wählen.</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <source>Open a project with a sequence first.</source>
+        <translation>Bitte zuerst ein Projekt mit einer Sequenz öffnen.</translation>
+    </message>
+    <message>
+        <source>Automatic labeler</source>
+        <translation>Automatische Markierung</translation>
+    </message>
+    <message>
+        <source>IoU review</source>
+        <translation>IoU-Prüfung</translation>
+    </message>
+    <message>
+        <source>Demo: simulating a crowd</source>
+        <translation>Demo: Simulation einer Menschenmenge</translation>
+    </message>
+    <message>
+        <source>dynalabel</source>
+        <translation>dynalabel</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::PointCloudView</name>
+    <message>
+        <source>cluster pick</source>
+        <translation>Cluster gewählt</translation>
+    </message>
+    <message>
+        <source>brush</source>
+        <translation>Pinsel</translation>
+    </message>
+    <message>
+        <source>lasso</source>
+        <translation>Lasso</translation>
+    </message>
+    <message>
+        <source>rectangle</source>
+        <translation>Rechteck</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::RangeImageView</name>
+    <message>
+        <source>No scan loaded</source>
+        <translation>Kein Scan geladen</translation>
+    </message>
+    <message>
+        <source>cluster pick</source>
+        <translation>Cluster gewählt</translation>
+    </message>
+    <message>
+        <source>ground</source>
+        <translation>Boden</translation>
+    </message>
+    <message>
+        <source>ceiling</source>
+        <translation>Decke</translation>
+    </message>
+    <message>
+        <source>candidate</source>
+        <translation>Kandidat</translation>
+    </message>
+    <message>
+        <source>not a candidate</source>
+        <translation>kein Kandidat</translation>
+    </message>
+    <message>
+        <source>ring %1, column %2 · range %3 m · %4 · instance %5%6</source>
+        <translation>Ring %1, Spalte %2 · Entfernung %3 m · %4 · Instanz %5%6</translation>
+    </message>
+    <message>
+        <source> · %1</source>
+        <translation> · %1</translation>
+    </message>
+    <message>
+        <source>brush</source>
+        <translation>Pinsel</translation>
+    </message>
+    <message>
+        <source>lasso</source>
+        <translation>Lasso</translation>
+    </message>
+    <message>
+        <source>rectangle</source>
+        <translation>Rechteck</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::ReviewDock</name>
+    <message>
+        <source>to do</source>
+        <translation>offen</translation>
+    </message>
+    <message>
+        <source>in review</source>
+        <translation>in Prüfung</translation>
+    </message>
+    <message>
+        <source>accepted</source>
+        <translation>angenommen</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>abgelehnt</translation>
+    </message>
+    <message>
+        <source>IoU review</source>
+        <translation>IoU-Prüfung</translation>
+    </message>
+    <message>
+        <source>against</source>
+        <translation>gegen</translation>
+    </message>
+    <message>
+        <source>Compute</source>
+        <translation>Berechnen</translation>
+    </message>
+    <message>
+        <source>Scan</source>
+        <translation>Scan</translation>
+    </message>
+    <message>
+        <source>IoU</source>
+        <translation>IoU</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>Präzision</translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation>Trefferquote</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Prüfung</translation>
+    </message>
+    <message>
+        <source>Comment on this scan</source>
+        <translation>Kommentar zu diesem Scan</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Annehmen</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Ablehnen</translation>
+    </message>
+    <message>
+        <source>In review</source>
+        <translation>In Prüfung</translation>
+    </message>
+    <message>
+        <source>Scan %1: %2</source>
+        <translation>Scan %1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>pooled IoU %1, precision %2, recall %3</source>
+        <translation>gesamter IoU %1, Präzision %2, Trefferquote %3</translation>
+    </message>
+    <message>
+        <source>mean IoU %1 over %2 scans · %3</source>
+        <translation>mittlerer IoU %1 über %2 Scans · %3</translation>
+    </message>
+    <message>
+        <source>IoU per scan</source>
+        <translation>IoU je Scan</translation>
+    </message>
+    <message>
+        <source>scan</source>
+        <translation>Scan</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::ScoreStrip</name>
+    <message>
+        <source>IoU per scan (red: low, green: high) and review status; click to jump</source>
+        <translation>IoU je Scan (rot: niedrig, grün: hoch) und Prüfstatus; Klick springt zum Scan</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::SetsDock</name>
+    <message>
+        <source>ground truth</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automatisch</translation>
+    </message>
+    <message>
+        <source>3D-MiniNet</source>
+        <translation>3D-MiniNet</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>manuell</translation>
+    </message>
+    <message>
+        <source>Sequences and label sets</source>
+        <translation>Sequenzen und Markierungssätze</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Double-click a label set to show it; a sequence to open it</source>
+        <translation>Doppelklick zeigt einen Markierungssatz an bzw. öffnet eine Sequenz</translation>
+    </message>
+    <message>
+        <source>Compare with:</source>
+        <translation>Vergleichen mit:</translation>
+    </message>
+    <message>
+        <source>Add sequence...</source>
+        <translation>Sequenz hinzufügen …</translation>
+    </message>
+    <message>
+        <source>Run labeler</source>
+        <translation>Automatisch markieren</translation>
+    </message>
+    <message>
+        <source>(nothing)</source>
+        <translation>(nichts)</translation>
+    </message>
+    <message>
+        <source>%1 scans</source>
+        <translation>%1 Scans</translation>
+    </message>
+    <message>
+        <source>%1 (shown)</source>
+        <translation>%1 (angezeigt)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Your name (recorded with edits and reviews)</source>
+        <translation>Ihr Name (wird bei Änderungen und Prüfungen gespeichert)</translation>
+    </message>
+    <message>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
+    <message>
+        <source>Language (after a restart)</source>
+        <translation>Sprache (nach einem Neustart)</translation>
+    </message>
+    <message>
+        <source>Point size in the 3D view</source>
+        <translation>Punktgröße in der 3D-Ansicht</translation>
+    </message>
+    <message>
+        <source>Labeler parameters (defaults from the paper):</source>
+        <translation>Parameter der automatischen Markierung (Vorgaben aus der Veröffentlichung):</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Invalid parameter</source>
+        <translation>Ungültiger Parameter</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <source>Shortcut</source>
+        <translation>Kürzel</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::TimelineWidget</name>
+    <message>
+        <source>First scan (Home)</source>
+        <translation>Erster Scan (Pos1)</translation>
+    </message>
+    <message>
+        <source>Previous scan (Left)</source>
+        <translation>Vorheriger Scan (Links)</translation>
+    </message>
+    <message>
+        <source>Play / pause at 10 Hz (Space)</source>
+        <translation>Abspielen / Pause mit 10 Hz (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Next scan (Right)</source>
+        <translation>Nächster Scan (Rechts)</translation>
+    </message>
+    <message>
+        <source>Last scan (End)</source>
+        <translation>Letzter Scan (Ende)</translation>
+    </message>
+    <message>
+        <source>scan %1 / %2</source>
+        <translation>Scan %1 / %2</translation>
+    </message>
+    <message>
+        <source>no sequence</source>
+        <translation>keine Sequenz</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,91 @@
+#pragma once
+// The main window: range image above the 3D view, the timeline below, docks for label sets,
+// IoU review, background jobs, edit history and filters; menus and toolbars for every action.
+#include <QMainWindow>
+
+#include "ui/label_colors.hpp"
+#include "ui/views/range_image_view.hpp"
+
+class QActionGroup;
+class QComboBox;
+class QSpinBox;
+class QLabel;
+class QMenu;
+
+namespace dynalabel::ui {
+
+class ProjectSession;
+class PointCloudView;
+class TimelineWidget;
+class SetsDock;
+class ReviewDock;
+class JobsDock;
+class HistoryDock;
+class JobRunner;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  ProjectSession& session() { return *session_; }
+  JobRunner& jobs() { return *runner_; }
+  RangeImageView* rangeView() const { return range_view_; }
+  PointCloudView* cloudView() const { return cloud_view_; }
+  ReviewDock* reviewDock() const { return review_dock_; }
+  TimelineWidget* timeline() const { return timeline_; }
+
+  /// Opens a project; shows a message and returns false when that fails.
+  bool openProject(const QString& path, bool create = false);
+  /// Simulates and imports the demo sequence, opens it and starts the labeler (asynchronous).
+  void startDemo(const QString& folder = {});
+  int runLabeler();
+  int computeIou(std::int64_t pred, std::int64_t truth);
+  void setTool(Tool tool);
+  void setColorMode(ColorMode mode);
+  QList<QAction*> allActions() const;
+
+ protected:
+  void closeEvent(QCloseEvent*) override;
+  void dragEnterEvent(QDragEnterEvent*) override;
+  void dropEvent(QDropEvent*) override;
+
+ private:
+  void buildActions();
+  void buildToolBars();
+  void buildDocks();
+  void buildMenus();
+  void newProject();
+  void openProjectDialog();
+  void addSequenceDialog();
+  void addSequencePath(const QString& path);
+  void exportDialog();
+  void showError(const QString& message);
+  void updateTitle();
+  void refreshRecentMenu();
+
+  ProjectSession* session_ = nullptr;
+  JobRunner* runner_ = nullptr;
+  RangeImageView* range_view_ = nullptr;
+  PointCloudView* cloud_view_ = nullptr;
+  TimelineWidget* timeline_ = nullptr;
+  SetsDock* sets_dock_ = nullptr;
+  ReviewDock* review_dock_ = nullptr;
+  JobsDock* jobs_dock_ = nullptr;
+  HistoryDock* history_dock_ = nullptr;
+  QLabel* hover_ = nullptr;
+  QComboBox* color_mode_ = nullptr;
+  QComboBox* target_class_ = nullptr;
+  QSpinBox* instance_ = nullptr;
+  QSpinBox* brush_radius_ = nullptr;
+  QSpinBox* aggregation_ = nullptr;
+  QComboBox* camera_ = nullptr;
+  QActionGroup* tools_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QMenu* hide_menu_ = nullptr;
+  QList<QAction*> actions_;
+  bool demo_running_ = false;
+};
+
+}  // namespace dynalabel::ui

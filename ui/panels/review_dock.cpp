@@ -1,0 +1,231 @@
+#include "ui/panels/review_dock.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <cmath>
+
+#include "ui/session/project_session.hpp"
+
+namespace dynalabel::ui {
+namespace {
+
+/// A table cell that sorts by number.
+class NumberItem : public QTableWidgetItem {
+ public:
+  explicit NumberItem(double v, int decimals)
+      : QTableWidgetItem(QString::number(v, 'f', decimals)) {
+    setData(Qt::UserRole, v);
+  }
+  bool operator<(const QTableWidgetItem& o) const override {
+    return data(Qt::UserRole).toDouble() < o.data(Qt::UserRole).toDouble();
+  }
+};
+
+QString statusName(store::ReviewStatus s) {
+  switch (s) {
+    case store::ReviewStatus::Todo:
+      return ReviewDock::tr("to do");
+    case store::ReviewStatus::InReview:
+      return ReviewDock::tr("in review");
+    case store::ReviewStatus::Accepted:
+      return ReviewDock::tr("accepted");
+    case store::ReviewStatus::Rejected:
+      return ReviewDock::tr("rejected");
+  }
+  return {};
+}
+
+}  // namespace
+
+ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
+    : QDockWidget(tr("IoU review"), parent), session_(session) {
+  setObjectName("reviewDock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  auto* pick = new QHBoxLayout;
+  pred_ = new QComboBox(body);
+  pred_->setObjectName("predSet");
+  truth_ = new QComboBox(body);
+  truth_->setObjectName("truthSet");
+  pick->addWidget(pred_, 1);
+  pick->addWidget(new QLabel(tr("against"), body));
+  pick->addWidget(truth_, 1);
+  auto* compute = new QPushButton(tr("Compute"), body);
+  compute->setObjectName("computeIou");
+  pick->addWidget(compute);
+  layout->addLayout(pick);
+  summary_ = new QLabel(body);
+  layout->addWidget(summary_);
+  table_ = new QTableWidget(0, 5, body);
+  table_->setObjectName("iouTable");
+  table_->setHorizontalHeaderLabels(
+      {tr("Scan"), tr("IoU"), tr("Precision"), tr("Recall"), tr("Review")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSortingEnabled(true);
+  layout->addWidget(table_, 2);
+  chart_ = new QChartView(body);
+  chart_->setMinimumHeight(150);
+  chart_->setRenderHint(QPainter::Antialiasing);
+  layout->addWidget(chart_, 1);
+  auto* actions = new QHBoxLayout;
+  status_ = new QLabel(body);
+  actions->addWidget(status_);
+  comment_ = new QLineEdit(body);
+  comment_->setPlaceholderText(tr("Comment on this scan"));
+  actions->addWidget(comment_, 1);
+  for (auto [text, status, name] :
+       {std::tuple{tr("Accept"), 2, "accept"}, std::tuple{tr("Reject"), 3, "reject"},
+        std::tuple{tr("In review"), 1, "inReview"}}) {
+    auto* b = new QPushButton(text, body);
+    b->setObjectName(name);
+    connect(b, &QPushButton::clicked, this, [this, s = status] { review(s); });
+    actions->addWidget(b);
+  }
+  layout->addLayout(actions);
+  setWidget(body);
+
+  connect(compute, &QPushButton::clicked, this, [this] {
+    if (predSet() > 0 && truthSet() > 0) emit evaluateRequested(predSet(), truthSet());
+  });
+  connect(pred_, &QComboBox::currentIndexChanged, this, [this] { showMetrics(); });
+  connect(truth_, &QComboBox::currentIndexChanged, this, [this] { showMetrics(); });
+  connect(pred_, &QComboBox::activated, this, [this] { user_chose_ = true; });
+  connect(truth_, &QComboBox::activated, this, [this] { user_chose_ = true; });
+  connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
+    session_.setScan(
+        static_cast<std::size_t>(table_->item(row, 0)->data(Qt::UserRole).toLongLong()));
+  });
+  connect(&session_, &ProjectSession::setsChanged, this, &ReviewDock::refreshSets);
+  connect(&session_, &ProjectSession::scanChanged, this, [this](std::size_t scan) {
+    if (!session_.hasProject()) return;
+    const auto r = session_.project().review(session_.sequenceId(), scan);
+    status_->setText(tr("Scan %1: %2").arg(scan).arg(statusName(r.status)));
+    comment_->setText(QString::fromStdString(r.comment));
+  });
+}
+
+std::int64_t ReviewDock::predSet() const {
+  return pred_->currentData().toLongLong();
+}
+std::int64_t ReviewDock::truthSet() const {
+  return truth_->currentData().toLongLong();
+}
+int ReviewDock::rows() const {
+  return table_->rowCount();
+}
+
+void ReviewDock::refreshSets() {
+  const auto keep_pred = predSet(), keep_truth = truthSet();
+  pred_->blockSignals(true);
+  truth_->blockSignals(true);
+  pred_->clear();
+  truth_->clear();
+  if (session_.hasProject() && session_.hasSequence()) {
+    const auto sets = session_.project().labelSets(session_.sequenceId());
+    for (const auto& s : sets) {
+      const QString name = tr("%1: %2").arg(s.id).arg(QString::fromStdString(s.name));
+      pred_->addItem(name, static_cast<qlonglong>(s.id));
+      truth_->addItem(name, static_cast<qlonglong>(s.id));
+    }
+    // Keep what the user chose; by default the newest non-truth set against the ground truth.
+    std::int64_t pred = user_chose_ ? keep_pred : 0, truth = user_chose_ ? keep_truth : 0;
+    for (const auto& s : sets) {
+      if (!user_chose_ && s.kind != store::LabelSetKind::GroundTruth) pred = s.id;
+      if (!user_chose_ && s.kind == store::LabelSetKind::GroundTruth && truth == 0) truth = s.id;
+    }
+    pred_->setCurrentIndex(std::max(0, pred_->findData(static_cast<qlonglong>(pred))));
+    truth_->setCurrentIndex(std::max(0, truth_->findData(static_cast<qlonglong>(truth))));
+  }
+  pred_->blockSignals(false);
+  truth_->blockSignals(false);
+  showMetrics();
+}
+
+void ReviewDock::showMetrics() {
+  table_->setSortingEnabled(false);
+  table_->setRowCount(0);
+  summary_->clear();
+  std::vector<double> scores(session_.scanCount(), std::nan(""));
+  if (!session_.hasProject() || predSet() <= 0 || truthSet() <= 0) {
+    emit scoresChanged(scores);
+    return;
+  }
+  const auto metrics = session_.project().metrics(predSet(), truthSet());
+  std::map<std::size_t, store::ReviewStatus> reviews;
+  for (const auto& r : session_.project().reviews(session_.sequenceId()))
+    reviews[r.scan] = r.status;
+  auto* series = new QLineSeries;
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& m : metrics) {
+    if (!m.scan) {
+      summary_->setText(tr("pooled IoU %1, precision %2, recall %3")
+                            .arg(m.iou, 0, 'f', 3)
+                            .arg(m.precision, 0, 'f', 3)
+                            .arg(m.recall, 0, 'f', 3));
+      continue;
+    }
+    const int row = table_->rowCount();
+    table_->insertRow(row);
+    auto* scan = new NumberItem(static_cast<double>(*m.scan), 0);
+    scan->setData(Qt::UserRole, static_cast<qlonglong>(*m.scan));
+    table_->setItem(row, 0, scan);
+    table_->setItem(row, 1, new NumberItem(m.iou, 3));
+    table_->setItem(row, 2, new NumberItem(m.precision, 3));
+    table_->setItem(row, 3, new NumberItem(m.recall, 3));
+    const auto r = reviews.find(*m.scan);
+    table_->setItem(row, 4,
+                    new QTableWidgetItem(
+                        statusName(r == reviews.end() ? store::ReviewStatus::Todo : r->second)));
+    series->append(static_cast<qreal>(*m.scan), m.iou);
+    if (*m.scan < scores.size()) scores[*m.scan] = m.iou;
+    sum += m.iou;
+    ++n;
+  }
+  if (n > 0)
+    summary_->setText(
+        tr("mean IoU %1 over %2 scans · %3").arg(sum / n, 0, 'f', 3).arg(n).arg(summary_->text()));
+  table_->setSortingEnabled(true);
+  table_->sortItems(1, Qt::AscendingOrder);  // worst first
+  auto* chart = new QChart;
+  series->setName(tr("IoU per scan"));
+  chart->addSeries(series);
+  auto* x = new QValueAxis;
+  x->setTitleText(tr("scan"));
+  x->setLabelFormat("%d");
+  auto* y = new QValueAxis;
+  y->setRange(0.0, 1.0);
+  y->setTitleText(tr("IoU"));
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  series->attachAxis(x);
+  series->attachAxis(y);
+  chart->legend()->hide();
+  chart_->setChart(chart);
+  emit scoresChanged(scores);
+}
+
+void ReviewDock::review(int status) {
+  if (!session_.hasProject() || !session_.hasSequence()) return;
+  const auto s = static_cast<store::ReviewStatus>(status);
+  session_.project().setReview(session_.sequenceId(), session_.currentScan(), s,
+                               session_.property("author").toString().toStdString(),
+                               comment_->text().toStdString());
+  status_->setText(tr("Scan %1: %2").arg(session_.currentScan()).arg(statusName(s)));
+  emit reviewChanged();
+  showMetrics();
+}
+
+}  // namespace dynalabel::ui

@@ -1,0 +1,46 @@
+#pragma once
+// IoU review: metrics of one label set against another per scan (table sortable worst first,
+// plot over the sequence), a click jumps to the scan, and review actions for the shown scan.
+#include <QDockWidget>
+
+class QComboBox;
+class QTableWidget;
+class QLineEdit;
+class QLabel;
+class QChartView;
+
+namespace dynalabel::ui {
+
+class ProjectSession;
+
+class ReviewDock : public QDockWidget {
+  Q_OBJECT
+ public:
+  explicit ReviewDock(ProjectSession& session, QWidget* parent = nullptr);
+  /// Shows the stored metrics of the chosen pair (after an evaluation job finished).
+  void showMetrics();
+  std::int64_t predSet() const;
+  std::int64_t truthSet() const;
+  int rows() const;
+
+ signals:
+  void evaluateRequested(std::int64_t pred, std::int64_t truth);
+  void scoresChanged(const std::vector<double>& iou);
+  void reviewChanged();
+
+ private:
+  void refreshSets();
+  void review(int status);
+
+  ProjectSession& session_;
+  QComboBox* pred_ = nullptr;
+  QComboBox* truth_ = nullptr;
+  QTableWidget* table_ = nullptr;
+  QChartView* chart_ = nullptr;
+  QLabel* summary_ = nullptr;
+  QLineEdit* comment_ = nullptr;
+  QLabel* status_ = nullptr;
+  bool user_chose_ = false;
+};
+
+}  // namespace dynalabel::ui

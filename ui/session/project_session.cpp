@@ -1,0 +1,242 @@
+#include "ui/session/project_session.hpp"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+#include "core/common/error.hpp"
+#include "ui/app_settings.hpp"
+#include "ui/session/edit_command.hpp"
+
+namespace dynalabel::ui {
+
+ProjectSession::ProjectSession(QObject* parent) : QObject(parent) {
+  setProperty("author", AppSettings::author());
+}
+
+ProjectSession::~ProjectSession() = default;
+
+void ProjectSession::openProject(const QString& path, bool create) {
+  auto project = std::make_unique<store::Project>(
+      path.toStdString(), create ? store::Project::Mode::CreateOrOpen : store::Project::Mode::Open);
+  closeProject();
+  project_ = std::move(project);
+  AppSettings::addRecentProject(QFileInfo(path).absoluteFilePath());
+  emit projectChanged();
+  const auto sequences = project_->sequences();
+  if (!sequences.empty()) selectSequence(sequences.front().id);
+}
+
+void ProjectSession::closeProject() {
+  undo_stack_.clear();
+  cache_.reset();
+  sequence_.reset();
+  project_.reset();
+  scan_.reset();
+  labels_.clear();
+  compare_labels_.clear();
+  flags_.clear();
+  sequence_id_ = shown_set_ = 0;
+  compare_set_.reset();
+  edit_set_.reset();
+  current_scan_ = 0;
+  selection_ = {};
+  emit projectChanged();
+}
+
+QString ProjectSession::projectPath() const {
+  return project_ ? QString::fromStdString(project_->path()) : QString();
+}
+
+std::int64_t ProjectSession::addSequence(const QString& path, const QString& location,
+                                         bool import_labels) {
+  const auto sequence = openSequence(path.toStdString());
+  const std::int64_t id = project_->addSequence(*sequence, location.toStdString());
+  if (import_labels && sequence->info().labelled_scans > 0 && project_->labelSets(id).empty()) {
+    const auto set =
+        project_->createLabelSet(id, store::LabelSetKind::GroundTruth, "ground truth", "import",
+                                 "{\"imported_from\":\"" + sequence->info().path + "\"}");
+    for (std::size_t i = 0; i < sequence->size(); ++i)
+      if (auto l = sequence->readLabels(i)) project_->storeLabels(set, i, *l);
+  }
+  selectSequence(id);
+  return id;
+}
+
+void ProjectSession::selectSequence(std::int64_t id) {
+  const auto record = project_->sequence(id);
+  sequence_ = openSequence(record.path);
+  cache_ = std::make_unique<ScanCache>(sequence_);
+  sequence_id_ = id;
+  current_scan_ = 0;
+  shown_set_ = 0;
+  compare_set_.reset();
+  edit_set_.reset();
+  // Show the newest editable work: a manual set, else an automatic one, else anything.
+  const auto sets = project_->labelSets(id);
+  for (const auto& s : sets)
+    if (s.kind == store::LabelSetKind::Auto || s.kind == store::LabelSetKind::Model)
+      shown_set_ = s.id;
+  for (const auto& s : sets)
+    if (s.kind == store::LabelSetKind::Manual) shown_set_ = s.id;
+  if (shown_set_ == 0 && !sets.empty()) shown_set_ = sets.front().id;
+  rebuildUndoStack();
+  emit sequenceChanged();
+  emit setsChanged();
+  setScan(0);
+}
+
+std::size_t ProjectSession::scanCount() const {
+  return sequence_ ? sequence_->size() : 0;
+}
+const Sequence* ProjectSession::sequence() const {
+  return sequence_.get();
+}
+
+void ProjectSession::setShownSet(std::int64_t id) {
+  if (id == shown_set_) return;
+  shown_set_ = id;
+  edit_set_.reset();
+  rebuildUndoStack();
+  loadLabels();
+  emit setsChanged();
+  emit labelsChanged();
+}
+
+void ProjectSession::setCompareSet(std::optional<std::int64_t> id) {
+  compare_set_ = id;
+  loadLabels();
+  emit setsChanged();
+  emit labelsChanged();
+}
+
+void ProjectSession::refreshSets() {
+  emit setsChanged();
+}
+
+void ProjectSession::setScan(std::size_t index) {
+  if (!cache_ || index >= scanCount()) return;
+  try {
+    scan_ = cache_->get(index);
+  } catch (const std::exception& e) {
+    emit errorOccurred(QString::fromUtf8(e.what()));
+    return;
+  }
+  current_scan_ = index;
+  selection_ = {};
+  loadLabels();
+  cache_->prefetch(index);
+  emit scanChanged(index);
+  emit labelsChanged();
+}
+
+void ProjectSession::loadLabels() {
+  labels_.clear();
+  compare_labels_.clear();
+  flags_.clear();
+  if (!project_ || !scan_) return;
+  const std::size_t n = scan_->scan.size();
+  auto fetch = [&](std::int64_t set) {
+    auto l = project_->loadLabels(set, current_scan_);
+    return (l && l->size() == n) ? *l : Labels();
+  };
+  const std::int64_t shown = edit_set_ ? *edit_set_ : shown_set_;
+  if (shown) labels_ = fetch(shown);
+  if (compare_set_) compare_labels_ = fetch(*compare_set_);
+  // Diagnostics come from the automatic set the shown labels descend from.
+  for (std::optional<std::int64_t> s = shown ? std::optional<std::int64_t>(shown) : std::nullopt;
+       s;) {
+    if (auto f = project_->loadFlags(*s, current_scan_)) {
+      if (f->size() == n) flags_ = std::move(*f);
+      break;
+    }
+    s = project_->labelSet(*s).parent_id;
+  }
+}
+
+void ProjectSession::setTargetLabel(Label l) {
+  target_label_ = l;
+  emit targetLabelChanged();
+}
+
+std::int64_t ProjectSession::ensureEditSet() {
+  if (edit_set_) return *edit_set_;
+  if (shown_set_ == 0) fail("choose a label set to edit (or run the labeler) first");
+  const auto shown = project_->labelSet(shown_set_);
+  if (shown.kind == store::LabelSetKind::Manual) {
+    edit_set_ = shown_set_;
+  } else {
+    edit_set_ = project_->createManualSet(shown_set_, property("author").toString().toStdString());
+    shown_set_ = *edit_set_;
+    emit setsChanged();
+  }
+  return *edit_set_;
+}
+
+void ProjectSession::applyLabel(const std::vector<std::uint32_t>& points, Label label,
+                                const QString& description) {
+  if (!project_ || !scan_ || points.empty()) return;
+  try {
+    const std::int64_t set = ensureEditSet();
+    undo_stack_.push(new EditCommand(*this, set, current_scan_, points, label, description));
+  } catch (const std::exception& e) {
+    emit errorOccurred(QString::fromUtf8(e.what()));
+  }
+}
+
+void ProjectSession::labelsChangedExternally(std::size_t scan) {
+  if (scan != current_scan_) {
+    setScan(scan);  // show the scan whose labels the undo or redo changed
+    return;
+  }
+  loadLabels();
+  emit labelsChanged();
+}
+
+void ProjectSession::rebuildUndoStack() {
+  undo_stack_.clear();
+  if (!project_ || shown_set_ == 0) return;
+  const auto set = project_->labelSet(shown_set_);
+  if (set.kind != store::LabelSetKind::Manual) return;
+  edit_set_ = shown_set_;
+  const auto history = project_->history(shown_set_);
+  EditCommand::replaying = true;
+  int applied = 0;
+  for (const auto& e : history) {
+    undo_stack_.push(
+        new EditCommand(*this, shown_set_, e.id, e.scan,
+                        QString::fromStdString(e.description + " (" + e.author + ")")));
+    if (!e.undone) ++applied;
+  }
+  undo_stack_.setIndex(applied);
+  undo_stack_.setClean();
+  EditCommand::replaying = false;
+}
+
+void ProjectSession::setSelection(Selection s) {
+  selection_ = std::move(s);
+  emit selectionChanged();
+}
+
+void ProjectSession::setClassHidden(std::uint16_t cls, bool hidden) {
+  if (hidden)
+    hidden_classes_.insert(cls);
+  else
+    hidden_classes_.erase(cls);
+  emit filtersChanged();
+}
+
+void ProjectSession::setHeightFilter(float lo, float hi) {
+  height_filter_ = {lo, hi};
+  emit filtersChanged();
+}
+
+bool ProjectSession::visible(std::size_t i) const {
+  if (!scan_ || i >= scan_->scan.size()) return false;
+  if (!hidden_classes_.empty() && i < labels_.size() &&
+      hidden_classes_.count(label::classOf(labels_[i])))
+    return false;
+  const float z = scan_->world[i].z();
+  return z >= height_filter_.first && z <= height_filter_.second;
+}
+
+}  // namespace dynalabel::ui

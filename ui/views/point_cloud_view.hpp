@@ -1,0 +1,96 @@
+#pragma once
+// The VTK 3D view: the shown scan coloured like the range image (labels, intensity, height,
+// range or the difference of two sets), or the last N scans aggregated in the world frame with
+// moving points red and static grey (the paper's map figures), and the sensor's trajectory.
+// The labeling tools work here too, on the points' screen positions. While the camera moves an
+// aggregated cloud is shown voxel-downsampled (at most 300k points), in full when it rests.
+#include <vector>
+
+#include <vtkSmartPointer.h>
+#include <QTimer>
+
+#include "ui/label_colors.hpp"
+#include "ui/views/camera_controller.hpp"
+#include "ui/views/range_image_view.hpp"
+#include "ui/views/vtk_render_widget.hpp"
+
+class vtkActor;
+class vtkActor2D;
+class vtkPolyData;
+class vtkUnsignedCharArray;
+
+namespace dynalabel::ui {
+
+class ProjectSession;
+
+class PointCloudView : public VtkRenderWidget {
+  Q_OBJECT
+ public:
+  explicit PointCloudView(ProjectSession& session, QWidget* parent = nullptr);
+  ~PointCloudView() override;
+
+  void setColorMode(ColorMode mode);
+  void setTool(Tool tool);
+  void setBrushRadius(int pixels) { brush_radius_ = pixels; }
+  void setPointSize(int size);
+  /// 1: the shown scan; more: that many scans up to the shown one, in the world frame.
+  void setAggregation(int scans);
+  int aggregation() const { return aggregate_; }
+  void setCameraPreset(CameraPreset preset);
+  void setShowTrajectory(bool show);
+
+  /// Renders `frames` frames while turning the camera; frames per second.
+  double measureFrameRate(int frames);
+  std::size_t shownPoints() const;
+  bool showingLevelOfDetail() const { return lod_active_; }
+  /// Widget position of a point of the shown scan (for tests driving the tools).
+  QPointF widgetPosition(std::size_t point);
+  double lastUpdateMs() const { return last_update_ms_; }
+
+ protected:
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+
+ private:
+  void rebuild();
+  void recolor();
+  void buildAggregate();
+  void updateTrajectory();
+  void updateOverlay();
+  void beginInteraction();
+  void endInteraction();
+  void projectPoints();
+  std::vector<std::uint32_t> pickBrush(const QPointF& p) const;
+  std::vector<std::uint32_t> pickPolygon(const QPolygonF& poly) const;
+  std::int64_t nearestPoint(const QPointF& p, double max_pixels) const;
+
+  ProjectSession& session_;
+  ColorMode mode_ = ColorMode::Labels;
+  Tool tool_ = Tool::Navigate;
+  int brush_radius_ = 12;
+  int aggregate_ = 1;
+  CameraPreset preset_ = CameraPreset::Orbit;
+  bool camera_placed_ = false;
+  CameraController camera_;
+
+  vtkSmartPointer<vtkPolyData> cloud_, lod_cloud_, trajectory_, overlay_;
+  vtkSmartPointer<vtkUnsignedCharArray> colors_;
+  vtkSmartPointer<vtkActor> cloud_actor_, trajectory_actor_, sensor_actor_;
+  vtkSmartPointer<vtkActor2D> overlay_actor_;
+  std::vector<std::uint32_t> vertex_point_;  ///< single-scan mode: vertex -> point index
+  std::vector<std::int32_t> point_vertex_;   ///< point index -> vertex or -1 (hidden)
+  bool lod_active_ = false;
+  QTimer rest_timer_;
+
+  // Interaction
+  Qt::MouseButton button_ = Qt::NoButton;
+  QPoint last_;
+  bool stroking_ = false;
+  QPolygonF stroke_;
+  std::vector<QPointF> screen_;  ///< per point, widget coordinates (NaN when behind)
+  double last_update_ms_ = 0.0;
+};
+
+}  // namespace dynalabel::ui
