@@ -7,8 +7,9 @@ add_executable(dynalabel-cli
   cli/command_eval.cpp
   cli/command_import.cpp
   cli/command_export.cpp
+  cli/command_learning.cpp
 )
-target_link_libraries(dynalabel-cli PRIVATE dynalabel_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(dynalabel-cli PRIVATE dynalabel_core dynalabel_learning CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dynalabel-cli PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")
 dynalabel_set_warnings(dynalabel-cli)
 install(TARGETS dynalabel-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

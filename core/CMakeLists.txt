@@ -76,3 +76,15 @@ target_link_libraries(dynalabel_core
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp nanoflann::nanoflann Ceres::ceres SQLite::SQLite3 PkgConfig::ZSTD)
 dynalabel_set_warnings(dynalabel_core)
+
+# 3D-MiniNet on libtorch, kept apart: its headers are heavy.
+add_library(dynalabel_learning STATIC
+  learning/mininet.cpp
+  learning/network_input.cpp
+  learning/model_file.cpp
+  learning/trainer.cpp
+  learning/predictor.cpp
+)
+target_link_libraries(dynalabel_learning PUBLIC dynalabel_core ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+target_precompile_headers(dynalabel_learning PRIVATE <torch/torch.h>)
+dynalabel_set_warnings(dynalabel_learning)

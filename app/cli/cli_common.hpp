@@ -40,5 +40,7 @@ void addLabelCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addImportCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
+void addTrainCommand(CLI::App& app);
+void addInferCommand(CLI::App& app);
 
 }  // namespace dynalabel::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   dynalabel::cli::addEvalCommand(app);
   dynalabel::cli::addImportCommand(app);
   dynalabel::cli::addExportCommand(app);
+  dynalabel::cli::addTrainCommand(app);
+  dynalabel::cli::addInferCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,168 @@
+// train / infer: 3D-MiniNet trained on label sets of a project and run on a sequence.
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/cli_common.hpp"
+#include "core/common/error.hpp"
+#include "core/learning/predictor.hpp"
+#include "core/learning/trainer.hpp"
+#include "core/scan/sequence.hpp"
+#include "core/store/project.hpp"
+
+namespace dynalabel::cli {
+namespace {
+
+std::vector<std::int64_t> parseIds(const std::string& list, const char* what) {
+  std::vector<std::int64_t> ids;
+  std::size_t pos = 0;
+  while (pos < list.size()) {
+    std::size_t end = list.find(',', pos);
+    if (end == std::string::npos) end = list.size();
+    try {
+      ids.push_back(std::stoll(list.substr(pos, end - pos)));
+    } catch (const std::exception&) {
+      fail(std::string(what) + ": expected label set ids like 3,4,7");
+    }
+    pos = end + 1;
+  }
+  return ids;
+}
+
+}  // namespace
+
+void addTrainCommand(CLI::App& app) {
+  struct Options {
+    std::string project, train_sets, val_sets, variant = "small", out;
+    learning::TrainConfig config;
+    bool json = false, no_resume = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("train", "Train 3D-MiniNet on label sets of a project");
+  cmd->add_option("--project", opt->project, "Project file")->required();
+  cmd->add_option("--train-sets", opt->train_sets, "Label set ids to train on (comma separated)")
+      ->required();
+  cmd->add_option("--val-sets", opt->val_sets,
+                  "Label set ids to validate on (held out, e.g. another location)");
+  cmd->add_option("--variant", opt->variant, "full, small or tiny")->capture_default_str();
+  cmd->add_option("--epochs", opt->config.epochs, "Epochs")->capture_default_str();
+  cmd->add_option("--batch", opt->config.batch, "Batch size")->capture_default_str();
+  cmd->add_option("--learning-rate", opt->config.learning_rate, "Adam learning rate")
+      ->capture_default_str();
+  cmd->add_option("--crop", opt->config.crop_columns, "Training crop width in columns")
+      ->capture_default_str();
+  cmd->add_option("--crops-per-scan", opt->config.crops_per_scan,
+                  "Crops per training scan and epoch")
+      ->capture_default_str();
+  cmd->add_option("--max-train-scans", opt->config.max_train_scans,
+                  "Use at most this many training scans (0: all)");
+  cmd->add_option("--threads", opt->config.threads, "Threads (0: all cores)");
+  cmd->add_option("--seed", opt->config.seed, "Random seed")->capture_default_str();
+  cmd->add_flag("--no-resume", opt->no_resume, "Start over even when a matching checkpoint exists");
+  cmd->add_option("--out", opt->out, "Model file to write")->required();
+  cmd->add_flag("--json", opt->json, "Print JSON on stdout");
+  cmd->callback([opt] {
+    opt->config.variant = learning::parseVariant(opt->variant);
+    opt->config.resume = !opt->no_resume;
+    store::Project project(opt->project, store::Project::Mode::Open);
+    learning::TrainReport report;
+    {
+      ProgressPrinter progress(opt->json);
+      report = learning::trainModel(project, parseIds(opt->train_sets, "--train-sets"),
+                                    opt->val_sets.empty() ? std::vector<std::int64_t>{}
+                                                          : parseIds(opt->val_sets, "--val-sets"),
+                                    opt->config, opt->out, progress.context());
+    }
+    nlohmann::json epochs = nlohmann::json::array();
+    for (const auto& e : report.epochs)
+      epochs.push_back({{"epoch", e.epoch},
+                        {"train_loss", e.train_loss},
+                        {"val_iou", e.val_iou},
+                        {"seconds", e.seconds}});
+    const nlohmann::json result = {{"model", opt->out},
+                                   {"variant", opt->variant},
+                                   {"parameters", report.parameters},
+                                   {"train_scans", report.train_scans},
+                                   {"val_scans", report.val_scans},
+                                   {"resumed_from_epoch", report.resumed_from_epoch},
+                                   {"trivial_val_iou", report.trivial_val_iou},
+                                   {"seconds", report.seconds},
+                                   {"epochs", epochs}};
+    if (opt->json) {
+      printJson(result);
+      return;
+    }
+    std::cerr << "3D-MiniNet " << opt->variant << ": " << report.parameters << " parameters, "
+              << report.train_scans << " training scans, " << report.seconds << " s\n";
+    for (const auto& e : report.epochs)
+      std::cerr << "  epoch " << e.epoch << ": loss " << e.train_loss << ", validation IoU "
+                << e.val_iou << "\n";
+  });
+}
+
+void addInferCommand(CLI::App& app) {
+  struct Options {
+    std::string project, model;
+    std::int64_t sequence = 0;
+    learning::PredictorOptions predictor;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "infer", "Run a trained 3D-MiniNet on a sequence into a 'model' label set");
+  cmd->add_option("--project", opt->project, "Project file")->required();
+  cmd->add_option("--model", opt->model, "Model file from 'train'")->required();
+  cmd->add_option("--sequence", opt->sequence, "Sequence id in the project")->required();
+  cmd->add_flag("--knn", opt->predictor.knn, "k-NN post-processing on the 3D points");
+  cmd->add_option("--threads", opt->predictor.threads, "Threads (0: all cores)");
+  cmd->add_flag("--json", opt->json, "Print JSON on stdout");
+  cmd->callback([opt] {
+    store::Project project(opt->project, store::Project::Mode::Open);
+    const auto record = project.sequence(opt->sequence);
+    const auto sequence = openSequence(record.path);
+    const learning::Predictor predictor(opt->model, opt->predictor);
+    if (predictor.info().rows != sequence->sensor().rings ||
+        predictor.info().columns != sequence->sensor().columns)
+      fail(opt->model + ": trained on " + std::to_string(predictor.info().rows) + " x " +
+           std::to_string(predictor.info().columns) + " range images, the sequence has " +
+           std::to_string(sequence->sensor().rings) + " x " +
+           std::to_string(sequence->sensor().columns));
+    const auto model_id = project.registerModel(
+        opt->model, learning::toString(predictor.info().variant), predictor.info().training.dump());
+    const nlohmann::json params = {{"model", opt->model},
+                                   {"variant", learning::toString(predictor.info().variant)},
+                                   {"knn", opt->predictor.knn}};
+    const auto set = project.createLabelSet(opt->sequence, store::LabelSetKind::Model, "3D-MiniNet",
+                                            "dynalabel-cli", params.dump(), std::nullopt, model_id);
+    ProgressPrinter progress(opt->json);
+    const auto context = progress.context();
+    double network_seconds = 0.0;
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < sequence->size(); ++i) {
+      context.throwIfCancelled();
+      const Scan scan = sequence->readScan(i);
+      const auto start = std::chrono::steady_clock::now();
+      const auto prediction = predictor.predict(scan);
+      network_seconds += secondsSince(start);
+      for (Label l : prediction.labels) moving += label::isMoving(l);
+      project.storeLabels(set, i, prediction.labels);
+      project.storeFlags(set, i,
+                         prediction.probability);  // probabilities, for the GUI's uncertainty view
+      context.report("infer", i + 1, sequence->size());
+    }
+    const nlohmann::json result = {
+        {"label_set_id", set},
+        {"model_id", model_id},
+        {"scans", sequence->size()},
+        {"moving_points", moving},
+        {"seconds_per_scan",
+         network_seconds / static_cast<double>(std::max<std::size_t>(1, sequence->size()))}};
+    if (opt->json)
+      printJson(result);
+    else
+      std::cerr << "label set " << set << ": " << result["seconds_per_scan"].get<double>()
+                << " s per scan\n";
+  });
+}
+
+}  // namespace dynalabel::cli

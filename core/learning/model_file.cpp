@@ -1,0 +1,67 @@
+#include "core/learning/model_file.hpp"
+
+#include <filesystem>
+
+#include <malloc.h>
+
+#include "core/common/error.hpp"
+
+namespace dynalabel::learning {
+
+void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info) {
+  torch::serialize::OutputArchive archive;
+  net->save(archive);
+  const nlohmann::json meta = {
+      {"format", "dynalabel-3d-mininet"},  {"version", 1},
+      {"variant", toString(info.variant)}, {"rows", info.rows},
+      {"columns", info.columns},           {"normalization", info.normalization.toJson()},
+      {"training", info.training}};
+  archive.write("dynalabel_metadata", c10::IValue(meta.dump()));
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
+  if (!std::filesystem::exists(path)) failInFile(path, "no such model file");
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const std::exception&) {
+    failInFile(path, "not a model file (cannot be read as a torch archive)");
+  }
+  c10::IValue meta_value;
+  if (!archive.try_read("dynalabel_metadata", meta_value) || !meta_value.isString())
+    failInFile(path, "not a dynalabel 3D-MiniNet model (no metadata)");
+  try {
+    const auto meta = nlohmann::json::parse(meta_value.toStringRef());
+    if (meta.value("format", "") != "dynalabel-3d-mininet")
+      failInFile(path, "not a dynalabel 3D-MiniNet model");
+    info.variant = parseVariant(meta.at("variant").get<std::string>());
+    info.rows = meta.at("rows").get<int>();
+    info.columns = meta.at("columns").get<int>();
+    info.normalization = Normalization::fromJson(meta.at("normalization"));
+    info.training = meta.value("training", nlohmann::json::object());
+  } catch (const nlohmann::json::exception& e) {
+    failInFile(path, std::string("damaged model metadata: ") + e.what());
+  }
+  MiniNet3D net(info.variant);
+  try {
+    net->load(archive);
+  } catch (const std::exception& e) {
+    failInFile(path, "the weights do not fit a '" + toString(info.variant) + "' 3D-MiniNet (" +
+                         std::string(e.what()).substr(0, 120) + ")");
+  }
+  return net;
+}
+
+void tuneAllocatorForTensors() {
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace dynalabel::learning

@@ -1,0 +1,30 @@
+#pragma once
+// A trained 3D-MiniNet on disk: the weights and, in the same file, what the network needs to be
+// used again (variant, input size, normalization) and how it was trained.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/learning/mininet.hpp"
+#include "core/learning/network_input.hpp"
+
+namespace dynalabel::learning {
+
+struct ModelInfo {
+  Variant variant = Variant::Small;
+  int rows = 64;
+  int columns = 2048;
+  Normalization normalization;
+  nlohmann::json training = nlohmann::json::object();  ///< sets, parameters, metrics
+};
+
+void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info);
+/// Throws Error naming the file when it is missing, not a dynalabel model, or its weights do not
+/// fit the variant it claims.
+MiniNet3D loadModel(const std::string& path, ModelInfo& info);
+
+/// Keeps freed large buffers in the process instead of returning them to the system after every
+/// layer: on CPUs this halves the time of a forward pass (page faults otherwise dominate).
+void tuneAllocatorForTensors();
+
+}  // namespace dynalabel::learning

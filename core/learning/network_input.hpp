@@ -1,0 +1,42 @@
+#pragma once
+// What 3D-MiniNet sees of a scan: its range image with five channels (x, y, z, intensity,
+// range, normalized), a validity mask, and the per-pixel training target.
+#include <array>
+
+#include <torch/torch.h>
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/scan/labels.hpp"
+#include "core/scan/range_image.hpp"
+#include "core/scan/scan.hpp"
+
+namespace dynalabel::learning {
+
+/// Per-channel mean and standard deviation of the training images (stored with the model).
+struct Normalization {
+  std::array<float, 5> mean{0, 0, 0, 0, 0};
+  std::array<float, 5> std{1, 1, 1, 1, 1};
+  nlohmann::json toJson() const;
+  static Normalization fromJson(const nlohmann::json& j);
+};
+
+struct NetworkInput {
+  torch::Tensor image;  ///< [5, H, W] float, normalized, 0 where empty
+  torch::Tensor mask;   ///< [1, H, W] float, 1 where a point is
+  RangeImage pixels;    ///< which point each pixel shows
+};
+
+/// The raw (unnormalized) channels of a scan; `normalization` is applied when given.
+NetworkInput makeInput(const Scan& scan, int rows, int cols, const Normalization* normalization);
+/// Per pixel: 1 moving, 0 static, -100 ignored (no point, or unlabeled).
+torch::Tensor makeTarget(const Labels& labels, const RangeImage& pixels);
+/// Mean and standard deviation of the raw channels over the valid pixels of some scans.
+Normalization estimateNormalization(const std::vector<NetworkInput>& raw_inputs);
+
+inline constexpr std::int64_t kIgnore = -100;
+
+/// Mirrors images left-right: the column order reverses, the azimuth changes sign, so y does too.
+void flipHorizontally(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target,
+                      const Normalization& n);
+
+}  // namespace dynalabel::learning

@@ -1,0 +1,41 @@
+#pragma once
+// Running a trained 3D-MiniNet on scans: moving/static per point with its probability; points
+// hidden behind a closer point of the same pixel take that pixel's prediction, unless the k-NN
+// post-processing (range-image neighbourhood, as in RangeNet++) is on, which also cleans edges.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/learning/model_file.hpp"
+#include "core/scan/labels.hpp"
+#include "core/scan/scan.hpp"
+
+namespace dynalabel::learning {
+
+struct Prediction {
+  Labels labels;                          ///< 251 moving, 9 static, 0 no return
+  std::vector<std::uint8_t> probability;  ///< moving probability x 255 per point
+};
+
+struct PredictorOptions {
+  int threads = 0;
+  bool knn = false;  ///< k-NN post-processing on the 3D points
+  int knn_k = 5;
+  int knn_window = 5;  ///< pixels around each point searched
+  float knn_cutoff_m = 1.0f;
+};
+
+class Predictor {
+ public:
+  Predictor(const std::string& model_path, PredictorOptions options = {});
+  Prediction predict(const Scan& scan) const;
+  const ModelInfo& info() const { return info_; }
+  std::int64_t parameters() const;
+
+ private:
+  ModelInfo info_;
+  PredictorOptions options_;
+  mutable MiniNet3D net_{nullptr};
+};
+
+}  // namespace dynalabel::learning

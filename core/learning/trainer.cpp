@@ -1,0 +1,302 @@
+#include "core/learning/trainer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+#include "core/common/parallel.hpp"
+#include "core/learning/model_file.hpp"
+#include "core/learning/network_input.hpp"
+#include "core/scan/sequence.hpp"
+#include "core/store/project.hpp"
+
+namespace dynalabel::learning {
+namespace F = torch::nn::functional;
+
+namespace {
+
+/// Kept compact in memory: half-precision channels, int8 targets (-1 ignored).
+struct Sample {
+  torch::Tensor image, mask, target;  ///< [5,H,W] half, [1,H,W] half, [H,W] int8
+  torch::Tensor floatImage() const { return image.to(torch::kFloat); }
+  torch::Tensor floatMask() const { return mask.to(torch::kFloat); }
+  torch::Tensor longTarget() const {
+    torch::Tensor t = target.to(torch::kLong);
+    return t.masked_fill_(t < 0, kIgnore);
+  }
+};
+
+struct SampleRef {
+  std::int64_t set;
+  std::size_t scan;
+};
+
+/// Loads the labelled scans of the given sets (raw channels; normalized later).
+std::vector<Sample> loadSamples(store::Project& project, const std::vector<std::int64_t>& sets,
+                                std::size_t limit, const jobs::JobContext& context,
+                                const std::string& stage, int& rows, int& cols) {
+  std::vector<std::pair<std::string, SampleRef>> refs;
+  for (auto set : sets) {
+    const auto record = project.labelSet(set);
+    const auto sequence = project.sequence(record.sequence_id);
+    for (std::size_t i = 0; i < sequence.scans; ++i) refs.push_back({sequence.path, {set, i}});
+  }
+  if (limit > 0 && refs.size() > limit) {
+    // Evenly spread over the sets, not the first scans of the first one.
+    std::vector<std::pair<std::string, SampleRef>> picked;
+    for (std::size_t k = 0; k < limit; ++k) picked.push_back(refs[k * refs.size() / limit]);
+    refs = picked;
+  }
+  std::map<std::string, std::unique_ptr<Sequence>> open;
+  std::vector<Sample> out;
+  for (std::size_t k = 0; k < refs.size(); ++k) {
+    context.throwIfCancelled();
+    const auto& [path, ref] = refs[k];
+    auto& seq = open[path];
+    if (!seq) seq = openSequence(path);
+    rows = seq->sensor().rings;
+    cols = seq->sensor().columns;
+    const auto labels = project.loadLabels(ref.set, ref.scan);
+    if (!labels) continue;
+    const Scan scan = seq->readScan(ref.scan);
+    if (labels->size() != scan.size()) continue;
+    NetworkInput in = makeInput(scan, rows, cols, nullptr);
+    torch::Tensor target = makeTarget(*labels, in.pixels);
+    target.masked_fill_(target == kIgnore, -1);
+    out.push_back({in.image, in.mask, target.to(torch::kChar)});
+    context.report(stage, k + 1, refs.size());
+  }
+  return out;
+}
+
+void normalize(std::vector<Sample>& samples, const Normalization& n) {
+  for (auto& s : samples) {
+    for (int ch = 0; ch < 5; ++ch) s.image[ch].sub_(n.mean[ch]).div_(n.std[ch]).mul_(s.mask[0]);
+    s.image = s.image.to(torch::kHalf);
+    s.mask = s.mask.to(torch::kHalf);
+  }
+}
+
+struct Counts {
+  double tp = 0, fp = 0, fn = 0;
+  double iou() const { return tp + fp + fn > 0 ? tp / (tp + fp + fn) : 1.0; }
+};
+
+Counts evaluate(MiniNet3D& net, const std::vector<Sample>& samples) {
+  torch::NoGradGuard no_grad;
+  net->eval();
+  Counts c;
+  for (const auto& s : samples) {
+    const torch::Tensor logits =
+        net->forward(s.floatImage().unsqueeze(0), s.floatMask().unsqueeze(0));
+    const torch::Tensor pred = logits.argmax(1).squeeze(0);
+    const torch::Tensor target = s.longTarget();
+    const torch::Tensor valid = target != kIgnore;
+    const torch::Tensor p = (pred == 1) & valid, t = (target == 1) & valid;
+    c.tp += (p & t).sum().item<double>();
+    c.fp += (p & ~t).sum().item<double>();
+    c.fn += (~p & t).sum().item<double>();
+  }
+  net->train();
+  return c;
+}
+
+}  // namespace
+
+nlohmann::json TrainConfig::toJson() const {
+  return {{"variant", toString(variant)},
+          {"epochs", epochs},
+          {"learning_rate", learning_rate},
+          {"batch", batch},
+          {"crop_columns", crop_columns},
+          {"crops_per_scan", crops_per_scan},
+          {"label_smoothing", label_smoothing},
+          {"flip_probability", flip_probability},
+          {"seed", seed},
+          {"max_train_scans", max_train_scans},
+          {"class_weighting", class_weighting}};
+}
+
+TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>& train_sets,
+                       const std::vector<std::int64_t>& val_sets, const TrainConfig& config,
+                       const std::string& out_model, const jobs::JobContext& context) {
+  if (train_sets.empty()) fail("choose at least one label set to train on");
+  if (config.epochs < 1 || config.batch < 1 || config.crop_columns < 16 ||
+      config.crop_columns % 16 != 0)
+    fail("epochs and batch must be positive, crop columns a positive multiple of 16");
+  tuneAllocatorForTensors();
+  torch::set_num_threads(resolveThreads(config.threads));
+  torch::manual_seed(config.seed);
+  const auto start = std::chrono::steady_clock::now();
+  TrainReport report;
+  int rows = 64, cols = 2048;
+  std::vector<Sample> train = loadSamples(project, train_sets, config.max_train_scans, context,
+                                          "load training scans", rows, cols);
+  std::vector<Sample> val =
+      loadSamples(project, val_sets, 0, context, "load validation scans", rows, cols);
+  if (train.empty()) fail("the training sets have no labelled scans");
+  if (config.crop_columns > cols)
+    fail("crop wider than the scans (" + std::to_string(cols) + " columns)");
+  std::vector<NetworkInput> sample_inputs;
+  for (std::size_t k = 0; k < train.size(); k += std::max<std::size_t>(1, train.size() / 50))
+    sample_inputs.push_back({train[k].image, train[k].mask, RangeImage()});
+  const Normalization norm = estimateNormalization(sample_inputs);
+  normalize(train, norm);
+  normalize(val, norm);
+  report.train_scans = train.size();
+  report.val_scans = val.size();
+
+  MiniNet3D net(config.variant);
+  report.parameters = net->parameterCount();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
+  const std::string checkpoint = out_model + ".checkpoint";
+  int first_epoch = 1;
+  if (config.resume && std::filesystem::exists(checkpoint)) {
+    try {
+      torch::serialize::InputArchive archive;
+      archive.load_from(checkpoint);
+      c10::IValue meta;
+      archive.read("config", meta);
+      if (meta.toStringRef() == config.toJson().dump()) {
+        net->load(archive);
+        torch::serialize::InputArchive opt;
+        archive.read("optimizer", opt);
+        optimizer.load(opt);
+        c10::IValue epoch;
+        archive.read("epoch", epoch);
+        first_epoch = static_cast<int>(epoch.toInt()) + 1;
+        report.resumed_from_epoch = first_epoch - 1;
+      }
+    } catch (const std::exception&) {
+      first_epoch = 1;  // an unreadable checkpoint: start over
+    }
+  }
+  // A trivial predictor for comparison: everything moving.
+  {
+    Counts all;
+    for (const auto& s : val) {
+      const torch::Tensor t = s.longTarget();
+      all.tp += (t == 1).sum().item<double>();
+      all.fp += (t == 0).sum().item<double>();
+    }
+    report.trivial_val_iou = val.empty() ? 0.0 : all.iou();
+  }
+
+  torch::Tensor class_weights = torch::ones({kClasses});
+  if (config.class_weighting) {
+    double counts[kClasses] = {0, 0};
+    for (const auto& s : train)
+      for (int c = 0; c < kClasses; ++c) counts[c] += (s.target == c).sum().item<double>();
+    const double total = counts[0] + counts[1];
+    for (int c = 0; c < kClasses; ++c)
+      class_weights[c] = 1.0 / std::sqrt(std::max(counts[c], 1.0) / total);
+    class_weights = class_weights / class_weights.mean();
+  }
+  std::mt19937_64 rng(config.seed);
+  net->train();
+  const std::size_t crops =
+      train.size() * static_cast<std::size_t>(std::max(1, config.crops_per_scan));
+  const std::size_t steps =
+      (crops + static_cast<std::size_t>(config.batch) - 1) / static_cast<std::size_t>(config.batch);
+  for (int epoch = first_epoch; epoch <= config.epochs; ++epoch) {
+    const auto epoch_start = std::chrono::steady_clock::now();
+    std::vector<std::size_t> order(crops);
+    for (std::size_t k = 0; k < crops; ++k) order[k] = k % train.size();
+    std::shuffle(order.begin(), order.end(), rng);
+    double loss_sum = 0.0;
+    for (std::size_t step = 0; step < steps; ++step) {
+      context.throwIfCancelled();
+      std::vector<torch::Tensor> images, masks, targets;
+      for (std::size_t b = 0; b < static_cast<std::size_t>(config.batch); ++b) {
+        const std::size_t k = step * static_cast<std::size_t>(config.batch) + b;
+        if (k >= crops) break;
+        const Sample& s = train[order[k]];
+        const std::int64_t offset = std::uniform_int_distribution<std::int64_t>(0, cols - 1)(rng);
+        // A crop anywhere around the sweep (the image wraps at its ends).
+        auto crop = [&](const torch::Tensor& t) {
+          return t.roll({-offset}, {-1}).narrow(-1, 0, config.crop_columns);
+        };
+        torch::Tensor image = crop(s.image).to(torch::kFloat),
+                      mask = crop(s.mask).to(torch::kFloat);
+        torch::Tensor target = crop(s.target).to(torch::kLong);
+        target.masked_fill_(target < 0, kIgnore);
+        if (std::uniform_real_distribution<double>(0, 1)(rng) < config.flip_probability)
+          flipHorizontally(image, mask, target, norm);
+        images.push_back(image);
+        masks.push_back(mask);
+        targets.push_back(target);
+      }
+      const torch::Tensor logits = net->forward(torch::stack(images), torch::stack(masks));
+      const torch::Tensor loss = F::cross_entropy(logits, torch::stack(targets),
+                                                  F::CrossEntropyFuncOptions()
+                                                      .ignore_index(kIgnore)
+                                                      .label_smoothing(config.label_smoothing)
+                                                      .weight(class_weights));
+      optimizer.zero_grad();
+      loss.backward();
+      optimizer.step();
+      loss_sum += loss.item<double>();
+      context.report(
+          "epoch " + std::to_string(epoch) + "/" + std::to_string(config.epochs), step + 1, steps,
+          "loss " + std::to_string(loss_sum / static_cast<double>(step + 1)).substr(0, 6));
+    }
+    EpochReport e;
+    e.epoch = epoch;
+    e.train_loss = loss_sum / static_cast<double>(steps);
+    if (!val.empty()) {
+      const Counts c = evaluate(net, val);
+      e.val_iou = c.iou();
+      e.val_precision = c.tp + c.fp > 0 ? c.tp / (c.tp + c.fp) : 1.0;
+      e.val_recall = c.tp + c.fn > 0 ? c.tp / (c.tp + c.fn) : 1.0;
+    }
+    e.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
+    report.epochs.push_back(e);
+    context.report("validation", static_cast<std::size_t>(epoch),
+                   static_cast<std::size_t>(config.epochs),
+                   "IoU " + std::to_string(e.val_iou).substr(0, 5));
+    torch::serialize::OutputArchive archive;
+    net->save(archive);
+    torch::serialize::OutputArchive opt;
+    optimizer.save(opt);
+    archive.write("optimizer", opt);
+    archive.write("config", c10::IValue(config.toJson().dump()));
+    archive.write("epoch", c10::IValue(static_cast<std::int64_t>(epoch)));
+    archive.save_to(checkpoint + ".tmp");
+    std::filesystem::rename(checkpoint + ".tmp", checkpoint);
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  ModelInfo info;
+  info.variant = config.variant;
+  info.rows = rows;
+  info.columns = cols;
+  info.normalization = norm;
+  nlohmann::json epochs = nlohmann::json::array();
+  for (const auto& e : report.epochs)
+    epochs.push_back({{"epoch", e.epoch},
+                      {"train_loss", e.train_loss},
+                      {"val_iou", e.val_iou},
+                      {"val_precision", e.val_precision},
+                      {"val_recall", e.val_recall},
+                      {"seconds", e.seconds}});
+  info.training = {{"config", config.toJson()},
+                   {"train_sets", train_sets},
+                   {"val_sets", val_sets},
+                   {"train_scans", train.size()},
+                   {"val_scans", val.size()},
+                   {"epochs", epochs},
+                   {"parameters", report.parameters},
+                   {"seconds", report.seconds},
+                   {"trivial_val_iou", report.trivial_val_iou}};
+  saveModel(out_model, net, info);
+  project.registerModel(out_model, toString(config.variant), info.training.dump());
+  return report;
+}
+
+}  // namespace dynalabel::learning

@@ -1,0 +1,76 @@
+// A short real training: 3D-MiniNet (tiny) on automatic labels of two simulated sequences,
+// validated and evaluated on a third one's ground truth. It must lower its loss and beat a
+// trivial predictor; inference stores a 'model' label set with probabilities.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/store/project.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace dynalabel {
+namespace {
+using nlohmann::json;
+using test::runCli;
+
+json runJson(const std::vector<std::string>& args) {
+  const auto r = runCli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? json::parse(r.out) : json{};
+}
+
+TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
+  test::TempDir tmp;
+  const std::string project = (tmp / "p.dlproj").string();
+  std::vector<std::int64_t> auto_sets;
+  for (const auto& [scenario, seed] : {std::pair{"crowd", "31"}, std::pair{"mixed", "32"}}) {
+    const std::string dir = (tmp / scenario).string();
+    runJson({"simulate", "--out", dir, "--scenario", scenario, "--scans", "30", "--seed", seed,
+             "--json"});
+    runJson({"import", dir, "--project", project, "--location", scenario, "--json"});
+    auto_sets.push_back(runJson({"label", dir, "--project", project, "--json"})["label_set_id"]);
+  }
+  const std::string held_out = (tmp / "held-out").string();
+  runJson({"simulate", "--out", held_out, "--scenario", "crowd", "--scans", "15", "--seed", "33",
+           "--json"});
+  const json imported = runJson({"import", held_out, "--project", project, "--location",
+                                 "elsewhere", "--labels-as", "ground_truth", "--json"});
+  const std::string truth = std::to_string(imported["label_set_id"].get<std::int64_t>());
+  const std::string model = (tmp / "tiny.pt").string();
+  const json trained =
+      runJson({"train", "--project", project, "--train-sets",
+               std::to_string(auto_sets[0]) + "," + std::to_string(auto_sets[1]), "--val-sets",
+               truth, "--variant", "tiny", "--epochs", "6", "--crops-per-scan", "2",
+               "--learning-rate", "0.001", "--out", model, "--json"});
+  ASSERT_EQ(trained["epochs"].size(), 6u);
+  const auto& epochs = trained["epochs"];
+  EXPECT_LT(epochs.back()["train_loss"].get<double>(), epochs.front()["train_loss"].get<double>());
+  double best = 0.0;
+  for (const auto& e : epochs) best = std::max(best, e["val_iou"].get<double>());
+  std::cout << "short training: loss " << epochs.front()["train_loss"] << " -> "
+            << epochs.back()["train_loss"] << ", best validation IoU " << best << " (trivial "
+            << trained["trivial_val_iou"] << ")\n";
+  EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
+
+  const json inferred =
+      runJson({"infer", "--project", project, "--model", model, "--sequence",
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+  EXPECT_GT(inferred["seconds_per_scan"].get<double>(), 0.0);
+  const json eval = runJson({"eval", "--project", project, "--pred-set",
+                             std::to_string(inferred["label_set_id"].get<std::int64_t>()),
+                             "--gt-set", truth, "--json"});
+  EXPECT_GT(eval["pooled_iou"].get<double>(), trained["trivial_val_iou"].get<double>());
+  store::Project p(project, store::Project::Mode::ReadOnly);
+  const auto set = p.labelSet(inferred["label_set_id"]);
+  EXPECT_EQ(set.kind, store::LabelSetKind::Model);
+  EXPECT_TRUE(set.model_id.has_value());
+  EXPECT_TRUE(p.loadFlags(set.id, 3).has_value());  // probabilities
+  // A model that does not fit is a clear error.
+  test::writeText(tmp / "broken.pt", "xx");
+  const auto broken = runCli(
+      {"infer", "--project", project, "--model", (tmp / "broken.pt").string(), "--sequence", "1"});
+  EXPECT_EQ(broken.exit_code, 1);
+  EXPECT_NE(broken.err.find("not a model file"), std::string::npos) << broken.err;
+}
+
+}  // namespace
+}  // namespace dynalabel

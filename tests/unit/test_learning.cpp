@@ -1,0 +1,169 @@
+// 3D-MiniNet: module shapes, parameter counts, input encoding, flips, model files.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/common/error.hpp"
+#include "core/learning/mininet.hpp"
+#include "core/learning/model_file.hpp"
+#include "core/learning/network_input.hpp"
+#include "core/learning/predictor.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace dynalabel::learning {
+namespace {
+
+TEST(MiniNet, EveryModuleHasTheExpectedShape) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor image = torch::randn({2, 5, 64, 512}), mask = torch::ones({2, 1, 64, 512});
+  ProjectionModule projection(96);
+  projection->eval();
+  EXPECT_EQ(projection(image, mask).sizes(), (std::vector<std::int64_t>{2, 96, 16, 128}));
+  SeparableBlock block(96, 4);
+  block->eval();
+  const torch::Tensor features = torch::randn({2, 96, 4, 32});
+  EXPECT_EQ(block(features).sizes(), features.sizes());
+  Downsample down(96, 96);
+  down->eval();
+  EXPECT_EQ(down(features).sizes(), (std::vector<std::int64_t>{2, 96, 2, 16}));
+  MiniNet3D net(Variant::Tiny);
+  net->eval();
+  EXPECT_EQ(net(image, mask).sizes(), (std::vector<std::int64_t>{2, 2, 64, 512}));
+  EXPECT_EQ(net(torch::randn({1, 5, 64, 2048}), torch::ones({1, 1, 64, 2048})).sizes(),
+            (std::vector<std::int64_t>{1, 2, 64, 2048}));
+  EXPECT_THROW(net(torch::randn({1, 5, 64, 500}), torch::ones({1, 1, 64, 500})), Error);
+}
+
+TEST(MiniNet, ParameterCountsAreCloseToTheReference) {
+  const std::pair<Variant, double> reference[] = {
+      {Variant::Full, 3.97e6}, {Variant::Small, 1.13e6}, {Variant::Tiny, 0.45e6}};
+  for (const auto& [variant, count] : reference) {
+    MiniNet3D net(variant);
+    const double n = static_cast<double>(net->parameterCount());
+    std::cout << toString(variant) << ": " << n / 1e6 << " M parameters (reference " << count / 1e6
+              << " M)\n";
+    EXPECT_NEAR(n / count, 1.0, 0.1) << toString(variant);
+  }
+}
+
+Scan smallScan() {
+  Scan s = test::makeTestScan(200, 3);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.ring[i] = static_cast<std::uint16_t>(i % 16);
+    s.column[i] = static_cast<std::uint16_t>((i / 16) * 3);
+  }
+  s.xyz[5].setZero();  // no return
+  return s;
+}
+
+TEST(NetworkInput, EncodesChannelsMaskAndTargets) {
+  const Scan s = smallScan();
+  const NetworkInput in = makeInput(s, 16, 64, nullptr);
+  EXPECT_EQ(in.image.sizes(), (std::vector<std::int64_t>{5, 16, 64}));
+  const int r = s.ring[7], c = s.column[7];
+  EXPECT_FLOAT_EQ(in.image[0][r][c].item<float>(), s.xyz[7].x());
+  EXPECT_FLOAT_EQ(in.image[4][r][c].item<float>(), s.range(7));
+  EXPECT_FLOAT_EQ(in.mask[0][r][c].item<float>(), 1.0f);
+  EXPECT_FLOAT_EQ(in.mask[0][s.ring[5]][s.column[5]].item<float>(), 0.0f);
+  Labels labels(s.size(), label::make(label::kStatic));
+  labels[7] = label::make(label::kMoving, 4);
+  labels[8] = label::make(label::kUnlabeled);
+  const torch::Tensor t = makeTarget(labels, in.pixels);
+  EXPECT_EQ(t[r][c].item<std::int64_t>(), 1);
+  EXPECT_EQ(t[s.ring[8]][s.column[8]].item<std::int64_t>(), kIgnore);
+  EXPECT_EQ(t[s.ring[9]][s.column[9]].item<std::int64_t>(), 0);
+  EXPECT_EQ(t[0][1].item<std::int64_t>(), kIgnore);  // an empty pixel
+}
+
+TEST(NetworkInput, FlippingMirrorsColumnsNegatesYAndUndoesItself) {
+  const Scan s = smallScan();
+  NetworkInput raw = makeInput(s, 16, 64, nullptr);
+  const Normalization n = estimateNormalization({raw});
+  NetworkInput in = makeInput(s, 16, 64, &n);
+  Labels labels(s.size(), label::make(label::kStatic));
+  torch::Tensor image = in.image.clone(), mask = in.mask.clone(),
+                target = makeTarget(labels, in.pixels);
+  const torch::Tensor image0 = image.clone(), target0 = target.clone();
+  flipHorizontally(image, mask, target, n);
+  const int r = s.ring[7], c = s.column[7];
+  const float y_raw = image[1][r][63 - c].item<float>() * n.std[1] + n.mean[1];
+  EXPECT_NEAR(y_raw, -s.xyz[7].y(), 1e-4);
+  EXPECT_NEAR(image[0][r][63 - c].item<float>(), image0[0][r][c].item<float>(),
+              1e-6);                                                     // x unchanged
+  EXPECT_EQ(image[1][s.ring[5]][63 - s.column[5]].item<float>(), 0.0f);  // empty stays empty
+  flipHorizontally(image, mask, target, n);
+  EXPECT_TRUE(torch::allclose(image, image0, 1e-5, 1e-5));
+  EXPECT_TRUE(torch::equal(target, target0));
+}
+
+TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
+  test::TempDir tmp;
+  MiniNet3D net(Variant::Tiny);
+  net->eval();
+  ModelInfo info;
+  info.variant = Variant::Tiny;
+  info.rows = 16;
+  info.columns = 64;
+  info.normalization.mean = {1, 2, 3, 4, 5};
+  info.training = {{"epochs", 3}};
+  const std::string path = (tmp / "m.pt").string();
+  saveModel(path, net, info);
+  ModelInfo back;
+  MiniNet3D loaded = loadModel(path, back);
+  loaded->eval();
+  EXPECT_EQ(back.variant, Variant::Tiny);
+  EXPECT_EQ(back.columns, 64);
+  EXPECT_EQ(back.normalization.mean[2], 3.0f);
+  EXPECT_EQ(back.training["epochs"], 3);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::randn({1, 5, 16, 64}), m = torch::ones({1, 1, 16, 64});
+  EXPECT_TRUE(torch::allclose(net(x, m), loaded(x, m)));
+
+  auto message = [](const std::string& p) {
+    ModelInfo i;
+    try {
+      loadModel(p, i);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  test::writeText(tmp / "garbage.pt", "not a model");
+  EXPECT_NE(message((tmp / "garbage.pt").string()).find("not a model file"), std::string::npos);
+  EXPECT_NE(message((tmp / "missing.pt").string()).find("no such model file"), std::string::npos);
+  // Weights of a tiny network described as a small one.
+  torch::serialize::OutputArchive archive;
+  net->save(archive);
+  archive.write("dynalabel_metadata",
+                c10::IValue(std::string(
+                    R"({"format":"dynalabel-3d-mininet","variant":"small","rows":16,"columns":64,)"
+                    R"("normalization":{"mean":[0,0,0,0,0],"std":[1,1,1,1,1]}})")));
+  archive.save_to((tmp / "wrong.pt").string());
+  EXPECT_NE(message((tmp / "wrong.pt").string()).find("do not fit a 'small'"), std::string::npos);
+}
+
+TEST(Predictor, LabelsEveryPointWithAProbability) {
+  test::TempDir tmp;
+  MiniNet3D net(Variant::Tiny);
+  ModelInfo info;
+  info.variant = Variant::Tiny;
+  info.rows = 16;
+  info.columns = 64;
+  saveModel((tmp / "m.pt").string(), net, info);
+  for (bool knn : {false, true}) {
+    PredictorOptions o;
+    o.knn = knn;
+    const Predictor predictor((tmp / "m.pt").string(), o);
+    const Scan s = smallScan();
+    const Prediction p = predictor.predict(s);
+    ASSERT_EQ(p.labels.size(), s.size());
+    EXPECT_EQ(label::classOf(p.labels[5]), label::kUnlabeled);  // no return
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (i == 5) continue;
+      EXPECT_EQ(label::isMoving(p.labels[i]), p.probability[i] > 127) << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dynalabel::learning
