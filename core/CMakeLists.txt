@@ -53,6 +53,7 @@ add_library(dynalabel_core STATIC
   sim/town.cpp
   sim/lidar_simulator.cpp
   sim/simulate_sequence.cpp
+  registration/point_kd_tree.cpp
   registration/point_to_plane_icp.cpp
   registration/trajectory_refinement.cpp
   occupancy/labeler_config.cpp
@@ -65,6 +66,15 @@ add_library(dynalabel_core STATIC
   segmentation/range_image_clustering.cpp
   segmentation/dynamic_clusters.cpp
   evaluation/segmentation_metrics.cpp
+  evaluation/trajectory_metrics.cpp
+  odometry/loam_features.cpp
+  odometry/feature_cloud_ops.cpp
+  odometry/pose_solver.cpp
+  odometry/scan_to_scan.cpp
+  odometry/feature_map.cpp
+  odometry/scan_to_map.cpp
+  odometry/loam.cpp
+  odometry/odometry_run.cpp
   store/sqlite.cpp
   store/schema.cpp
   store/label_codec.cpp

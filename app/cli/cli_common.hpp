@@ -42,5 +42,7 @@ void addImportCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addTrainCommand(CLI::App& app);
 void addInferCommand(CLI::App& app);
+void addOdometryCommand(CLI::App& app);
+void addTrajEvalCommand(CLI::App& app);
 
 }  // namespace dynalabel::cli

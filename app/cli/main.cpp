@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   dynalabel::cli::addExportCommand(app);
   dynalabel::cli::addTrainCommand(app);
   dynalabel::cli::addInferCommand(app);
+  dynalabel::cli::addOdometryCommand(app);
+  dynalabel::cli::addTrajEvalCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -37,4 +37,13 @@ Pose poseFromXyzRpy(double x, double y, double z, double roll, double pitch, dou
   return p;
 }
 
+Pose poseIncrement(const Eigen::Matrix<double, 6, 1>& xi) {
+  Pose p = Pose::Identity();
+  const Eigen::Vector3d w = xi.head<3>();
+  const double angle = w.norm();
+  if (angle > 1e-12) p.linear() = Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+  p.translation() = xi.tail<3>();
+  return p;
+}
+
 }  // namespace dynalabel

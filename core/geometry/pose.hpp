@@ -16,4 +16,8 @@ double rotationAngle(const Pose& pose);
 /// Builds a pose from translation and roll/pitch/yaw (radians, applied yaw * pitch * roll).
 Pose poseFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw);
 
+/// The small update of Gauss-Newton solvers: rotation vector xi[0..2] (radians), then the
+/// translation xi[3..5] (metres), as R(xi_w) x + xi_t.
+Pose poseIncrement(const Eigen::Matrix<double, 6, 1>& xi);
+
 }  // namespace dynalabel

@@ -78,8 +78,13 @@ TrajectoryFormat parseTrajectoryFormat(std::string_view name) {
   fail("unknown trajectory format '" + std::string(name) + "' (expected kitti or tum)");
 }
 
+TrajectoryFormat outputTrajectoryFormat(const std::string& path) {
+  return path.size() >= 4 && path.substr(path.size() - 4) == ".tum" ? TrajectoryFormat::Tum
+                                                                    : TrajectoryFormat::Kitti;
+}
+
 TrajectoryFormat guessTrajectoryFormat(const std::string& path) {
-  if (path.size() >= 4 && path.substr(path.size() - 4) == ".tum") return TrajectoryFormat::Tum;
+  if (outputTrajectoryFormat(path) == TrajectoryFormat::Tum) return TrajectoryFormat::Tum;
   const std::string text = readTextFile(path);
   for (const auto line : splitLines(text)) {
     const std::string_view l = trim(line);

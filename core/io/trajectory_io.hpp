@@ -22,6 +22,9 @@ void writeTrajectory(const std::string& path, const Trajectory& trajectory,
 
 /// Chooses the format from the file name (.tum, .txt = KITTI) or content (8 vs 12 columns).
 TrajectoryFormat guessTrajectoryFormat(const std::string& path);
+
+// Format for a file about to be written: TUM for ".tum", KITTI otherwise.
+TrajectoryFormat outputTrajectoryFormat(const std::string& path);
 TrajectoryFormat parseTrajectoryFormat(std::string_view name);
 
 }  // namespace dynalabel::io

@@ -4,43 +4,16 @@
 #include <unordered_set>
 
 #include <Eigen/Dense>
-#include <nanoflann.hpp>
+
+#include "core/registration/point_kd_tree.hpp"
 
 namespace dynalabel::registration {
-namespace {
-
-struct CloudAdaptor {
-  const std::vector<Eigen::Vector3f>* pts;
-  std::size_t kdtree_get_point_count() const { return pts->size(); }
-  float kdtree_get_pt(std::size_t i, std::size_t d) const { return (*pts)[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const {
-    return false;
-  }
-};
-using KdTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>,
-                                        CloudAdaptor, 3>;
-
-Pose expSe3(const Eigen::Matrix<double, 6, 1>& xi) {
-  Pose p = Pose::Identity();
-  const Eigen::Vector3d w = xi.head<3>();
-  const double angle = w.norm();
-  p.linear() = angle > 1e-12 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
-                             : Eigen::Matrix3d::Identity();
-  p.translation() = xi.tail<3>();
-  return p;
-}
-
-}  // namespace
-
 struct PlanarTarget::Impl {
-  std::vector<Eigen::Vector3f> points;
+  PointKdTree tree;
+  const std::vector<Eigen::Vector3f>& points;
   std::vector<Eigen::Vector3f> normals;
   std::vector<std::uint8_t> has_normal;
-  CloudAdaptor adaptor{&points};
-  KdTree tree{3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)};
-  explicit Impl(std::vector<Eigen::Vector3f> p) : points(std::move(p)) { tree.buildIndex(); }
+  explicit Impl(std::vector<Eigen::Vector3f> p) : tree(std::move(p)), points(tree.points()) {}
 };
 
 PlanarTarget::PlanarTarget(std::vector<Eigen::Vector3f> points, int k)
@@ -48,11 +21,11 @@ PlanarTarget::PlanarTarget(std::vector<Eigen::Vector3f> points, int k)
   const std::size_t n = impl_->points.size();
   impl_->normals.assign(n, Eigen::Vector3f::UnitZ());
   impl_->has_normal.assign(n, 0);
-  std::vector<unsigned int> idx(static_cast<std::size_t>(k));
-  std::vector<float> dist(static_cast<std::size_t>(k));
+  std::vector<std::uint32_t> idx;
+  std::vector<float> dist;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t found = impl_->tree.knnSearch(
-        impl_->points[i].data(), static_cast<std::size_t>(k), idx.data(), dist.data());
+    const std::size_t found =
+        impl_->tree.knn(impl_->points[i], static_cast<std::size_t>(k), idx, dist);
     if (found < 5 || dist[found - 1] > 1.0f) continue;  // too sparse for a plane
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
     for (std::size_t j = 0; j < found; ++j) mean += impl_->points[idx[j]];
@@ -88,13 +61,7 @@ bool PlanarTarget::hasNormal(std::size_t i) const {
 }
 
 std::int64_t PlanarTarget::nearest(const Eigen::Vector3f& p, float max_distance) const {
-  if (impl_->points.empty()) return -1;
-  std::size_t index = 0;
-  float d2 = 0.0f;
-  nanoflann::KNNResultSet<float> result(1);
-  result.init(&index, &d2);
-  impl_->tree.findNeighbors(result, p.data(), nanoflann::SearchParams());
-  return d2 <= max_distance * max_distance ? static_cast<std::int64_t>(index) : -1;
+  return impl_->tree.nearest(p, max_distance);
 }
 
 IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const PlanarTarget& target,
@@ -137,7 +104,7 @@ IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const Pl
     result.translation_conditioning =
         info.eigenvalues()(0) / std::max(info.eigenvalues()(2), 1e-12);
     const Eigen::Matrix<double, 6, 1> xi = H.ldlt().solve(-g);
-    T = expSe3(xi) * T;
+    T = poseIncrement(xi) * T;
     if (xi.tail<3>().norm() < options.converged_translation_m && xi.head<3>().norm() < 1e-5) break;
   }
   result.target_from_source = T;

@@ -1,0 +1,42 @@
+#include "core/odometry/feature_cloud_ops.hpp"
+
+#include <cmath>
+#include <unordered_set>
+
+namespace dynalabel::odometry {
+
+std::vector<Eigen::Vector3f> undistort(const FeatureCloud& cloud, const Pose& sweep_motion,
+                                       double period_s) {
+  std::vector<Eigen::Vector3f> out(cloud.size());
+  // Constant angular velocity: the rotation vector scales with time (also before the stamp).
+  const Eigen::AngleAxisd rotation(sweep_motion.linear());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double alpha = static_cast<double>(cloud.time[i]) / period_s;
+    const Eigen::Matrix3f R = Eigen::AngleAxisd(alpha * rotation.angle(), rotation.axis())
+                                  .toRotationMatrix()
+                                  .cast<float>();
+    const Eigen::Vector3f t = (alpha * sweep_motion.translation()).cast<float>();
+    out[i] = R * cloud.points[i] + t;
+  }
+  return out;
+}
+
+std::uint64_t voxelKey(const Eigen::Vector3f& p, float inverse_voxel) {
+  const auto x = static_cast<std::int64_t>(std::floor(p.x() * inverse_voxel)) & 0x1FFFFF;
+  const auto y = static_cast<std::int64_t>(std::floor(p.y() * inverse_voxel)) & 0x1FFFFF;
+  const auto z = static_cast<std::int64_t>(std::floor(p.z() * inverse_voxel)) & 0x1FFFFF;
+  return static_cast<std::uint64_t>((x << 42) | (y << 21) | z);
+}
+
+std::vector<std::uint32_t> voxelFilterIndices(const std::vector<Eigen::Vector3f>& points,
+                                              float voxel_m) {
+  std::unordered_set<std::uint64_t> seen;
+  seen.reserve(points.size());
+  std::vector<std::uint32_t> kept;
+  const float inv = 1.0f / voxel_m;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (seen.insert(voxelKey(points[i], inv)).second) kept.push_back(static_cast<std::uint32_t>(i));
+  return kept;
+}
+
+}  // namespace dynalabel::odometry
