@@ -75,6 +75,7 @@ add_library(dynalabel_core STATIC
   odometry/scan_to_map.cpp
   odometry/loam.cpp
   odometry/odometry_run.cpp
+  odometry/project_odometry.cpp
   store/sqlite.cpp
   store/schema.cpp
   store/label_codec.cpp
@@ -94,6 +95,7 @@ add_library(dynalabel_learning STATIC
   learning/model_file.cpp
   learning/trainer.cpp
   learning/predictor.cpp
+  learning/inference.cpp
 )
 target_link_libraries(dynalabel_learning PUBLIC dynalabel_core ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(dynalabel_learning PRIVATE <torch/torch.h>)

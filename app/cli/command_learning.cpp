@@ -1,11 +1,10 @@
 // train / infer: 3D-MiniNet trained on label sets of a project and run on a sequence.
-#include <chrono>
 #include <iostream>
 #include <memory>
 
 #include "app/cli/cli_common.hpp"
 #include "core/common/error.hpp"
-#include "core/learning/predictor.hpp"
+#include "core/learning/inference.hpp"
 #include "core/learning/trainer.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
@@ -118,49 +117,21 @@ void addInferCommand(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
     store::Project project(opt->project, store::Project::Mode::Open);
-    const auto record = project.sequence(opt->sequence);
-    const auto sequence = openSequence(record.path);
-    const learning::Predictor predictor(opt->model, opt->predictor);
-    if (predictor.info().rows != sequence->sensor().rings ||
-        predictor.info().columns != sequence->sensor().columns)
-      fail(opt->model + ": trained on " + std::to_string(predictor.info().rows) + " x " +
-           std::to_string(predictor.info().columns) + " range images, the sequence has " +
-           std::to_string(sequence->sensor().rings) + " x " +
-           std::to_string(sequence->sensor().columns));
-    const auto model_id = project.registerModel(
-        opt->model, learning::toString(predictor.info().variant), predictor.info().training.dump());
-    const nlohmann::json params = {{"model", opt->model},
-                                   {"variant", learning::toString(predictor.info().variant)},
-                                   {"knn", opt->predictor.knn}};
-    const auto set = project.createLabelSet(opt->sequence, store::LabelSetKind::Model, "3D-MiniNet",
-                                            "dynalabel-cli", params.dump(), std::nullopt, model_id);
-    ProgressPrinter progress(opt->json);
-    const auto context = progress.context();
-    double network_seconds = 0.0;
-    std::size_t moving = 0;
-    for (std::size_t i = 0; i < sequence->size(); ++i) {
-      context.throwIfCancelled();
-      const Scan scan = sequence->readScan(i);
-      const auto start = std::chrono::steady_clock::now();
-      const auto prediction = predictor.predict(scan);
-      network_seconds += secondsSince(start);
-      for (Label l : prediction.labels) moving += label::isMoving(l);
-      project.storeLabels(set, i, prediction.labels);
-      project.storeFlags(set, i,
-                         prediction.probability);  // probabilities, for the GUI's uncertainty view
-      context.report("infer", i + 1, sequence->size());
+    learning::InferenceReport report;
+    {
+      ProgressPrinter progress(opt->json);
+      report = learning::inferSequence(project, opt->sequence, opt->model, opt->predictor,
+                                       "dynalabel-cli", progress.context());
     }
-    const nlohmann::json result = {
-        {"label_set_id", set},
-        {"model_id", model_id},
-        {"scans", sequence->size()},
-        {"moving_points", moving},
-        {"seconds_per_scan",
-         network_seconds / static_cast<double>(std::max<std::size_t>(1, sequence->size()))}};
+    const nlohmann::json result = {{"label_set_id", report.label_set_id},
+                                   {"model_id", report.model_id},
+                                   {"scans", report.scans},
+                                   {"moving_points", report.moving_points},
+                                   {"seconds_per_scan", report.network_seconds_per_scan}};
     if (opt->json)
       printJson(result);
     else
-      std::cerr << "label set " << set << ": " << result["seconds_per_scan"].get<double>()
+      std::cerr << "label set " << report.label_set_id << ": " << report.network_seconds_per_scan
                 << " s per scan\n";
   });
 }

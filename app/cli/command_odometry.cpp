@@ -9,7 +9,7 @@
 #include "core/evaluation/trajectory_metrics.hpp"
 #include "core/io/label_folder.hpp"
 #include "core/io/trajectory_io.hpp"
-#include "core/odometry/odometry_run.hpp"
+#include "core/odometry/project_odometry.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -110,7 +110,7 @@ void addOdometryCommand(CLI::App& app) {
     } else if (opt->gt_labels) {
       labels = [&](std::size_t i) { return sequence->readLabels(i); };
     } else if (set) {
-      labels = [&](std::size_t i) { return project->loadLabels(set->id, i); };
+      labels = odometry::labelSetLookup(*project, set->id);
     }
     odometry::OdometryOptions options;
     options.loam.mapping_period = opt->mapping_period;
@@ -131,15 +131,8 @@ void addOdometryCommand(CLI::App& app) {
       const auto errors = evaluation::evaluateTrajectory(run.trajectory, sequence->trajectory());
       result["against_sequence_poses"] = evaluation::toJson(errors);
     }
-    if (project && record) {
-      const std::string kind = run.dynamic_aware ? "loam-dynamic-aware" : "loam";
-      const std::string name = run.dynamic_aware && set
-                                   ? kind + " (" + set->name + " #" + std::to_string(set->id) + ")"
-                                   : kind;
-      result["trajectory_id"] = project->storeTrajectory(
-          record->id, name, kind, set ? std::optional<std::int64_t>(set->id) : std::nullopt,
-          run.trajectory, odometry::toJson(run).dump());
-    }
+    if (project && record)
+      result["trajectory_id"] = odometry::storeOdometryRun(*project, record->id, run, set);
     if (run.scans_without_labels)
       std::cerr << "warning: " << run.scans_without_labels
                 << " scans have no labels and were treated as static\n";

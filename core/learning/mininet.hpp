@@ -14,11 +14,9 @@
 
 #include <torch/torch.h>
 
-namespace dynalabel::learning {
+#include "core/learning/variant.hpp"
 
-enum class Variant { Full, Small, Tiny };
-Variant parseVariant(const std::string& name);
-std::string toString(Variant variant);
+namespace dynalabel::learning {
 
 struct MiniNetShape {
   int channels = 128;   ///< C

@@ -1,5 +1,6 @@
 #include "core/learning/model_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include <malloc.h>
@@ -11,11 +12,14 @@ namespace dynalabel::learning {
 void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info) {
   torch::serialize::OutputArchive archive;
   net->save(archive);
-  const nlohmann::json meta = {
-      {"format", "dynalabel-3d-mininet"},  {"version", 1},
-      {"variant", toString(info.variant)}, {"rows", info.rows},
-      {"columns", info.columns},           {"normalization", info.normalization.toJson()},
-      {"training", info.training}};
+  const nlohmann::json meta = {{"format", "dynalabel-3d-mininet"},
+                               {"version", 1},
+                               {"variant", toString(info.variant)},
+                               {"rows", info.rows},
+                               {"columns", info.columns},
+                               {"normalization", info.normalization.toJson()},
+                               {"class_weights", info.class_weights},
+                               {"training", info.training}};
   archive.write("dynalabel_metadata", c10::IValue(meta.dump()));
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
@@ -42,6 +46,9 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     info.columns = meta.at("columns").get<int>();
     info.normalization = Normalization::fromJson(meta.at("normalization"));
     info.training = meta.value("training", nlohmann::json::object());
+    info.class_weights = meta.value("class_weights", std::array<float, 2>{1.0f, 1.0f});
+    if (!(info.class_weights[0] > 0.0f) || !(info.class_weights[1] > 0.0f))
+      failInFile(path, "damaged model metadata: class weights must be positive");
   } catch (const nlohmann::json::exception& e) {
     failInFile(path, std::string("damaged model metadata: ") + e.what());
   }
@@ -53,6 +60,12 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
                          std::string(e.what()).substr(0, 120) + ")");
   }
   return net;
+}
+
+torch::Tensor calibratedLogits(const torch::Tensor& logits, const std::array<float, 2>& weights) {
+  const torch::Tensor log_weights =
+      torch::tensor({std::log(weights[0]), std::log(weights[1])}).view({1, 2, 1, 1});
+  return logits - log_weights.to(logits.dtype());
 }
 
 void tuneAllocatorForTensors() {

@@ -1,6 +1,7 @@
 #pragma once
 // A trained 3D-MiniNet on disk: the weights and, in the same file, what the network needs to be
 // used again (variant, input size, normalization) and how it was trained.
+#include <array>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,8 +16,14 @@ struct ModelInfo {
   int rows = 64;
   int columns = 2048;
   Normalization normalization;
+  /// Class weights of the training loss (static, moving). A weighted loss trains the network to
+  /// output posteriors scaled by them; dividing them out again gives calibrated probabilities.
+  std::array<float, 2> class_weights{1.0f, 1.0f};
   nlohmann::json training = nlohmann::json::object();  ///< sets, parameters, metrics
 };
+
+/// Logits [B, 2, ...] with the training's class weights divided out (see ModelInfo).
+torch::Tensor calibratedLogits(const torch::Tensor& logits, const std::array<float, 2>& weights);
 
 void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info);
 /// Throws Error naming the file when it is missing, not a dynalabel model, or its weights do not

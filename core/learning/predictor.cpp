@@ -24,7 +24,9 @@ Prediction Predictor::predict(const Scan& scan) const {
   torch::NoGradGuard no_grad;
   const NetworkInput in = makeInput(scan, info_.rows, info_.columns, &info_.normalization);
   const torch::Tensor prob =
-      torch::softmax(net_->forward(in.image.unsqueeze(0), in.mask.unsqueeze(0)), 1)[0][1]
+      torch::softmax(calibratedLogits(net_->forward(in.image.unsqueeze(0), in.mask.unsqueeze(0)),
+                                      info_.class_weights),
+                     1)[0][1]
           .contiguous();
   const auto p = prob.accessor<float, 2>();
   Prediction out;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/learning/model_file.hpp"
+#include "core/learning/predictor_options.hpp"
 #include "core/scan/labels.hpp"
 #include "core/scan/scan.hpp"
 
@@ -15,14 +16,6 @@ namespace dynalabel::learning {
 struct Prediction {
   Labels labels;                          ///< 251 moving, 9 static, 0 no return
   std::vector<std::uint8_t> probability;  ///< moving probability x 255 per point
-};
-
-struct PredictorOptions {
-  int threads = 0;
-  bool knn = false;  ///< k-NN post-processing on the 3D points
-  int knn_k = 5;
-  int knn_window = 5;  ///< pixels around each point searched
-  float knn_cutoff_m = 1.0f;
 };
 
 class Predictor {

@@ -87,14 +87,15 @@ struct Counts {
   double iou() const { return tp + fp + fn > 0 ? tp / (tp + fp + fn) : 1.0; }
 };
 
-Counts evaluate(MiniNet3D& net, const std::vector<Sample>& samples) {
+Counts evaluate(MiniNet3D& net, const std::vector<Sample>& samples,
+                const std::array<float, 2>& class_weights) {
   torch::NoGradGuard no_grad;
   net->eval();
   Counts c;
   for (const auto& s : samples) {
     const torch::Tensor logits =
         net->forward(s.floatImage().unsqueeze(0), s.floatMask().unsqueeze(0));
-    const torch::Tensor pred = logits.argmax(1).squeeze(0);
+    const torch::Tensor pred = calibratedLogits(logits, class_weights).argmax(1).squeeze(0);
     const torch::Tensor target = s.longTarget();
     const torch::Tensor valid = target != kIgnore;
     const torch::Tensor p = (pred == 1) & valid, t = (target == 1) & valid;
@@ -121,6 +122,21 @@ nlohmann::json TrainConfig::toJson() const {
           {"max_train_scans", max_train_scans},
           {"class_weighting", class_weighting}};
 }
+
+namespace {
+
+// A checkpoint continues a run with the same settings; the number of epochs may differ (train
+// longer, or stop now with what the checkpoint has).
+bool sameTraining(const std::string& checkpoint_config, const TrainConfig& config) {
+  auto stored = nlohmann::json::parse(checkpoint_config, nullptr, false);
+  if (stored.is_discarded() || !stored.is_object()) return false;
+  auto current = config.toJson();
+  stored.erase("epochs");
+  current.erase("epochs");
+  return stored == current;
+}
+
+}  // namespace
 
 TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>& train_sets,
                        const std::vector<std::int64_t>& val_sets, const TrainConfig& config,
@@ -162,7 +178,7 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
       archive.load_from(checkpoint);
       c10::IValue meta;
       archive.read("config", meta);
-      if (meta.toStringRef() == config.toJson().dump()) {
+      if (sameTraining(meta.toStringRef(), config)) {
         net->load(archive);
         torch::serialize::InputArchive opt;
         archive.read("optimizer", opt);
@@ -197,6 +213,8 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
       class_weights[c] = 1.0 / std::sqrt(std::max(counts[c], 1.0) / total);
     class_weights = class_weights / class_weights.mean();
   }
+  const std::array<float, 2> weights{class_weights[0].item<float>(),
+                                     class_weights[1].item<float>()};
   std::mt19937_64 rng(config.seed);
   net->train();
   const std::size_t crops =
@@ -249,7 +267,7 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
     e.epoch = epoch;
     e.train_loss = loss_sum / static_cast<double>(steps);
     if (!val.empty()) {
-      const Counts c = evaluate(net, val);
+      const Counts c = evaluate(net, val, weights);
       e.val_iou = c.iou();
       e.val_precision = c.tp + c.fp > 0 ? c.tp / (c.tp + c.fp) : 1.0;
       e.val_recall = c.tp + c.fn > 0 ? c.tp / (c.tp + c.fn) : 1.0;
@@ -277,6 +295,7 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
   info.rows = rows;
   info.columns = cols;
   info.normalization = norm;
+  info.class_weights = weights;
   nlohmann::json epochs = nlohmann::json::array();
   for (const auto& e : report.epochs)
     epochs.push_back({{"epoch", e.epoch},

@@ -9,7 +9,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/jobs/job.hpp"
-#include "core/learning/mininet.hpp"
+#include "core/learning/variant.hpp"
 
 namespace dynalabel::store {
 class Project;

@@ -36,11 +36,26 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
                                  "elsewhere", "--labels-as", "ground_truth", "--json"});
   const std::string truth = std::to_string(imported["label_set_id"].get<std::int64_t>());
   const std::string model = (tmp / "tiny.pt").string();
-  const json trained =
-      runJson({"train", "--project", project, "--train-sets",
-               std::to_string(auto_sets[0]) + "," + std::to_string(auto_sets[1]), "--val-sets",
-               truth, "--variant", "tiny", "--epochs", "6", "--crops-per-scan", "2",
-               "--learning-rate", "0.001", "--out", model, "--json"});
+  const std::vector<std::string> train = {
+      "train",
+      "--project",
+      project,
+      "--train-sets",
+      std::to_string(auto_sets[0]) + "," + std::to_string(auto_sets[1]),
+      "--val-sets",
+      truth,
+      "--variant",
+      "tiny",
+      "--epochs",
+      "6",
+      "--crops-per-scan",
+      "2",
+      "--learning-rate",
+      "0.001",
+      "--out",
+      model,
+      "--json"};
+  const json trained = runJson(train);
   ASSERT_EQ(trained["epochs"].size(), 6u);
   const auto& epochs = trained["epochs"];
   EXPECT_LT(epochs.back()["train_loss"].get<double>(), epochs.front()["train_loss"].get<double>());
@@ -50,6 +65,11 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
             << epochs.back()["train_loss"] << ", best validation IoU " << best << " (trivial "
             << trained["trivial_val_iou"] << ")\n";
   EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
+
+  // Asked again, the run resumes from its last checkpoint: nothing left to train.
+  const json again = runJson(train);
+  EXPECT_EQ(again["resumed_from_epoch"], 6);
+  EXPECT_EQ(again["epochs"].size(), 0u);
 
   const json inferred =
       runJson({"infer", "--project", project, "--model", model, "--sequence",

@@ -106,6 +106,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   info.columns = 64;
   info.normalization.mean = {1, 2, 3, 4, 5};
   info.training = {{"epochs", 3}};
+  info.class_weights = {0.5f, 2.0f};
   const std::string path = (tmp / "m.pt").string();
   saveModel(path, net, info);
   ModelInfo back;
@@ -115,6 +116,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   EXPECT_EQ(back.columns, 64);
   EXPECT_EQ(back.normalization.mean[2], 3.0f);
   EXPECT_EQ(back.training["epochs"], 3);
+  EXPECT_EQ(back.class_weights[1], 2.0f);
   torch::NoGradGuard no_grad;
   const torch::Tensor x = torch::randn({1, 5, 16, 64}), m = torch::ones({1, 1, 16, 64});
   EXPECT_TRUE(torch::allclose(net(x, m), loaded(x, m)));
@@ -140,6 +142,15 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
                     R"("normalization":{"mean":[0,0,0,0,0],"std":[1,1,1,1,1]}})")));
   archive.save_to((tmp / "wrong.pt").string());
   EXPECT_NE(message((tmp / "wrong.pt").string()).find("do not fit a 'small'"), std::string::npos);
+}
+
+TEST(ModelFile, CalibrationDividesOutTheLossWeights) {
+  const torch::Tensor logits = torch::zeros({1, 2, 2, 3});
+  // A network trained with the moving class weighted 4x more than static says "50 %" where the
+  // data says 1 in 5 (posterior odds scaled by 4).
+  const torch::Tensor p = torch::softmax(calibratedLogits(logits, {0.5f, 2.0f}), 1);
+  EXPECT_NEAR(p[0][1][1][2].item<float>(), 0.2f, 1e-6);
+  EXPECT_TRUE(torch::allclose(calibratedLogits(logits, {1.0f, 1.0f}), logits));
 }
 
 TEST(Predictor, LabelsEveryPointWithAProbability) {

@@ -1,0 +1,50 @@
+#include "core/learning/inference.hpp"
+
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+#include "core/learning/predictor.hpp"
+#include "core/scan/sequence.hpp"
+#include "core/store/project.hpp"
+
+namespace dynalabel::learning {
+
+InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
+                              const std::string& model_path, const PredictorOptions& options,
+                              const std::string& author, const jobs::JobContext& context) {
+  const auto sequence = openSequence(project.sequence(sequence_id).path);
+  const Predictor predictor(model_path, options);
+  const ModelInfo& info = predictor.info();
+  if (info.rows != sequence->sensor().rings || info.columns != sequence->sensor().columns)
+    fail(model_path + ": trained on " + std::to_string(info.rows) + " x " +
+         std::to_string(info.columns) + " range images, the sequence has " +
+         std::to_string(sequence->sensor().rings) + " x " +
+         std::to_string(sequence->sensor().columns));
+  InferenceReport report;
+  report.model_id = project.registerModel(model_path, toString(info.variant), info.training.dump());
+  const nlohmann::json params = {
+      {"model", model_path}, {"variant", toString(info.variant)}, {"knn", options.knn}};
+  report.label_set_id =
+      project.createLabelSet(sequence_id, store::LabelSetKind::Model, "3D-MiniNet", author,
+                             params.dump(), std::nullopt, report.model_id);
+  double seconds = 0.0;
+  for (std::size_t i = 0; i < sequence->size(); ++i) {
+    context.throwIfCancelled();
+    const Scan scan = sequence->readScan(i);
+    const auto start = std::chrono::steady_clock::now();
+    const Prediction prediction = predictor.predict(scan);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const Label l : prediction.labels) report.moving_points += label::isMoving(l) ? 1 : 0;
+    project.storeLabels(report.label_set_id, i, prediction.labels);
+    project.storeFlags(report.label_set_id, i, prediction.probability);
+    ++report.scans;
+    context.report("infer", i + 1, sequence->size());
+  }
+  report.network_seconds_per_scan =
+      report.scans ? seconds / static_cast<double>(report.scans) : 0.0;
+  return report;
+}
+
+}  // namespace dynalabel::learning

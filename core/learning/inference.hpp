@@ -1,0 +1,28 @@
+#pragma once
+// Runs a trained 3D-MiniNet over a sequence of a project into a new 'model' label set, with the
+// per-point moving probabilities stored beside the labels (uncertainty in the GUI).
+#include <string>
+
+#include "core/jobs/job.hpp"
+#include "core/learning/predictor_options.hpp"
+
+namespace dynalabel::store {
+class Project;
+}
+
+namespace dynalabel::learning {
+
+struct InferenceReport {
+  std::int64_t label_set_id = 0;
+  std::int64_t model_id = 0;
+  std::size_t scans = 0;
+  std::size_t moving_points = 0;
+  double network_seconds_per_scan = 0.0;  ///< the network and its pre/post-processing
+};
+
+/// Throws Error when the model does not fit the sequence's range image size.
+InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
+                              const std::string& model_path, const PredictorOptions& options,
+                              const std::string& author, const jobs::JobContext& context = {});
+
+}  // namespace dynalabel::learning
