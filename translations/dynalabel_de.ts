@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
     <name>Jobs</name>
@@ -13,6 +14,25 @@
     <message>
         <source>exported %1 scans of %2 sequences</source>
         <translation>%1 Scans aus %2 Sequenzen exportiert</translation>
+    </message>
+    <message>
+        <source>model %1: validation IoU %2 after %3 epochs</source>
+        <translation>Modell %1: Validierungs-IoU %2 nach %3 Epochen</translation>
+    </message>
+    <message>
+        <source>label set %1: 3D-MiniNet, %2 s per scan</source>
+        <translation>Markierungssatz %1: 3D-MiniNet, %2 s pro Scan</translation>
+    </message>
+    <message>
+        <source>LOAM: %1 ms per scan, %2 of the features dynamic</source>
+        <translation>LOAM: %1 ms pro Scan, %2 der Merkmale dynamisch</translation>
+    </message>
+</context>
+<context>
+    <name>TrajectoryDock</name>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
     </message>
 </context>
 <context>
@@ -484,6 +504,54 @@
         <source>%1 — %2</source>
         <translation>%1 — %2</translation>
     </message>
+    <message>
+        <source>&amp;Train 3D-MiniNet...</source>
+        <translation>3D-MiniNet &amp;trainieren …</translation>
+    </message>
+    <message>
+        <source>Run 3D-&amp;MiniNet...</source>
+        <translation>3D-&amp;MiniNet anwenden …</translation>
+    </message>
+    <message>
+        <source>Compare L&amp;OAM trajectories</source>
+        <translation>L&amp;OAM-Trajektorien vergleichen</translation>
+    </message>
+    <message>
+        <source>LOAM map with dynamic points left out</source>
+        <translation>LOAM-Karte mit ausgelassenen dynamischen Punkten</translation>
+    </message>
+    <message>
+        <source>Open a project with labelled sequences first.</source>
+        <translation>Bitte zuerst ein Projekt mit markierten Sequenzen öffnen.</translation>
+    </message>
+    <message>
+        <source>Choose at least one label set to train on.</source>
+        <translation>Bitte mindestens einen Markierungssatz zum Trainieren wählen.</translation>
+    </message>
+    <message>
+        <source>Training 3D-MiniNet</source>
+        <translation>3D-MiniNet wird trainiert</translation>
+    </message>
+    <message>
+        <source>Run 3D-MiniNet</source>
+        <translation>3D-MiniNet anwenden</translation>
+    </message>
+    <message>
+        <source>3D-MiniNet models (*.pt)</source>
+        <translation>3D-MiniNet-Modelle (*.pt)</translation>
+    </message>
+    <message>
+        <source>3D-MiniNet inference</source>
+        <translation>3D-MiniNet-Inferenz</translation>
+    </message>
+    <message>
+        <source>LOAM and dynamic-aware LOAM</source>
+        <translation>LOAM und dynamikbewusstes LOAM</translation>
+    </message>
+    <message>
+        <source>LOAM</source>
+        <translation>LOAM</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::PointCloudView</name>
@@ -799,6 +867,136 @@
     <message>
         <source>no sequence</source>
         <translation>keine Sequenz</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::TrainDialog</name>
+    <message>
+        <source>Train 3D-MiniNet</source>
+        <translation>3D-MiniNet trainieren</translation>
+    </message>
+    <message>
+        <source>%1 #%2 (%3, sequence %4 at %5)</source>
+        <translation>%1 #%2 (%3, Sequenz %4 in %5)</translation>
+    </message>
+    <message>
+        <source>no location</source>
+        <translation>ohne Ort</translation>
+    </message>
+    <message>
+        <source>Train on</source>
+        <translation>Trainieren mit</translation>
+    </message>
+    <message>
+        <source>Validate on (held out)</source>
+        <translation>Validieren mit (zurückgehalten)</translation>
+    </message>
+    <message>
+        <source>small (1.1 M parameters)</source>
+        <translation>small (1,1 Mio. Parameter)</translation>
+    </message>
+    <message>
+        <source>tiny (0.45 M parameters)</source>
+        <translation>tiny (0,45 Mio. Parameter)</translation>
+    </message>
+    <message>
+        <source>full (3.9 M parameters)</source>
+        <translation>full (3,9 Mio. Parameter)</translation>
+    </message>
+    <message>
+        <source>Variant</source>
+        <translation>Variante</translation>
+    </message>
+    <message>
+        <source>Epochs</source>
+        <translation>Epochen</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen …</translation>
+    </message>
+    <message>
+        <source>Model file</source>
+        <translation>Modelldatei</translation>
+    </message>
+    <message>
+        <source>3D-MiniNet models (*.pt)</source>
+        <translation>3D-MiniNet-Modelle (*.pt)</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>Trainieren</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::TrajectoryDock</name>
+    <message>
+        <source>Trajectories</source>
+        <translation>Trajektorien</translation>
+    </message>
+    <message>
+        <source>Top view</source>
+        <translation>Draufsicht</translation>
+    </message>
+    <message>
+        <source>Relative error</source>
+        <translation>Relativer Fehler</translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>Poses</source>
+        <translation>Posen</translation>
+    </message>
+    <message>
+        <source>Rel. translation %</source>
+        <translation>Rel. Translation %</translation>
+    </message>
+    <message>
+        <source>Rel. rotation °/m</source>
+        <translation>Rel. Rotation °/m</translation>
+    </message>
+    <message>
+        <source>ATE RMSE m</source>
+        <translation>ATE RMSE m</translation>
+    </message>
+    <message>
+        <source>Jump at mapping m</source>
+        <translation>Sprung beim Kartenabgleich m</translation>
+    </message>
+    <message>
+        <source>Other steps m</source>
+        <translation>Übrige Schritte m</translation>
+    </message>
+    <message>
+        <source>Run LOAM and dynamic-aware LOAM</source>
+        <translation>LOAM und dynamikbewusstes LOAM ausführen</translation>
+    </message>
+    <message>
+        <source>Sensor path, top view (x, y in metres)</source>
+        <translation>Sensorpfad, Draufsicht (x, y in Metern)</translation>
+    </message>
+    <message>
+        <source>Relative translational error per segment length</source>
+        <translation>Relativer Translationsfehler je Segmentlänge</translation>
+    </message>
+    <message>
+        <source>Ground truth</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <source>translation error %</source>
+        <translation>Translationsfehler %</translation>
+    </message>
+    <message>
+        <source>Dynamic-aware LOAM: %1 % less relative translational error than LOAM.</source>
+        <translation>Dynamikbewusstes LOAM: %1 % weniger relativer Translationsfehler als LOAM.</translation>
+    </message>
+    <message>
+        <source>No trajectories yet: run the comparison.</source>
+        <translation>Noch keine Trajektorien: den Vergleich ausführen.</translation>
     </message>
 </context>
 </TS>

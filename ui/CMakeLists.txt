@@ -21,17 +21,19 @@ add_library(dynalabel_ui STATIC
   panels/history_dock.cpp
   panels/review_dock.cpp
   panels/jobs_dock.cpp
+  panels/trajectory_dock.cpp
   jobs/job_runner.cpp
   jobs/gui_jobs.cpp
   dialogs/export_dialog.cpp
   dialogs/settings_dialog.cpp
   dialogs/shortcuts_dialog.cpp
+  dialogs/train_dialog.cpp
   demo.cpp
   main_window.cpp
 )
 target_include_directories(dynalabel_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(dynalabel_ui
-  PUBLIC dynalabel_core Qt6::Widgets Qt6::Concurrent Qt6::Charts VTK::CommonCore
+  PUBLIC dynalabel_core dynalabel_learning Qt6::Widgets Qt6::Concurrent Qt6::Charts VTK::CommonCore
   PRIVATE ${DYNALABEL_VTK_TARGETS} nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS dynalabel_ui MODULES ${DYNALABEL_VTK_TARGETS})
 dynalabel_set_warnings(dynalabel_ui)

@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
@@ -28,6 +29,7 @@
 #include "ui/dialogs/export_dialog.hpp"
 #include "ui/dialogs/settings_dialog.hpp"
 #include "ui/dialogs/shortcuts_dialog.hpp"
+#include "ui/dialogs/train_dialog.hpp"
 #include "ui/jobs/gui_jobs.hpp"
 #include "ui/jobs/job_runner.hpp"
 #include "ui/panels/history_dock.hpp"
@@ -35,6 +37,7 @@
 #include "ui/panels/review_dock.hpp"
 #include "ui/panels/sets_dock.hpp"
 #include "ui/panels/timeline_widget.hpp"
+#include "ui/panels/trajectory_dock.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/views/point_cloud_view.hpp"
 
@@ -139,6 +142,17 @@ void MainWindow::buildActions() {
                           "detection with two-stage "
                           "clustering (DOALS)."));
   });
+
+  make(tr("&Train 3D-MiniNet..."), QKeySequence(), [this] {
+    trainDialog();
+  })->setObjectName("trainModel");
+  make(tr("Run 3D-&MiniNet..."), QKeySequence(), [this] {
+    inferenceDialog();
+  })->setObjectName("runModel");
+  make(tr("Compare L&OAM trajectories"), QKeySequence(Qt::CTRL | Qt::Key_T), [this] {
+    const std::int64_t shown = session_->shownSet();
+    runOdometryComparison(shown > 0 ? std::optional<std::int64_t>(shown) : std::nullopt);
+  })->setObjectName("compareOdometry");
 
   tools_ = new QActionGroup(this);
   const std::tuple<QString, Qt::Key, Tool> tools[] = {
@@ -275,10 +289,17 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, filters);
   tabifyDockWidget(sets_dock_, history_dock_);
   tabifyDockWidget(history_dock_, filters);
+  trajectory_dock_ = new TrajectoryDock(*session_, this);
+  addDockWidget(Qt::RightDockWidgetArea, trajectory_dock_);
   tabifyDockWidget(review_dock_, jobs_dock_);
+  tabifyDockWidget(jobs_dock_, trajectory_dock_);
   sets_dock_->raise();
   review_dock_->raise();
 
+  connect(trajectory_dock_, &TrajectoryDock::compareRequested, this, [this] {
+    const std::int64_t shown = session_->shownSet();
+    runOdometryComparison(shown > 0 ? std::optional<std::int64_t>(shown) : std::nullopt);
+  });
   connect(sets_dock_, &SetsDock::addSequenceRequested, this, &MainWindow::addSequenceDialog);
   connect(sets_dock_, &SetsDock::runLabelerRequested, this, &MainWindow::runLabeler);
   connect(review_dock_, &ReviewDock::evaluateRequested, this,
@@ -315,8 +336,17 @@ void MainWindow::buildMenus() {
     connect(a, &QAction::toggled, this,
             [this, id = c.id](bool on) { session_->setClassHidden(id, on); });
   }
+  show_map_ = view->addAction(tr("LOAM map with dynamic points left out"));
+  show_map_->setCheckable(true);
+  show_map_->setEnabled(false);
+  connect(show_map_, &QAction::toggled, this,
+          [this](bool on) { cloud_view_->setShowOdometryMap(on); });
   auto* jobs = menuBar()->addMenu(tr("&Jobs"));
   jobs->addAction(actions_[8]);
+  jobs->addSeparator();
+  for (const char* name : {"trainModel", "runModel", "compareOdometry"})
+    for (QAction* a : actions_)
+      if (a->objectName() == name) jobs->addAction(a);
   auto* help = menuBar()->addMenu(tr("&Help"));
   for (QAction* a : actions_)
     if (a->text() == tr("Open &demo") || a->text() == tr("&Keyboard shortcuts") ||
@@ -445,6 +475,82 @@ int MainWindow::runLabeler() {
             if (s.kind == store::LabelSetKind::GroundTruth && newest) computeIou(newest, s.id);
         }
       });
+}
+
+void MainWindow::trainDialog() {
+  if (!session_->hasProject()) {
+    showError(tr("Open a project with labelled sequences first."));
+    return;
+  }
+  TrainDialog d(*session_, this);
+  if (d.exec() != QDialog::Accepted) return;
+  trainModel(d.trainSets(), d.validationSets(), d.config(), d.modelPath());
+}
+
+int MainWindow::trainModel(const std::vector<std::int64_t>& train_sets,
+                           const std::vector<std::int64_t>& val_sets,
+                           const learning::TrainConfig& config, const QString& model_path) {
+  if (!session_->hasProject()) return 0;
+  if (train_sets.empty()) {
+    showError(tr("Choose at least one label set to train on."));
+    return 0;
+  }
+  QDir().mkpath(QFileInfo(model_path).absolutePath());
+  return runner_->start(tr("Training 3D-MiniNet"),
+                        trainJob(session_->projectPath(), train_sets, val_sets, config, model_path),
+                        [this, model_path](const QString&) { last_model_ = model_path; });
+}
+
+void MainWindow::inferenceDialog() {
+  if (!session_->hasProject() || !session_->hasSequence()) {
+    showError(tr("Open a project with a sequence first."));
+    return;
+  }
+  const QString start = last_model_.isEmpty()
+                            ? QFileInfo(session_->projectPath()).absoluteDir().filePath("models")
+                            : last_model_;
+  const QString model = QFileDialog::getOpenFileName(this, tr("Run 3D-MiniNet"), start,
+                                                     tr("3D-MiniNet models (*.pt)"));
+  if (!model.isEmpty()) runInference(model);
+}
+
+int MainWindow::runInference(const QString& model_path) {
+  if (!session_->hasProject() || !session_->hasSequence()) {
+    showError(tr("Open a project with a sequence first."));
+    return 0;
+  }
+  const std::int64_t before = session_->shownSet();
+  return runner_->start(
+      tr("3D-MiniNet inference"),
+      inferenceJob(session_->projectPath(), session_->sequenceId(), model_path, {}),
+      [this, before](const QString&) {
+        std::int64_t newest = 0;
+        for (const auto& s : session_->project().labelSets(session_->sequenceId()))
+          if (s.kind == store::LabelSetKind::Model) newest = std::max(newest, s.id);
+        session_->refreshSets();
+        if (!newest) return;
+        // The model's labels, with the difference to the set shown before one click away.
+        session_->setShownSet(newest);
+        if (before > 0) session_->setCompareSet(before);
+      });
+}
+
+int MainWindow::runOdometryComparison(std::optional<std::int64_t> labels) {
+  if (!session_->hasProject() || !session_->hasSequence()) {
+    showError(tr("Open a project with a sequence first."));
+    return 0;
+  }
+  auto maps = std::make_shared<OdometryMaps>();
+  return runner_->start(labels ? tr("LOAM and dynamic-aware LOAM") : tr("LOAM"),
+                        odometryJob(session_->projectPath(), session_->sequenceId(), labels, maps),
+                        [this, maps](const QString&) {
+                          trajectory_dock_->refresh();
+                          trajectory_dock_->show();
+                          trajectory_dock_->raise();
+                          cloud_view_->showOdometryMap(maps->map_points, maps->discarded_points);
+                          show_map_->setEnabled(true);
+                          show_map_->setChecked(true);
+                        });
 }
 
 int MainWindow::computeIou(std::int64_t pred, std::int64_t truth) {

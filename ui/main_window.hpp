@@ -1,7 +1,12 @@
 #pragma once
 // The main window: range image above the 3D view, the timeline below, docks for label sets,
 // IoU review, background jobs, edit history and filters; menus and toolbars for every action.
+#include <optional>
+#include <vector>
+
 #include <QMainWindow>
+
+#include "core/learning/trainer.hpp"
 
 #include "ui/label_colors.hpp"
 #include "ui/views/range_image_view.hpp"
@@ -22,6 +27,7 @@ class ReviewDock;
 class JobsDock;
 class HistoryDock;
 class JobRunner;
+class TrajectoryDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -35,6 +41,7 @@ class MainWindow : public QMainWindow {
   PointCloudView* cloudView() const { return cloud_view_; }
   ReviewDock* reviewDock() const { return review_dock_; }
   TimelineWidget* timeline() const { return timeline_; }
+  TrajectoryDock* trajectoryDock() const { return trajectory_dock_; }
 
   /// Opens a project; shows a message and returns false when that fails.
   bool openProject(const QString& path, bool create = false);
@@ -42,6 +49,15 @@ class MainWindow : public QMainWindow {
   void startDemo(const QString& folder = {});
   int runLabeler();
   int computeIou(std::int64_t pred, std::int64_t truth);
+  /// Trains 3D-MiniNet in the background; the model is registered in the project.
+  int trainModel(const std::vector<std::int64_t>& train_sets,
+                 const std::vector<std::int64_t>& val_sets, const learning::TrainConfig& config,
+                 const QString& model_path);
+  /// Runs a model on the current sequence; the new 'model' set is shown against the one before.
+  int runInference(const QString& model_path);
+  /// Standard LOAM, and dynamic-aware LOAM with `labels` when given; shows the comparison and
+  /// the map with the dynamic points left out.
+  int runOdometryComparison(std::optional<std::int64_t> labels);
   void setTool(Tool tool);
   void setColorMode(ColorMode mode);
   QList<QAction*> allActions() const;
@@ -61,6 +77,8 @@ class MainWindow : public QMainWindow {
   void addSequenceDialog();
   void addSequencePath(const QString& path);
   void exportDialog();
+  void trainDialog();
+  void inferenceDialog();
   void showError(const QString& message);
   void updateTitle();
   void refreshRecentMenu();
@@ -74,6 +92,9 @@ class MainWindow : public QMainWindow {
   ReviewDock* review_dock_ = nullptr;
   JobsDock* jobs_dock_ = nullptr;
   HistoryDock* history_dock_ = nullptr;
+  TrajectoryDock* trajectory_dock_ = nullptr;
+  QAction* show_map_ = nullptr;
+  QString last_model_;
   QLabel* hover_ = nullptr;
   QComboBox* color_mode_ = nullptr;
   QComboBox* target_class_ = nullptr;

@@ -16,6 +16,7 @@
 #include "ui/jobs/job_runner.hpp"
 #include "ui/main_window.hpp"
 #include "ui/panels/review_dock.hpp"
+#include "ui/panels/trajectory_dock.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/translations.hpp"
 #include "ui/views/point_cloud_view.hpp"
@@ -66,6 +67,12 @@ class GuiTest : public QObject {
           ++hits;
       }
     return total ? static_cast<double>(hits) / static_cast<double>(total) : 0.0;
+  }
+
+  std::int64_t setOfKind(store::LabelSetKind kind) {
+    for (const auto& s : window_->session().project().labelSets(window_->session().sequenceId()))
+      if (s.kind == kind) return s.id;
+    return 0;
   }
 
  private slots:
@@ -227,6 +234,53 @@ class GuiTest : public QObject {
                           moving, 90) > 0.001);
     QVERIFY(colourfulness(cloud, cloud.rect(), moving, 90) > 0.0005);
     (void)range_area;
+  }
+
+  void loamComparisonShowsTrajectoriesMetricsAndTheMap() {
+    const std::int64_t auto_set = setOfKind(store::LabelSetKind::Auto);
+    QVERIFY(auto_set > 0);
+    QVERIFY(window_->runOdometryComparison(auto_set) > 0);
+    window_->jobs().waitForAll();
+    auto* dock = window_->trajectoryDock();
+    QCOMPARE(dock->rows(), 2);                 // LOAM and dynamic-aware LOAM
+    QCOMPARE(dock->plottedTrajectories(), 3);  // and the ground truth
+    for (int row = 0; row < 2; ++row) {
+      bool ok = false;
+      const double rte = dock->cell(row, 2).toDouble(&ok);
+      QVERIFY2(ok && rte > 0.0 && rte < 50.0, qPrintable(dock->cell(row, 2)));
+    }
+    // The map of the dynamic-aware run, with the features on moving people left out (red).
+    QVERIFY(window_->cloudView()->showingOdometryMap());
+    QVERIFY(window_->cloudView()->odometryMapPoints() > 1000);
+    QVERIFY(window_->cloudView()->odometryDiscardedPoints() > 0);
+    const auto stored = window_->session().project().trajectories(window_->session().sequenceId());
+    QCOMPARE(static_cast<int>(stored.size()), 2);
+    QCOMPARE(QString::fromStdString(stored[1].kind), QString("loam-dynamic-aware"));
+    QVERIFY(stored[1].label_set_id == auto_set);
+    dock->grab().save(artifact("trajectories.png"));
+  }
+
+  void trainingAndInferenceRunAsJobs() {
+    const std::int64_t auto_set = setOfKind(store::LabelSetKind::Auto);
+    const std::int64_t truth = setOfKind(store::LabelSetKind::GroundTruth);
+    learning::TrainConfig config;
+    config.variant = learning::Variant::Tiny;
+    config.epochs = 1;
+    config.max_train_scans = 3;
+    const QString model = dir_.filePath("models/tiny.pt");
+    QVERIFY(window_->trainModel({auto_set}, {truth}, config, model) > 0);
+    window_->jobs().waitForAll();
+    QVERIFY(QFileInfo::exists(model));
+    const std::int64_t shown_before = window_->session().shownSet();
+    QVERIFY(window_->runInference(model) > 0);
+    window_->jobs().waitForAll();
+    const std::int64_t model_set = setOfKind(store::LabelSetKind::Model);
+    QVERIFY(model_set > 0);
+    QCOMPARE(window_->session().shownSet(), model_set);
+    QVERIFY(window_->session().compareSet() == shown_before);  // model vs the labels before
+    QVERIFY(window_->session().project().loadFlags(model_set, 0).has_value());  // probabilities
+    window_->session().setShownSet(shown_before);
+    window_->session().setCompareSet(std::nullopt);
   }
 
   void reopeningTheProjectFindsTheEdits() {

@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/learning/inference.hpp"
 #include "core/occupancy/labeler.hpp"
+#include "core/odometry/project_odometry.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 #include "ui/demo.hpp"
@@ -79,6 +81,77 @@ JobRunner::Work exportJob(const QString& project_path, const exporter::ExportOpt
     return QCoreApplication::translate("Jobs", "exported %1 scans of %2 sequences")
         .arg(summary.scans)
         .arg(summary.sequences);
+  };
+}
+
+JobRunner::Work trainJob(const QString& project_path, std::vector<std::int64_t> train_sets,
+                         std::vector<std::int64_t> val_sets, const learning::TrainConfig& config,
+                         const QString& model_path) {
+  return [=](const jobs::JobContext& context) {
+    store::Project project(project_path.toStdString(), store::Project::Mode::Open);
+    const auto job = project.createJob("train", config.toJson().dump());
+    project.updateJob(job, "running", 0.0, "");
+    try {
+      const auto report = learning::trainModel(project, train_sets, val_sets, config,
+                                               model_path.toStdString(), context);
+      project.updateJob(job, "done", 1.0, "");
+      const double iou = report.epochs.empty() ? 0.0 : report.epochs.back().val_iou;
+      return QCoreApplication::translate("Jobs", "model %1: validation IoU %2 after %3 epochs")
+          .arg(model_path)
+          .arg(iou, 0, 'f', 3)
+          .arg(report.epochs.size());
+    } catch (const Cancelled&) {
+      project.updateJob(job, "cancelled", 0.0, "");
+      throw;
+    } catch (const std::exception& e) {
+      project.updateJob(job, "failed", 0.0, "", e.what());
+      throw;
+    }
+  };
+}
+
+JobRunner::Work inferenceJob(const QString& project_path, std::int64_t sequence_id,
+                             const QString& model_path, const learning::PredictorOptions& options) {
+  return [=](const jobs::JobContext& context) {
+    store::Project project(project_path.toStdString(), store::Project::Mode::Open);
+    const auto report = learning::inferSequence(project, sequence_id, model_path.toStdString(),
+                                                options, "dynalabel", context);
+    return QCoreApplication::translate("Jobs", "label set %1: 3D-MiniNet, %2 s per scan")
+        .arg(report.label_set_id)
+        .arg(report.network_seconds_per_scan, 0, 'f', 3);
+  };
+}
+
+JobRunner::Work odometryJob(const QString& project_path, std::int64_t sequence_id,
+                            std::optional<std::int64_t> label_set,
+                            std::shared_ptr<OdometryMaps> maps) {
+  return [=](const jobs::JobContext& context) {
+    store::Project project(project_path.toStdString(), store::Project::Mode::Open);
+    const auto sequence = openSequence(project.sequence(sequence_id).path);
+    std::optional<store::LabelSetRecord> set;
+    if (label_set) set = project.labelSet(*label_set);
+    odometry::OdometryOptions options;
+    options.keep_map = !set;
+    const auto standard = odometry::runOdometry(*sequence, {}, options, context);
+    maps->trajectory_ids.push_back(
+        odometry::storeOdometryRun(project, sequence_id, standard, std::nullopt));
+    const odometry::OdometryRun* shown = &standard;
+    odometry::OdometryRun aware;
+    if (set) {
+      options.keep_map = true;
+      aware = odometry::runOdometry(*sequence, odometry::labelSetLookup(project, set->id), options,
+                                    context);
+      maps->trajectory_ids.push_back(odometry::storeOdometryRun(project, sequence_id, aware, set));
+      shown = &aware;
+    }
+    maps->map_points = shown->map_points;
+    maps->discarded_points = shown->discarded_points;
+    return QCoreApplication::translate("Jobs", "LOAM: %1 ms per scan, %2 of the features dynamic")
+        .arg(1e3 * shown->odometrySecondsPerScan(), 0, 'f', 1)
+        .arg(QString::number(
+                 100.0 * odometry::toJson(*shown)["discarded_feature_fraction"].get<double>(), 'f',
+                 1) +
+             "%");
   };
 }
 

@@ -1,10 +1,17 @@
 #pragma once
 // The long-running work the GUI starts, as JobRunner work functions. Each opens its own
 // project connection (SQLite connections are per thread) and records itself in the jobs table.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
 #include <QString>
 
 #include "core/evaluation/segmentation_metrics.hpp"
 #include "core/export/dataset_export.hpp"
+#include "core/learning/predictor_options.hpp"
+#include "core/learning/trainer.hpp"
 #include "core/occupancy/labeler_config.hpp"
 #include "ui/jobs/job_runner.hpp"
 
@@ -17,6 +24,24 @@ JobRunner::Work labelerJob(const QString& project, std::int64_t sequence_id,
 JobRunner::Work evaluationJob(const QString& project, std::int64_t pred, std::int64_t truth,
                               const evaluation::EvalOptions& options);
 JobRunner::Work exportJob(const QString& project, const exporter::ExportOptions& options);
+/// Trains 3D-MiniNet on label sets of the project and registers the model.
+JobRunner::Work trainJob(const QString& project, std::vector<std::int64_t> train_sets,
+                         std::vector<std::int64_t> val_sets, const learning::TrainConfig& config,
+                         const QString& model_path);
+/// Runs a trained model on a sequence into a new 'model' label set.
+JobRunner::Work inferenceJob(const QString& project, std::int64_t sequence_id,
+                             const QString& model_path, const learning::PredictorOptions& options);
+
+/// What the LOAM comparison leaves for the views: the map of the last run (dynamic-aware when
+/// it ran) and the dynamic points it left out, in the world frame.
+struct OdometryMaps {
+  std::vector<Eigen::Vector3f> map_points, discarded_points;
+  std::vector<std::int64_t> trajectory_ids;
+};
+/// Standard LOAM and, given a label set, dynamic-aware LOAM with it; both stored.
+JobRunner::Work odometryJob(const QString& project, std::int64_t sequence_id,
+                            std::optional<std::int64_t> label_set,
+                            std::shared_ptr<OdometryMaps> maps);
 /// Simulates the demo sequence and creates its project (see demo.hpp).
 JobRunner::Work demoJob(const QString& folder);
 

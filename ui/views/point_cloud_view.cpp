@@ -86,6 +86,17 @@ PointCloudView::PointCloudView(ProjectSession& session, QWidget* parent)
   trajectory_actor_->GetProperty()->SetLighting(false);
   renderer()->AddActor(trajectory_actor_);
 
+  map_ = vtkSmartPointer<vtkPolyData>::New();
+  auto map_mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  map_mapper->SetInputData(map_);
+  map_mapper->SetColorModeToDirectScalars();
+  map_actor_ = vtkSmartPointer<vtkActor>::New();
+  map_actor_->SetMapper(map_mapper);
+  map_actor_->GetProperty()->SetPointSize(2);
+  map_actor_->GetProperty()->SetLighting(false);
+  map_actor_->SetVisibility(false);
+  renderer()->AddActor(map_actor_);
+
   overlay_ = vtkSmartPointer<vtkPolyData>::New();
   auto omapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
   omapper->SetInputData(overlay_);
@@ -133,6 +144,35 @@ void PointCloudView::setAggregation(int scans) {
 void PointCloudView::setShowTrajectory(bool show) {
   trajectory_actor_->SetVisibility(show);
   render();
+}
+
+void PointCloudView::showOdometryMap(const std::vector<Eigen::Vector3f>& map,
+                                     const std::vector<Eigen::Vector3f>& discarded) {
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  if (session_.cache()) origin = session_.cache()->origin().cast<float>();
+  std::vector<Eigen::Vector3f> pts;
+  pts.reserve(map.size() + discarded.size());
+  for (const auto& p : map) pts.push_back(p - origin);
+  for (const auto& p : discarded) pts.push_back(p - origin);
+  auto colors = colorArray(pts.size());
+  const Rgb map_colour{110, 150, 190}, dynamic_colour{235, 40, 40};
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    colors->SetTypedTuple(static_cast<vtkIdType>(i),
+                          i < map.size() ? &map_colour.r : &dynamic_colour.r);
+  setPoints(map_, pts, colors);
+  map_->Modified();
+  map_points_ = map.size();
+  map_discarded_ = discarded.size();
+  setShowOdometryMap(true);
+}
+
+void PointCloudView::setShowOdometryMap(bool show) {
+  map_actor_->SetVisibility(show && map_points_ + map_discarded_ > 0);
+  render();
+}
+
+bool PointCloudView::showingOdometryMap() const {
+  return map_actor_->GetVisibility() != 0;
 }
 
 void PointCloudView::setCameraPreset(CameraPreset preset) {

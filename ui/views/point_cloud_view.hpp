@@ -38,6 +38,14 @@ class PointCloudView : public VtkRenderWidget {
   int aggregation() const { return aggregate_; }
   void setCameraPreset(CameraPreset preset);
   void setShowTrajectory(bool show);
+  /// The feature map a LOAM run built (grey) with the dynamic points it left out (red), in the
+  /// world frame, drawn with the scans; hidden again with setShowOdometryMap(false).
+  void showOdometryMap(const std::vector<Eigen::Vector3f>& map,
+                       const std::vector<Eigen::Vector3f>& discarded);
+  void setShowOdometryMap(bool show);
+  bool showingOdometryMap() const;
+  std::size_t odometryMapPoints() const { return map_points_; }
+  std::size_t odometryDiscardedPoints() const { return map_discarded_; }
 
   /// Renders `frames` frames while turning the camera; frames per second.
   double measureFrameRate(int frames);
@@ -75,9 +83,10 @@ class PointCloudView : public VtkRenderWidget {
   bool camera_placed_ = false;
   CameraController camera_;
 
-  vtkSmartPointer<vtkPolyData> cloud_, lod_cloud_, trajectory_, overlay_;
+  vtkSmartPointer<vtkPolyData> cloud_, lod_cloud_, trajectory_, overlay_, map_;
   vtkSmartPointer<vtkUnsignedCharArray> colors_;
-  vtkSmartPointer<vtkActor> cloud_actor_, trajectory_actor_, sensor_actor_;
+  vtkSmartPointer<vtkActor> cloud_actor_, trajectory_actor_, sensor_actor_, map_actor_;
+  std::size_t map_points_ = 0, map_discarded_ = 0;
   vtkSmartPointer<vtkActor2D> overlay_actor_;
   std::vector<std::uint32_t> vertex_point_;  ///< single-scan mode: vertex -> point index
   std::vector<std::int32_t> point_vertex_;   ///< point index -> vertex or -1 (hidden)

@@ -1,0 +1,114 @@
+#include "ui/dialogs/train_dialog.hpp"
+
+#include <QComboBox>
+#include <QDateTime>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSpinBox>
+
+#include "core/store/project.hpp"
+#include "ui/session/project_session.hpp"
+
+namespace dynalabel::ui {
+namespace {
+
+std::vector<std::int64_t> checkedIds(const QListWidget* list) {
+  std::vector<std::int64_t> ids;
+  for (int i = 0; i < list->count(); ++i)
+    if (list->item(i)->checkState() == Qt::Checked)
+      ids.push_back(list->item(i)->data(Qt::UserRole).toLongLong());
+  return ids;
+}
+
+}  // namespace
+
+QString defaultModelPath(const QString& project_path, const QString& variant) {
+  const QFileInfo project(project_path);
+  const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
+  return QDir(project.absolutePath())
+      .filePath(QString("models/%1-mininet-%2-%3.pt").arg(project.baseName(), variant, stamp));
+}
+
+TrainDialog::TrainDialog(ProjectSession& session, QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Train 3D-MiniNet"));
+  auto* form = new QFormLayout(this);
+  train_ = new QListWidget(this);
+  validation_ = new QListWidget(this);
+  if (session.hasProject()) {
+    for (const auto& sequence : session.project().sequences()) {
+      const QString location = QString::fromStdString(sequence.location);
+      for (const auto& set : session.project().labelSets(sequence.id)) {
+        const QString text = tr("%1 #%2 (%3, sequence %4 at %5)")
+                                 .arg(QString::fromStdString(set.name))
+                                 .arg(set.id)
+                                 .arg(QString::fromStdString(store::toString(set.kind)))
+                                 .arg(sequence.id)
+                                 .arg(location.isEmpty() ? tr("no location") : location);
+        for (QListWidget* list : {train_, validation_}) {
+          auto* item = new QListWidgetItem(text, list);
+          item->setData(Qt::UserRole, static_cast<qlonglong>(set.id));
+          const bool wanted = list == train_ ? set.kind == store::LabelSetKind::Auto
+                                             : set.kind == store::LabelSetKind::GroundTruth;
+          item->setCheckState(wanted ? Qt::Checked : Qt::Unchecked);
+        }
+      }
+    }
+  }
+  form->addRow(tr("Train on"), train_);
+  form->addRow(tr("Validate on (held out)"), validation_);
+  variant_ = new QComboBox(this);
+  variant_->addItem(tr("small (1.1 M parameters)"), "small");
+  variant_->addItem(tr("tiny (0.45 M parameters)"), "tiny");
+  variant_->addItem(tr("full (3.9 M parameters)"), "full");
+  form->addRow(tr("Variant"), variant_);
+  epochs_ = new QSpinBox(this);
+  epochs_->setRange(1, 500);
+  epochs_->setValue(learning::TrainConfig{}.epochs);
+  form->addRow(tr("Epochs"), epochs_);
+  auto* row = new QHBoxLayout;
+  model_ = new QLineEdit(defaultModelPath(session.projectPath(), "small"), this);
+  connect(variant_, &QComboBox::currentIndexChanged, this, [this, &session] {
+    model_->setText(defaultModelPath(session.projectPath(), variant_->currentData().toString()));
+  });
+  auto* browse = new QPushButton(tr("Browse..."), this);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Model file"), model_->text(),
+                                                      tr("3D-MiniNet models (*.pt)"));
+    if (!file.isEmpty()) model_->setText(file);
+  });
+  row->addWidget(model_, 1);
+  row->addWidget(browse);
+  form->addRow(tr("Model file"), row);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Train"));
+  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  form->addRow(buttons);
+}
+
+std::vector<std::int64_t> TrainDialog::trainSets() const {
+  return checkedIds(train_);
+}
+std::vector<std::int64_t> TrainDialog::validationSets() const {
+  return checkedIds(validation_);
+}
+
+learning::TrainConfig TrainDialog::config() const {
+  learning::TrainConfig c;
+  c.variant = learning::parseVariant(variant_->currentData().toString().toStdString());
+  c.epochs = epochs_->value();
+  return c;
+}
+
+QString TrainDialog::modelPath() const {
+  return model_->text();
+}
+
+}  // namespace dynalabel::ui
