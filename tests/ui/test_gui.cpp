@@ -2,6 +2,7 @@
 // the demo with its background labeler, painting in both views, undo/redo, reopening the
 // project, review actions, the aggregated view's level of detail, switching language, and
 // screenshots checked for content.
+#include <QComboBox>
 #include <QDir>
 #include <QMenuBar>
 #include <QPushButton>
@@ -219,6 +220,13 @@ class GuiTest : public QObject {
 
   void screenshotsShowTheScanAndItsLabels() {
     window_->session().setScan(10);
+    // The review shows the automatic labels against the ground truth, as a user would pick.
+    auto* pred = window_->reviewDock()->findChild<QComboBox*>("predSet");
+    QVERIFY(pred);
+    pred->setCurrentIndex(
+        pred->findData(static_cast<qlonglong>(setOfKind(store::LabelSetKind::Auto))));
+    QTRY_COMPARE(window_->reviewDock()->rows(), 40);
+    window_->reviewDock()->raise();
     QTest::qWait(200);
     const QImage screen = window_->screen()->grabWindow(0).toImage();
     screen.save(artifact("main-window.png"));
