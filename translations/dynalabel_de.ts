@@ -552,6 +552,10 @@
         <source>LOAM</source>
         <translation>LOAM</translation>
     </message>
+    <message>
+        <source>Model probability</source>
+        <translation>Modellwahrscheinlichkeit</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::PointCloudView</name>
@@ -617,6 +621,10 @@
     <message>
         <source>rectangle</source>
         <translation>Rechteck</translation>
+    </message>
+    <message>
+        <source>moving probability %1</source>
+        <translation>Bewegungswahrscheinlichkeit %1</translation>
     </message>
 </context>
 <context>
@@ -708,6 +716,14 @@
     <message>
         <source>scan</source>
         <translation>Scan</translation>
+    </message>
+    <message>
+        <source>Unsure %</source>
+        <translation>Unsicher %</translation>
+    </message>
+    <message>
+        <source>Model sets: share of points with a moving probability between 0.25 and 0.75</source>
+        <translation>Modellsätze: Anteil der Punkte mit einer Bewegungswahrscheinlichkeit zwischen 0,25 und 0,75</translation>
     </message>
 </context>
 <context>

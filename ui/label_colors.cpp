@@ -52,6 +52,13 @@ QString className(std::uint16_t id) {
   return QString::fromStdString(LabelTable::builtin().name(id));
 }
 
+double uncertainShare(const std::vector<std::uint8_t>& probability) {
+  if (probability.empty()) return 0.0;
+  std::size_t unsure = 0;
+  for (const std::uint8_t p : probability) unsure += (p >= 64 && p <= 191) ? 1 : 0;
+  return static_cast<double>(unsure) / static_cast<double>(probability.size());
+}
+
 float intensityScale(const Scan& scan) {
   std::vector<float> v;
   for (std::size_t i = 0; i < scan.size(); i += 7)
@@ -81,6 +88,14 @@ Rgb colorOfPoint(ColorMode mode, const ColorInputs& in, std::size_t i, float int
       if (cls == label::kUnlabeled) return base;
       if (cls == label::kStatic) return blend(base, Rgb{150, 150, 160}, 0.3f);
       return blend(base, labelColor(l), 0.85f);
+    }
+    case ColorMode::Probability: {
+      if (!in.probability || i >= in.probability->size()) return base;
+      // Sure static blue-grey, unsure yellow, sure moving red.
+      const float t = static_cast<float>((*in.probability)[i]) / 255.0f;
+      const Rgb unsure{250, 215, 40};
+      return t < 0.5f ? blend(Rgb{70, 95, 150}, unsure, 2.0f * t)
+                      : blend(unsure, Rgb{230, 40, 40}, 2.0f * (t - 0.5f));
     }
     case ColorMode::Difference: {
       if (!in.labels || !in.compare || i >= in.labels->size() || i >= in.compare->size())

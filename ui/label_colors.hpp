@@ -11,7 +11,7 @@
 
 namespace dynalabel::ui {
 
-enum class ColorMode { Labels, Intensity, Range, Height, Difference };
+enum class ColorMode { Labels, Intensity, Range, Height, Difference, Probability };
 
 struct Rgb {
   std::uint8_t r = 0, g = 0, b = 0;
@@ -22,7 +22,13 @@ struct ColorInputs {
   const std::vector<Eigen::Vector3f>* world = nullptr;  ///< for height
   const Labels* labels = nullptr;
   const Labels* compare = nullptr;  ///< the other set, for Difference
+  /// A model set's moving probability x 255 per point, for Probability.
+  const std::vector<std::uint8_t>* probability = nullptr;
 };
+
+/// Share of points whose moving probability (x 255) lies between 0.25 and 0.75: where a model
+/// is unsure and an annotator should look first.
+double uncertainShare(const std::vector<std::uint8_t>& probability);
 
 /// Colours of every point for `mode`. Labels blend the class colour over the intensity.
 std::vector<Rgb> colorize(ColorMode mode, const ColorInputs& in);

@@ -222,6 +222,7 @@ void MainWindow::buildToolBars() {
   color_mode_->addItem(tr("Range"), static_cast<int>(ColorMode::Range));
   color_mode_->addItem(tr("Height"), static_cast<int>(ColorMode::Height));
   color_mode_->addItem(tr("Difference of two sets"), static_cast<int>(ColorMode::Difference));
+  color_mode_->addItem(tr("Model probability"), static_cast<int>(ColorMode::Probability));
   connect(color_mode_, &QComboBox::currentIndexChanged, this,
           [this] { setColorMode(static_cast<ColorMode>(color_mode_->currentData().toInt())); });
   view->addWidget(color_mode_);

@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QScreen>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -287,6 +288,22 @@ class GuiTest : public QObject {
     QCOMPARE(window_->session().shownSet(), model_set);
     QVERIFY(window_->session().compareSet() == shown_before);  // model vs the labels before
     QVERIFY(window_->session().project().loadFlags(model_set, 0).has_value());  // probabilities
+    // The views get the model's probabilities, not labeler diagnostics.
+    QCOMPARE(window_->session().probabilities().size(), window_->session().scanData()->scan.size());
+    QVERIFY(window_->session().flags().empty());
+    window_->setColorMode(ColorMode::Probability);
+    QVERIFY(!window_->rangeView()->grab().toImage().isNull());
+    window_->setColorMode(ColorMode::Labels);
+    // Without a ground truth comparison the review lists every scan by how unsure the model is.
+    auto* pred = window_->reviewDock()->findChild<QComboBox*>("predSet");
+    auto* truth_box = window_->reviewDock()->findChild<QComboBox*>("truthSet");
+    pred->setCurrentIndex(pred->findData(static_cast<qlonglong>(model_set)));
+    truth_box->setCurrentIndex(truth_box->findData(static_cast<qlonglong>(model_set)));
+    auto* table = window_->reviewDock()->findChild<QTableWidget*>("iouTable");
+    QTRY_COMPARE(table->rowCount(), 40);
+    for (int row = 0; row < 40; ++row) QVERIFY(table->item(row, 5) != nullptr);
+    QVERIFY(table->item(0, 5)->data(Qt::UserRole).toDouble() >=
+            table->item(39, 5)->data(Qt::UserRole).toDouble());
     window_->session().setShownSet(shown_before);
     window_->session().setCompareSet(std::nullopt);
   }

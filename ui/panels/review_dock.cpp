@@ -14,6 +14,7 @@
 #include <QValueAxis>
 #include <cmath>
 
+#include "ui/label_colors.hpp"
 #include "ui/session/project_session.hpp"
 
 namespace dynalabel::ui {
@@ -66,10 +67,12 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
   layout->addLayout(pick);
   summary_ = new QLabel(body);
   layout->addWidget(summary_);
-  table_ = new QTableWidget(0, 5, body);
+  table_ = new QTableWidget(0, 6, body);
   table_->setObjectName("iouTable");
   table_->setHorizontalHeaderLabels(
-      {tr("Scan"), tr("IoU"), tr("Precision"), tr("Recall"), tr("Review")});
+      {tr("Scan"), tr("IoU"), tr("Precision"), tr("Recall"), tr("Review"), tr("Unsure %")});
+  table_->horizontalHeaderItem(5)->setToolTip(
+      tr("Model sets: share of points with a moving probability between 0.25 and 0.75"));
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -158,11 +161,27 @@ void ReviewDock::showMetrics() {
   table_->setRowCount(0);
   summary_->clear();
   std::vector<double> scores(session_.scanCount(), std::nan(""));
-  if (!session_.hasProject() || predSet() <= 0 || truthSet() <= 0) {
+  if (!session_.hasProject() || predSet() <= 0) {
     emit scoresChanged(scores);
     return;
   }
-  const auto metrics = session_.project().metrics(predSet(), truthSet());
+  // A model set's probabilities tell where it is unsure, also without a ground truth.
+  std::vector<double> unsure;
+  if (session_.project().labelSet(predSet()).kind == store::LabelSetKind::Model)
+    for (std::size_t i = 0; i < session_.scanCount(); ++i) {
+      const auto p = session_.project().loadFlags(predSet(), i);
+      unsure.push_back(p ? 100.0 * uncertainShare(*p) : std::nan(""));
+    }
+  if (truthSet() <= 0 && unsure.empty()) {
+    emit scoresChanged(scores);
+    return;
+  }
+  const auto metrics = truthSet() > 0 ? session_.project().metrics(predSet(), truthSet())
+                                      : std::vector<store::MetricRecord>{};
+  auto add_unsure = [&](int row, std::size_t scan) {
+    if (scan < unsure.size() && !std::isnan(unsure[scan]))
+      table_->setItem(row, 5, new NumberItem(unsure[scan], 1));
+  };
   std::map<std::size_t, store::ReviewStatus> reviews;
   for (const auto& r : session_.project().reviews(session_.sequenceId()))
     reviews[r.scan] = r.status;
@@ -189,6 +208,7 @@ void ReviewDock::showMetrics() {
     table_->setItem(row, 4,
                     new QTableWidgetItem(
                         statusName(r == reviews.end() ? store::ReviewStatus::Todo : r->second)));
+    add_unsure(row, *m.scan);
     series->append(static_cast<qreal>(*m.scan), m.iou);
     if (*m.scan < scores.size()) scores[*m.scan] = m.iou;
     sum += m.iou;
@@ -197,8 +217,24 @@ void ReviewDock::showMetrics() {
   if (n > 0)
     summary_->setText(
         tr("mean IoU %1 over %2 scans · %3").arg(sum / n, 0, 'f', 3).arg(n).arg(summary_->text()));
+  if (n == 0)
+    for (std::size_t i = 0; i < unsure.size(); ++i) {
+      const int row = table_->rowCount();
+      table_->insertRow(row);
+      auto* scan = new NumberItem(static_cast<double>(i), 0);
+      scan->setData(Qt::UserRole, static_cast<qlonglong>(i));
+      table_->setItem(row, 0, scan);
+      const auto r = reviews.find(i);
+      table_->setItem(row, 4,
+                      new QTableWidgetItem(
+                          statusName(r == reviews.end() ? store::ReviewStatus::Todo : r->second)));
+      add_unsure(row, i);
+    }
   table_->setSortingEnabled(true);
-  table_->sortItems(1, Qt::AscendingOrder);  // worst first
+  if (n > 0)
+    table_->sortItems(1, Qt::AscendingOrder);  // worst first
+  else
+    table_->sortItems(5, Qt::DescendingOrder);  // most unsure first
   auto* chart = new QChart;
   series->setName(tr("IoU per scan"));
   chart->addSeries(series);

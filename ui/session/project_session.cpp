@@ -133,6 +133,7 @@ void ProjectSession::loadLabels() {
   labels_.clear();
   compare_labels_.clear();
   flags_.clear();
+  probabilities_.clear();
   if (!project_ || !scan_) return;
   const std::size_t n = scan_->scan.size();
   auto fetch = [&](std::int64_t set) {
@@ -142,14 +143,16 @@ void ProjectSession::loadLabels() {
   const std::int64_t shown = edit_set_ ? *edit_set_ : shown_set_;
   if (shown) labels_ = fetch(shown);
   if (compare_set_) compare_labels_ = fetch(*compare_set_);
-  // Diagnostics come from the automatic set the shown labels descend from.
+  // Diagnostics (or a model's probabilities) come from the set the shown labels descend from.
   for (std::optional<std::int64_t> s = shown ? std::optional<std::int64_t>(shown) : std::nullopt;
        s;) {
+    const auto record = project_->labelSet(*s);
     if (auto f = project_->loadFlags(*s, current_scan_)) {
-      if (f->size() == n) flags_ = std::move(*f);
+      if (f->size() == n)
+        (record.kind == store::LabelSetKind::Model ? probabilities_ : flags_) = std::move(*f);
       break;
     }
-    s = project_->labelSet(*s).parent_id;
+    s = record.parent_id;
   }
 }
 

@@ -49,7 +49,11 @@ class ProjectSession : public QObject {
   std::shared_ptr<const ScanData> scanData() const { return scan_; }
   const Labels& labels() const { return labels_; }
   const Labels& compareLabels() const { return compare_labels_; }
+  /// The labeler's per-point diagnostics (candidate, ground, ...) of the set the shown labels
+  /// descend from; empty for model sets.
   const std::vector<std::uint8_t>& flags() const { return flags_; }
+  /// A model set's moving probabilities (x 255) when the shown labels descend from one.
+  const std::vector<std::uint8_t>& probabilities() const { return probabilities_; }
 
   // Editing
   Label targetLabel() const { return target_label_; }
@@ -100,6 +104,7 @@ class ProjectSession : public QObject {
   std::shared_ptr<const ScanData> scan_;
   Labels labels_, compare_labels_;
   std::vector<std::uint8_t> flags_;
+  std::vector<std::uint8_t> probabilities_;
   Label target_label_ = label::make(label::kMoving);
   QUndoStack undo_stack_;
   Selection selection_;

@@ -227,7 +227,8 @@ void PointCloudView::recolor() {
   timer.start();
   const ColorInputs in{&scan_data->scan, &scan_data->world,
                        session_.labels().empty() ? nullptr : &session_.labels(),
-                       session_.compareLabels().empty() ? nullptr : &session_.compareLabels()};
+                       session_.compareLabels().empty() ? nullptr : &session_.compareLabels(),
+                       session_.probabilities().empty() ? nullptr : &session_.probabilities()};
   const float scale = intensityScale(scan_data->scan);
   const float z0 = scan_data->sensor.z();
   auto* out = colors_->GetPointer(0);

@@ -44,7 +44,8 @@ void RangeImageView::rebuild() {
   intensity_scale_ = intensityScale(scan_data->scan);
   const ColorInputs in{&scan_data->scan, &scan_data->world,
                        session_.labels().empty() ? nullptr : &session_.labels(),
-                       session_.compareLabels().empty() ? nullptr : &session_.compareLabels()};
+                       session_.compareLabels().empty() ? nullptr : &session_.compareLabels(),
+                       session_.probabilities().empty() ? nullptr : &session_.probabilities()};
   for (int r = 0; r < im.rows(); ++r) {
     auto* line = reinterpret_cast<QRgb*>(image_.scanLine(r));
     for (int c = 0; c < im.cols(); ++c) {
@@ -238,6 +239,8 @@ void RangeImageView::mouseMoveEvent(QMouseEvent* e) {
         state = tr("candidate");
       else
         state = tr("not a candidate");
+    } else if (i < session_.probabilities().size()) {
+      state = tr("moving probability %1").arg(session_.probabilities()[i] / 255.0, 0, 'f', 2);
     }
     emit hovered(tr("ring %1, column %2 · range %3 m · %4 · instance %5%6")
                      .arg(r)
