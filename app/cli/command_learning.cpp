@@ -72,12 +72,6 @@ void addTrainCommand(CLI::App& app) {
                                                           : parseIds(opt->val_sets, "--val-sets"),
                                     opt->config, opt->out, progress.context());
     }
-    nlohmann::json epochs = nlohmann::json::array();
-    for (const auto& e : report.epochs)
-      epochs.push_back({{"epoch", e.epoch},
-                        {"train_loss", e.train_loss},
-                        {"val_iou", e.val_iou},
-                        {"seconds", e.seconds}});
     const nlohmann::json result = {{"model", opt->out},
                                    {"variant", opt->variant},
                                    {"parameters", report.parameters},
@@ -86,7 +80,7 @@ void addTrainCommand(CLI::App& app) {
                                    {"resumed_from_epoch", report.resumed_from_epoch},
                                    {"trivial_val_iou", report.trivial_val_iou},
                                    {"seconds", report.seconds},
-                                   {"epochs", epochs}};
+                                   {"epochs", learning::epochsToJson(report.epochs)}};
     if (opt->json) {
       printJson(result);
       return;

@@ -125,6 +125,17 @@ nlohmann::json TrainConfig::toJson() const {
 
 namespace {
 
+EpochReport epochFromJson(const nlohmann::json& j) {
+  EpochReport e;
+  e.epoch = j.value("epoch", 0);
+  e.train_loss = j.value("train_loss", 0.0);
+  e.val_iou = j.value("val_iou", 0.0);
+  e.val_precision = j.value("val_precision", 0.0);
+  e.val_recall = j.value("val_recall", 0.0);
+  e.seconds = j.value("seconds", 0.0);
+  return e;
+}
+
 // A checkpoint continues a run with the same settings; the number of epochs may differ (train
 // longer, or stop now with what the checkpoint has).
 bool sameTraining(const std::string& checkpoint_config, const TrainConfig& config) {
@@ -137,6 +148,18 @@ bool sameTraining(const std::string& checkpoint_config, const TrainConfig& confi
 }
 
 }  // namespace
+
+nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& e : epochs)
+    out.push_back({{"epoch", e.epoch},
+                   {"train_loss", e.train_loss},
+                   {"val_iou", e.val_iou},
+                   {"val_precision", e.val_precision},
+                   {"val_recall", e.val_recall},
+                   {"seconds", e.seconds}});
+  return out;
+}
 
 TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>& train_sets,
                        const std::vector<std::int64_t>& val_sets, const TrainConfig& config,
@@ -187,6 +210,11 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
         archive.read("epoch", epoch);
         first_epoch = static_cast<int>(epoch.toInt()) + 1;
         report.resumed_from_epoch = first_epoch - 1;
+        // The epochs before the interruption (older checkpoints carry none).
+        c10::IValue history;
+        if (archive.try_read("history", history) && history.isString())
+          for (const auto& e : nlohmann::json::parse(history.toStringRef()))
+            report.epochs.push_back(epochFromJson(e));
       }
     } catch (const std::exception&) {
       first_epoch = 1;  // an unreadable checkpoint: start over
@@ -285,6 +313,7 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
     archive.write("optimizer", opt);
     archive.write("config", c10::IValue(config.toJson().dump()));
     archive.write("epoch", c10::IValue(static_cast<std::int64_t>(epoch)));
+    archive.write("history", c10::IValue(epochsToJson(report.epochs).dump()));
     archive.save_to(checkpoint + ".tmp");
     std::filesystem::rename(checkpoint + ".tmp", checkpoint);
   }
@@ -296,20 +325,12 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
   info.columns = cols;
   info.normalization = norm;
   info.class_weights = weights;
-  nlohmann::json epochs = nlohmann::json::array();
-  for (const auto& e : report.epochs)
-    epochs.push_back({{"epoch", e.epoch},
-                      {"train_loss", e.train_loss},
-                      {"val_iou", e.val_iou},
-                      {"val_precision", e.val_precision},
-                      {"val_recall", e.val_recall},
-                      {"seconds", e.seconds}});
   info.training = {{"config", config.toJson()},
                    {"train_sets", train_sets},
                    {"val_sets", val_sets},
                    {"train_scans", train.size()},
                    {"val_scans", val.size()},
-                   {"epochs", epochs},
+                   {"epochs", epochsToJson(report.epochs)},
                    {"parameters", report.parameters},
                    {"seconds", report.seconds},
                    {"trivial_val_iou", report.trivial_val_iou}};

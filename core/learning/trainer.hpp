@@ -45,13 +45,16 @@ struct EpochReport {
 };
 
 struct TrainReport {
-  std::vector<EpochReport> epochs;
+  std::vector<EpochReport> epochs;  ///< all of them, also those before a resume
   std::int64_t parameters = 0;
   std::size_t train_scans = 0, val_scans = 0;
   double seconds = 0.0;
   int resumed_from_epoch = 0;
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
 };
+
+/// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds.
+nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
 
 /// Trains on `train_sets` (label set ids of the project), validates on `val_sets`, writes the
 /// model to `out_model` and registers it in the project.

@@ -66,10 +66,12 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
             << trained["trivial_val_iou"] << ")\n";
   EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
 
-  // Asked again, the run resumes from its last checkpoint: nothing left to train.
+  // Asked again, the run resumes from its last checkpoint: nothing left to train, and the
+  // history of the epochs before is kept.
   const json again = runJson(train);
   EXPECT_EQ(again["resumed_from_epoch"], 6);
-  EXPECT_EQ(again["epochs"].size(), 0u);
+  ASSERT_EQ(again["epochs"].size(), 6u);
+  EXPECT_EQ(again["epochs"].back()["val_iou"], epochs.back()["val_iou"]);
 
   const json inferred =
       runJson({"infer", "--project", project, "--model", model, "--sequence",
