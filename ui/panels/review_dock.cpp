@@ -185,6 +185,12 @@ void ReviewDock::showMetrics() {
   std::map<std::size_t, store::ReviewStatus> reviews;
   for (const auto& r : session_.project().reviews(session_.sequenceId()))
     reviews[r.scan] = r.status;
+  auto add_review = [&](int row, std::size_t scan) {
+    const auto r = reviews.find(scan);
+    table_->setItem(row, 4,
+                    new QTableWidgetItem(
+                        statusName(r == reviews.end() ? store::ReviewStatus::Todo : r->second)));
+  };
   auto* series = new QLineSeries;
   double sum = 0.0;
   int n = 0;
@@ -204,10 +210,7 @@ void ReviewDock::showMetrics() {
     table_->setItem(row, 1, new NumberItem(m.iou, 3));
     table_->setItem(row, 2, new NumberItem(m.precision, 3));
     table_->setItem(row, 3, new NumberItem(m.recall, 3));
-    const auto r = reviews.find(*m.scan);
-    table_->setItem(row, 4,
-                    new QTableWidgetItem(
-                        statusName(r == reviews.end() ? store::ReviewStatus::Todo : r->second)));
+    add_review(row, *m.scan);
     add_unsure(row, *m.scan);
     series->append(static_cast<qreal>(*m.scan), m.iou);
     if (*m.scan < scores.size()) scores[*m.scan] = m.iou;
@@ -224,10 +227,7 @@ void ReviewDock::showMetrics() {
       auto* scan = new NumberItem(static_cast<double>(i), 0);
       scan->setData(Qt::UserRole, static_cast<qlonglong>(i));
       table_->setItem(row, 0, scan);
-      const auto r = reviews.find(i);
-      table_->setItem(row, 4,
-                      new QTableWidgetItem(
-                          statusName(r == reviews.end() ? store::ReviewStatus::Todo : r->second)));
+      add_review(row, i);
       add_unsure(row, i);
     }
   table_->setSortingEnabled(true);
