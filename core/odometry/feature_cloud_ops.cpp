@@ -1,5 +1,7 @@
 #include "core/odometry/feature_cloud_ops.hpp"
 
+#include "core/geometry/voxel_key.hpp"
+
 #include <cmath>
 #include <unordered_set>
 
@@ -19,13 +21,6 @@ std::vector<Eigen::Vector3f> undistort(const FeatureCloud& cloud, const Pose& sw
     out[i] = R * cloud.points[i] + t;
   }
   return out;
-}
-
-std::uint64_t voxelKey(const Eigen::Vector3f& p, float inverse_voxel) {
-  const auto x = static_cast<std::int64_t>(std::floor(p.x() * inverse_voxel)) & 0x1FFFFF;
-  const auto y = static_cast<std::int64_t>(std::floor(p.y() * inverse_voxel)) & 0x1FFFFF;
-  const auto z = static_cast<std::int64_t>(std::floor(p.z() * inverse_voxel)) & 0x1FFFFF;
-  return static_cast<std::uint64_t>((x << 42) | (y << 21) | z);
 }
 
 std::vector<std::uint32_t> voxelFilterIndices(const std::vector<Eigen::Vector3f>& points,

@@ -20,7 +20,4 @@ std::vector<Eigen::Vector3f> undistort(const FeatureCloud& cloud, const Pose& sw
 std::vector<std::uint32_t> voxelFilterIndices(const std::vector<Eigen::Vector3f>& points,
                                               float voxel_m);
 
-/// A voxel's key for hashing (21 bits per axis, wrapping far away).
-std::uint64_t voxelKey(const Eigen::Vector3f& p, float inverse_voxel);
-
 }  // namespace dynalabel::odometry

@@ -1,5 +1,7 @@
 #include "core/odometry/feature_map.hpp"
 
+#include "core/geometry/voxel_key.hpp"
+
 #include "core/odometry/feature_cloud_ops.hpp"
 
 namespace dynalabel::odometry {

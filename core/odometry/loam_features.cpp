@@ -1,5 +1,7 @@
 #include "core/odometry/loam_features.hpp"
 
+#include "core/geometry/voxel_key.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -29,13 +31,6 @@ struct Ring {
   std::vector<Kind> kind;
   std::vector<int> dynamic_prefix;  ///< dynamic points among index[0..i)
 };
-
-std::uint64_t voxelKey(const Eigen::Vector3f& p, float inv) {
-  const auto x = static_cast<std::int64_t>(std::floor(p.x() * inv)) & 0x1FFFFF;
-  const auto y = static_cast<std::int64_t>(std::floor(p.y() * inv)) & 0x1FFFFF;
-  const auto z = static_cast<std::int64_t>(std::floor(p.z() * inv)) & 0x1FFFFF;
-  return static_cast<std::uint64_t>((x << 42) | (y << 21) | z);
-}
 
 class RingExtractor {
  public:

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/geometry/pose.hpp"
 
@@ -46,6 +47,28 @@ struct SolverStep {
 /// largest are not updated.
 SolverStep gaussNewtonStep(const Constraints& constraints, const Pose& pose, double huber_m,
                            double degeneracy_ratio = 1e-3);
+
+/// Pairs each edge and plane point, carried into the target frame by `to_target`, with the
+/// target's line or plane that `finder` (line(x, LineConstraint&), plane(x, PlaneConstraint&))
+/// finds near it; the points as given are the constraints' sources.
+template <class Finder>
+void collectConstraints(Finder& finder, const std::vector<Eigen::Vector3f>& edges,
+                        const std::vector<Eigen::Vector3f>& planes,
+                        const Eigen::Isometry3f& to_target, Constraints& out) {
+  out.clear();
+  LineConstraint line;
+  for (const auto& p : edges)
+    if (finder.line(to_target * p, line)) {
+      line.source = p.cast<double>();
+      out.lines.push_back(line);
+    }
+  PlaneConstraint plane;
+  for (const auto& p : planes)
+    if (finder.plane(to_target * p, plane)) {
+      plane.source = p.cast<double>();
+      out.planes.push_back(plane);
+    }
+}
 
 /// Distance from `x` to the line (point, unit direction) and to the plane.
 double distanceToLine(const Eigen::Vector3d& x, const LineConstraint& line);

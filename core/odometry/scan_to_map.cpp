@@ -73,20 +73,7 @@ ScanToMapResult matchScanToMap(const std::vector<Eigen::Vector3f>& edges,
   MapFinder finder(map, config);
   Constraints constraints;
   for (int it = 0; it < config.iterations; ++it) {
-    const Eigen::Isometry3f pose = result.pose.cast<float>();
-    constraints.clear();
-    LineConstraint line;
-    for (const auto& p : edges)
-      if (finder.line(pose * p, line)) {
-        line.source = p.cast<double>();
-        constraints.lines.push_back(line);
-      }
-    PlaneConstraint plane;
-    for (const auto& p : planes)
-      if (finder.plane(pose * p, plane)) {
-        plane.source = p.cast<double>();
-        constraints.planes.push_back(plane);
-      }
+    collectConstraints(finder, edges, planes, result.pose.cast<float>(), constraints);
     const SolverStep step = gaussNewtonStep(constraints, result.pose, config.huber_m);
     result.iterations = it + 1;
     result.edge_matches = constraints.lines.size();

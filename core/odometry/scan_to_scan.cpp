@@ -97,20 +97,7 @@ ScanToScanResult matchScanToScan(const ScanFeatures& current, const ScanToScanTa
     // Undistort with the current estimate, so the sweep's own motion is estimated as well.
     const auto sharp = undistort(current.sharp, result.motion, period_s);
     const auto flat = undistort(current.flat, result.motion, period_s);
-    const Eigen::Isometry3f motion = result.motion.cast<float>();
-    constraints.clear();
-    LineConstraint line;
-    for (const auto& p : sharp)
-      if (finder.line(motion * p, line)) {
-        line.source = p.cast<double>();
-        constraints.lines.push_back(line);
-      }
-    PlaneConstraint plane;
-    for (const auto& p : flat)
-      if (finder.plane(motion * p, plane)) {
-        plane.source = p.cast<double>();
-        constraints.planes.push_back(plane);
-      }
+    collectConstraints(finder, sharp, flat, result.motion.cast<float>(), constraints);
     const SolverStep step = gaussNewtonStep(constraints, result.motion, config.huber_m);
     result.iterations = it + 1;
     result.edge_matches = constraints.lines.size();

@@ -1,5 +1,7 @@
 #include "core/registration/point_to_plane_icp.hpp"
 
+#include "core/geometry/voxel_key.hpp"
+
 #include <cmath>
 #include <unordered_set>
 
@@ -117,12 +119,8 @@ std::vector<Eigen::Vector3f> voxelDownsample(const std::vector<Eigen::Vector3f>&
   seen.reserve(points.size());
   std::vector<Eigen::Vector3f> out;
   const float inv = 1.0f / voxel;
-  for (const auto& p : points) {
-    const auto x = static_cast<std::int64_t>(std::floor(p.x() * inv)) & 0x1FFFFF;
-    const auto y = static_cast<std::int64_t>(std::floor(p.y() * inv)) & 0x1FFFFF;
-    const auto z = static_cast<std::int64_t>(std::floor(p.z() * inv)) & 0x1FFFFF;
-    if (seen.insert(static_cast<std::uint64_t>((x << 42) | (y << 21) | z)).second) out.push_back(p);
-  }
+  for (const auto& p : points)
+    if (seen.insert(voxelKey(p, inv)).second) out.push_back(p);
   return out;
 }
 

@@ -13,12 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using test::runCli;
-
-json runJson(const std::vector<std::string>& args) {
-  const auto r = runCli(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.exit_code == 0 ? json::parse(r.out) : json{};
-}
+using test::runJson;
 
 class Simulated : public ::testing::Test {
  protected:

@@ -14,12 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using test::runCli;
-
-json runJson(const std::vector<std::string>& args) {
-  const auto r = runCli(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.exit_code == 0 ? json::parse(r.out) : json{};
-}
+using test::runJson;
 
 double meanError(const json& run) {
   return run["against_sequence_poses"]["mean_translation_percent"].get<double>();

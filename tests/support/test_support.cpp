@@ -1,5 +1,7 @@
 #include "tests/support/test_support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -67,6 +69,12 @@ CommandResult runCli(const std::vector<std::string>& args) {
   r.out = slurp(tmp / "out");
   r.err = slurp(tmp / "err");
   return r;
+}
+
+nlohmann::json runJson(const std::vector<std::string>& args) {
+  const auto r = runCli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json{};
 }
 
 Scan makeTestScan(std::size_t n, std::uint64_t seed) {

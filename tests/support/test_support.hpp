@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/scan/scan.hpp"
 
 namespace dynalabel::test {
@@ -35,6 +37,9 @@ struct CommandResult {
 };
 /// Runs dynalabel-cli with the given arguments (shell-quoted here).
 CommandResult runCli(const std::vector<std::string>& args);
+/// Runs dynalabel-cli with `--json` among `args`, expects success (a test failure otherwise)
+/// and returns the parsed stdout (empty on failure).
+nlohmann::json runJson(const std::vector<std::string>& args);
 
 /// A small scan with every per-point array filled, for format round trips.
 Scan makeTestScan(std::size_t n, std::uint64_t seed);

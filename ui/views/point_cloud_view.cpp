@@ -24,6 +24,7 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "core/geometry/voxel_key.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/views/cluster_pick.hpp"
 
@@ -293,13 +294,7 @@ void PointCloudView::buildAggregate() {
     std::unordered_set<std::uint64_t> seen;
     const float inv = 1.0f / voxel;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const auto x = static_cast<std::uint64_t>(
-          static_cast<std::int64_t>(std::floor(pts[i].x() * inv)) & 0x1FFFFF);
-      const auto y = static_cast<std::uint64_t>(
-          static_cast<std::int64_t>(std::floor(pts[i].y() * inv)) & 0x1FFFFF);
-      const auto z = static_cast<std::uint64_t>(
-          static_cast<std::int64_t>(std::floor(pts[i].z() * inv)) & 0x1FFFFF);
-      if (seen.insert((x << 42) | (y << 21) | z).second) keep.push_back(i);
+      if (seen.insert(voxelKey(pts[i], inv)).second) keep.push_back(i);
     }
     voxel *= 1.5f;
   } while (keep.size() > kLodBudget);
