@@ -111,6 +111,10 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
         static_cast<std::size_t>(table_->item(row, 0)->data(Qt::UserRole).toLongLong()));
   });
   connect(&session_, &ProjectSession::setsChanged, this, &ReviewDock::refreshSets);
+  connect(&session_, &ProjectSession::projectChanged, this, [this] {
+    unsure_by_set_.clear();  // set ids belong to a project
+    showMetrics();
+  });
   connect(&session_, &ProjectSession::scanChanged, this, [this](std::size_t scan) {
     if (!session_.hasProject()) return;
     const auto r = session_.project().review(session_.sequenceId(), scan);
@@ -166,12 +170,17 @@ void ReviewDock::showMetrics() {
     return;
   }
   // A model set's probabilities tell where it is unsure, also without a ground truth.
-  std::vector<double> unsure;
-  if (session_.project().labelSet(predSet()).kind == store::LabelSetKind::Model)
+  if (session_.project().labelSet(predSet()).kind == store::LabelSetKind::Model &&
+      !unsure_by_set_.count(predSet())) {
+    auto& shares = unsure_by_set_[predSet()];
     for (std::size_t i = 0; i < session_.scanCount(); ++i) {
       const auto p = session_.project().loadFlags(predSet(), i);
-      unsure.push_back(p ? 100.0 * uncertainShare(*p) : std::nan(""));
+      shares.push_back(p ? 100.0 * uncertainShare(*p) : std::nan(""));
     }
+  }
+  const auto cached = unsure_by_set_.find(predSet());
+  const std::vector<double> unsure =
+      cached == unsure_by_set_.end() ? std::vector<double>{} : cached->second;
   if (truthSet() <= 0 && unsure.empty()) {
     emit scoresChanged(scores);
     return;

@@ -1,6 +1,9 @@
 #pragma once
 // IoU review: metrics of one label set against another per scan (table sortable worst first,
 // plot over the sequence), a click jumps to the scan, and review actions for the shown scan.
+#include <map>
+#include <vector>
+
 #include <QDockWidget>
 
 class QComboBox;
@@ -41,6 +44,9 @@ class ReviewDock : public QDockWidget {
   QLineEdit* comment_ = nullptr;
   QLabel* status_ = nullptr;
   bool user_chose_ = false;
+  /// Unsure share per scan of model sets (their probabilities never change once stored), so
+  /// review actions do not reload every scan's probabilities.
+  std::map<std::int64_t, std::vector<double>> unsure_by_set_;
 };
 
 }  // namespace dynalabel::ui
