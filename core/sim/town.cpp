@@ -9,6 +9,12 @@ namespace dynalabel::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// Distances kept from the person carrying the sensor, centre to centre (to the surface of a
+/// moving shape): two body radii plus the half metre people leave when passing someone; a
+/// cyclist keeps more. Checked once a scan, in which nobody closes more than a few decimetres.
+constexpr double kCarrierClearance_m = 1.0;
+constexpr double kCyclistCarrierClearance_m = 1.5;
+constexpr double kCarrierCheckStep_s = 0.1;
 
 /// Axis-aligned footprints of the static obstacles, for keeping paths clear of them.
 struct Footprints {
@@ -68,6 +74,18 @@ class TownBuilder {
   bool nearWalkway(const Eigen::Vector2d& p, double clearance) const {
     for (const auto& w : walkway_)
       if ((w - p).squaredNorm() < clearance * clearance) return true;
+    return false;
+  }
+
+  /// Whether something at `at(t)` comes within `clearance` of the person carrying the sensor
+  /// during [t0, t1]: people, cyclists and moving shapes keep out of the carrier's way (nobody
+  /// walks through the person with the sensor).
+  template <typename PositionAt>
+  bool meetsCarrier(double t0, double t1, double clearance, PositionAt at) const {
+    for (double t = t0; t <= t1; t += kCarrierCheckStep_s) {
+      const Eigen::Vector2d carrier = world_.sensor_path.poseAt(t).translation().head<2>();
+      if ((at(t) - carrier).squaredNorm() < clearance * clearance) return true;
+    }
     return false;
   }
 
@@ -224,21 +242,28 @@ class TownBuilder {
   }
 
   PathMotion walkingPath(Random& rng, double speed, double pause_probability, double clearance,
-                         Eigen::Vector2d start, double leg_min, double leg_max) const {
+                         double carrier_clearance, Eigen::Vector2d start, double leg_min,
+                         double leg_max) const {
     std::vector<PathMotion::Waypoint> waypoints{{start, 0.0}};
     double t = 0.0;
     Eigen::Vector2d here = start;
     while (t < config_.duration_s + 5.0) {
       Eigen::Vector2d next = here;
       bool found = false;
+      const double pause = rng.chance(pause_probability) ? rng.uniform(1.0, 4.0) : 0.0;
       for (int tries = 0; tries < 60 && !found; ++tries) {
         const double a = rng.uniform(0.0, 2.0 * kPi);
         const double len = rng.uniform(leg_min, leg_max);
         next = here + len * Eigen::Vector2d(std::cos(a), std::sin(a));
-        found = next.norm() < 29.0 && !footprints_.segmentBlocked(here, next, clearance);
+        const double arrive = t + len / speed;
+        found = next.norm() < 29.0 && !footprints_.segmentBlocked(here, next, clearance) &&
+                !meetsCarrier(t, arrive + pause, carrier_clearance, [&](double u) {
+                  return u < arrive
+                             ? Eigen::Vector2d(here + (next - here) * ((u - t) * speed / len))
+                             : next;
+                });
       }
       if (!found) next = here;
-      const double pause = rng.chance(pause_probability) ? rng.uniform(1.0, 4.0) : 0.0;
       t += (next - here).norm() / speed + pause + (found ? 0.0 : 1.0);
       waypoints.push_back({next, pause});
       here = next;
@@ -248,13 +273,24 @@ class TownBuilder {
 
   std::uint16_t nextInstance() { return next_instance_++; }
 
+  /// A free spot for someone to start walking from, not where the carrier stands at the start.
+  std::optional<Eigen::Vector2d> startSpot(double radius, double clearance,
+                                           double carrier_clearance) {
+    for (int tries = 0; tries < 20; ++tries) {
+      const auto p = freeSpot(radius, clearance, 0.0);
+      if (!p || !meetsCarrier(0.0, 0.0, carrier_clearance, [&](double) { return *p; })) return p;
+    }
+    return std::nullopt;
+  }
+
   void addPedestrians(int walkers, int standing, double pause_probability, double group_fraction) {
     for (int k = 0; k < walkers;) {
       Random rng(config_.seed, 1000 + next_instance_);
-      const auto start = freeSpot(27.0, 0.6, 0.0);
+      const auto start = startSpot(27.0, 0.6, kCarrierClearance_m);
       if (!start) break;
       const double speed = rng.uniform(0.9, 1.6);
-      const PathMotion leader = walkingPath(rng, speed, pause_probability, 0.5, *start, 3.0, 14.0);
+      const PathMotion leader =
+          walkingPath(rng, speed, pause_probability, 0.5, kCarrierClearance_m, *start, 3.0, 14.0);
       const int group = rng.chance(group_fraction) ? rng.uniform(2, 3) : 1;
       for (int m = 0; m < group && k < walkers; ++m, ++k) {
         PedestrianBody body{rng.uniform(1.55, 1.92), rng.uniform(0.15, 0.6),
@@ -281,8 +317,14 @@ class TownBuilder {
           }
           timed.push_back(shifted[j]);
         }
+        PathMotion beside(timed, speed);
+        if (meetsCarrier(0.0, config_.duration_s, kCarrierClearance_m,
+                         [&](double u) { return beside.positionAt(u); })) {
+          --k;  // this member would walk into the carrier: another leader walks in its place
+          continue;
+        }
         world_.actors.push_back(
-            std::make_unique<Pedestrian>(nextInstance(), PathMotion(timed, speed), body));
+            std::make_unique<Pedestrian>(nextInstance(), std::move(beside), body));
       }
     }
     for (int k = 0; k < standing; ++k) {
@@ -300,9 +342,10 @@ class TownBuilder {
   void addCyclists(int count) {
     for (int k = 0; k < count; ++k) {
       Random rng(config_.seed, 2000 + next_instance_);
-      const auto start = freeSpot(24.0, 1.0, 0.0);
+      const auto start = startSpot(24.0, 1.0, kCyclistCarrierClearance_m);
       if (!start) break;
-      const PathMotion path = walkingPath(rng, rng.uniform(3.0, 5.5), 0.0, 1.0, *start, 12.0, 30.0);
+      const PathMotion path = walkingPath(rng, rng.uniform(3.0, 5.5), 0.0, 1.0,
+                                          kCyclistCarrierClearance_m, *start, 12.0, 30.0);
       world_.actors.push_back(
           std::make_unique<Cyclist>(nextInstance(), path, rng.uniform(0.2, 0.6)));
     }
@@ -333,7 +376,7 @@ class TownBuilder {
   }
 
   void addMovingShapes(int count) {
-    for (int k = 0; k < count; ++k) {
+    for (int k = 0, attempts = 0; k < count && attempts < 20 * count; ++attempts) {
       Random rng(config_.seed, 4000 + next_instance_);
       const auto p = freeSpot(24.0, 1.5, 1.0);
       if (!p) break;
@@ -371,8 +414,13 @@ class TownBuilder {
         }
         motion.b = Eigen::Vector3d(q.x(), q.y(), lift);
       }
+      const double reach = 0.5 * size + kCarrierClearance_m;
+      if (meetsCarrier(0.0, config_.duration_s, reach,
+                       [&](double u) { return Eigen::Vector2d(motion.positionAt(u).head<2>()); }))
+        continue;  // it would sweep through the carrier
       world_.actors.push_back(
           std::make_unique<MovingShape>(nextInstance(), shape, motion, rng.uniform(0.2, 0.8)));
+      ++k;
     }
   }
 

@@ -98,6 +98,30 @@ TEST(Simulator, StaticScenarioHasNoMovingPointsButStandingPeople) {
   EXPECT_GT(persons, 0u);
 }
 
+TEST(Simulator, NobodyWalksThroughThePersonCarryingTheSensor) {
+  // Centre distances kept from the carrier (town.cpp asks 1.0 m of people, 1.5 m of cyclists,
+  // a metre beyond their size of shapes); the margin covers the 0.1 s between its checks.
+  for (Scenario scenario : {Scenario::Crowd, Scenario::Mixed})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const auto world = buildTown({scenario, seed, 15.0});
+      for (const auto& actor : world->actors) {
+        double closest = 1e9;
+        for (double t = 0.0; t <= 15.0; t += 0.02) {
+          const Eigen::Vector2d carrier = world->sensor_path.poseAt(t).translation().head<2>();
+          const Sphere b = actor->boundsAt(t, world->ground);
+          const double size = actor->kind() == ActorKind::Object ? b.radius : 0.0;
+          closest = std::min(closest, (b.center.head<2>() - carrier).norm() - size);
+        }
+        const double required = actor->kind() == ActorKind::Pedestrian ? 0.8
+                                : actor->kind() == ActorKind::Cyclist  ? 1.2
+                                : actor->kind() == ActorKind::Object   ? 0.3
+                                                                       : 0.0;
+        EXPECT_GE(closest, required)
+            << toString(scenario) << " seed " << seed << " actor " << actor->instance();
+      }
+    }
+}
+
 TEST(Simulator, IsDeterministicPerSeedAndScan) {
   auto a = make(Scenario::Crowd, 11);
   auto b = make(Scenario::Crowd, 11);
