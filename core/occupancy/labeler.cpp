@@ -84,6 +84,8 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
     gp.ransac_threshold_m = config_.ground_ransac_threshold_m;
     gp.ransac_iterations = config_.ground_ransac_iterations;
     gp.max_slope_deg = config_.ground_max_slope_deg;
+    gp.ceiling_min_height_m = config_.ceiling_min_height_m;
+    gp.ceiling_min_azimuth_deg = config_.ceiling_min_azimuth_deg;
     gp.seed = i;
     in.surface = segmentation::detectGroundAndCeiling(in.scan.points, in.scan.in_range,
                                                       in.scan.image, in.scan.origin, gp);

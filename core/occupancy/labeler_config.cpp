@@ -27,8 +27,11 @@ void forEachField(LabelerConfig& c, F&& f) {
   f("ground_ransac_threshold_m", c.ground_ransac_threshold_m);
   f("ground_ransac_iterations", c.ground_ransac_iterations);
   f("ground_max_slope_deg", c.ground_max_slope_deg);
+  f("ceiling_min_height_m", c.ceiling_min_height_m);
+  f("ceiling_min_azimuth_deg", c.ceiling_min_azimuth_deg);
   f("candidate_cluster_radius_m", c.candidate_cluster_radius_m);
   f("min_seed_cluster_diameter_m", c.min_seed_cluster_diameter_m);
+  f("surface_border_needs_candidate", c.surface_border_needs_candidate);
   f("segmentation_angle_deg", c.segmentation_angle_deg);
   f("min_candidate_ratio", c.min_candidate_ratio);
   f("min_cluster_points", c.min_cluster_points);
@@ -123,6 +126,10 @@ void LabelerConfig::validate(const std::string& source) const {
   require(ground_ransac_iterations >= 1 && ground_ransac_iterations <= 100000,
           "ground_ransac_iterations in [1, 1e5]");
   require(ground_max_slope_deg > 0 && ground_max_slope_deg < 90, "ground_max_slope_deg in (0, 90)");
+  require(ceiling_min_height_m >= 0 && ceiling_min_height_m <= 100,
+          "ceiling_min_height_m in [0, 100]");
+  require(ceiling_min_azimuth_deg >= 0 && ceiling_min_azimuth_deg <= 360,
+          "ceiling_min_azimuth_deg in [0, 360]");
   require(candidate_cluster_radius_m > 0, "candidate_cluster_radius_m must be positive");
   require(min_seed_cluster_diameter_m >= 0, "min_seed_cluster_diameter_m must be >= 0");
   require(segmentation_angle_deg > 0 && segmentation_angle_deg < 90,

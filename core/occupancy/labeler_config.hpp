@@ -25,9 +25,18 @@ struct LabelerConfig {
   double ground_ransac_threshold_m = 0.25;
   int ground_ransac_iterations = 100;
   double ground_max_slope_deg = 10.0;  ///< Bogoslavskyi growth: walkable slopes stay below ~10 deg
+  /// A ceiling is at least door height above the ground; a lower "ceiling" is the heads and
+  /// shoulders of a crowd around the sensor.
+  double ceiling_min_height_m = 2.0;
+  /// ...and spans the view above the sensor: its RANSAC inliers cover at least this azimuth
+  /// range (the flat underside of one object lifted overhead covers a few degrees).
+  double ceiling_min_azimuth_deg = 90.0;
   // Two-stage clustering and validation
   double candidate_cluster_radius_m = 0.6;  ///< 2 x voxel size
   double min_seed_cluster_diameter_m = 0.2;
+  /// Ground and ceiling points join a cluster's border only where their voxel is a candidate:
+  /// the feet of a walker stand in voxels that were free before, the ground around them not.
+  bool surface_border_needs_candidate = true;
   double segmentation_angle_deg = 10.0;  ///< Bogoslavskyi's beta threshold
   double min_candidate_ratio = 0.6;
   int min_cluster_points = 5;

@@ -87,21 +87,25 @@ PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const Labe
   }
   p.ray_points = closestPerVoxel(p.voxel, p.range, p.in_range);
 
-  // Clearing rays for far returns, one per voxel at the cut.
+  // Clearing rays for far returns, one per voxel at the cut. Like an integrated ray, which
+  // leaves its end voxel and that voxel's neighbours alone, a clearing ray stops two voxels short
+  // of its return: a surface just beyond the cut must not be carved out by its own beams.
   std::vector<VoxelIndex> cut_voxel(n, VoxelIndex::Zero());
   std::vector<float> cut_range(n, 0.0f);
+  const float clear_margin = 2.0f * static_cast<float>(config.voxel_size_m);
+  auto clearingEnd = [&](std::size_t i) {
+    const float to = std::min(max_r, p.range[i] - clear_margin);
+    return Eigen::Vector3f(p.origin + (p.points[i] - p.origin) * (to / p.range[i]));
+  };
   for (std::size_t i = 0; i < n; ++i) {
     if (!beyond[i]) continue;
-    const Eigen::Vector3f end = p.origin + (p.points[i] - p.origin) * (max_r / p.range[i]);
-    const Eigen::Vector3f q = end * inv_voxel;
+    const Eigen::Vector3f q = clearingEnd(i) * inv_voxel;
     cut_voxel[i] =
         VoxelIndex(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
                    static_cast<int>(std::floor(q.z())));
   }
-  for (std::int32_t i : closestPerVoxel(cut_voxel, cut_range, beyond)) {
-    const auto k = static_cast<std::size_t>(i);
-    p.clearing_ends.push_back(p.origin + (p.points[k] - p.origin) * (max_r / p.range[k]));
-  }
+  for (std::int32_t i : closestPerVoxel(cut_voxel, cut_range, beyond))
+    p.clearing_ends.push_back(clearingEnd(static_cast<std::size_t>(i)));
 
   if (config.block_discontinuities) {
     // p2's ray is blocked beyond r1 when a range-image neighbour p1 is nearer by > voxel size.

@@ -17,6 +17,8 @@ DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& p,
   std::vector<std::uint8_t> no_growth(n, 0), usable(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     usable[i] = p.range[i] >= static_cast<float>(config.min_range_m) ? 1 : 0;
+    if (config.surface_border_needs_candidate && surface[i] != Surface::None && !candidates[i])
+      usable[i] = 0;
     if (surface[i] == Surface::Ground) out.flags[i] |= flag::kGround;
     if (surface[i] == Surface::Ceiling) out.flags[i] |= flag::kCeiling;
     no_growth[i] = surface[i] != Surface::None ? 1 : 0;

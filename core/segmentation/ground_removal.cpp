@@ -16,6 +16,10 @@ struct Plane {
   Eigen::Vector3f normal;  ///< unit, pointing up
   float d = 0.0f;          ///< normal . p + d = 0
   float distance(const Eigen::Vector3f& p) const { return std::abs(normal.dot(p) + d); }
+  /// Height of the plane straight above or below (x, y).
+  float heightAt(const Eigen::Vector2f& xy) const {
+    return -(d + normal.head<2>().dot(xy)) / normal.z();
+  }
 };
 
 /// Deterministic generator for RANSAC sampling.
@@ -153,11 +157,21 @@ std::vector<Surface> detectGroundAndCeiling(const std::vector<Eigen::Vector3f>& 
 
   const std::pair<Surface, const std::vector<std::int32_t>*> kinds[2] = {
       {Surface::Ground, &below}, {Surface::Ceiling, &above}};
+  std::optional<Plane> ground;
   for (const auto& [kind, candidates] : kinds) {
     const auto plane = ransacPlane(points, *candidates, params,
                                    params.seed * 2 + (kind == Surface::Ground ? 0 : 1));
     if (!plane) continue;
+    if (kind == Surface::Ground) ground = plane;
+    // Without a ground to measure from, any overhead plane may be a ceiling.
+    if (kind == Surface::Ceiling && ground &&
+        plane->heightAt(origin.head<2>()) - ground->heightAt(origin.head<2>()) <
+            static_cast<float>(params.ceiling_min_height_m))
+      continue;
     // Inliers among the low-angle candidates seed the growth.
+    std::vector<std::pair<int, int>> seeds;
+    std::vector<std::uint8_t> column_seen(static_cast<std::size_t>(image.cols()), 0);
+    int columns = 0;
     for (int r = 0; r < image.rows(); ++r)
       for (int c = 0; c < image.cols(); ++c) {
         const std::int32_t i = image.index(r, c);
@@ -168,11 +182,22 @@ std::vector<Surface> detectGroundAndCeiling(const std::vector<Eigen::Vector3f>& 
         if (angle[k] < candidate_angle &&
             (points[k].z() < origin.z()) == (kind == Surface::Ground) &&
             plane->distance(points[k]) < threshold) {
-          surface[k] = kind;
-          visited[k] = 1;
-          queue.emplace_back(r, c);
+          seeds.emplace_back(r, c);
+          columns += column_seen[static_cast<std::size_t>(c)] ? 0 : 1;
+          column_seen[static_cast<std::size_t>(c)] = 1;
         }
       }
+    // A ceiling spans the view above the sensor; the flat underside of one object lifted
+    // overhead covers only its few degrees of azimuth.
+    if (kind == Surface::Ceiling &&
+        columns < params.ceiling_min_azimuth_deg / 360.0 * static_cast<double>(image.cols()))
+      continue;
+    for (const auto& [r, c] : seeds) {
+      const auto k = static_cast<std::size_t>(image.index(r, c));
+      surface[k] = kind;
+      visited[k] = 1;
+      queue.emplace_back(r, c);
+    }
     // Region growing over the range image along walkable slopes.
     while (!queue.empty()) {
       const auto [r, c] = queue.front();

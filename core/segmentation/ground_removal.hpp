@@ -18,7 +18,9 @@ struct GroundParams {
   double ransac_threshold_m = 0.25;
   int ransac_iterations = 100;
   double max_slope_deg = 10.0;
-  std::uint64_t seed = 0;  ///< RANSAC randomness, fixed per scan for determinism
+  double ceiling_min_height_m = 2.0;      ///< above the ground plane, measured under the sensor
+  double ceiling_min_azimuth_deg = 90.0;  ///< azimuth range the ceiling's RANSAC inliers span
+  std::uint64_t seed = 0;                 ///< RANSAC randomness, fixed per scan for determinism
 };
 
 /// `points` in a gravity-aligned frame (z up), `origin` the sensor position in it; only points

@@ -1,4 +1,6 @@
 // The voxel integration rules on hand-made scans: free space, stops, blocked voxels, candidates.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "core/occupancy/integrator.hpp"
@@ -48,6 +50,22 @@ TEST(Integrator, RaysFreeSpaceUpToThePointAndStopAtVoxelsOccupiedNow) {
   EXPECT_EQ(stateAt(grid, dir * 5.0f), VoxelState::Free);
   EXPECT_EQ(stateAt(grid, p.points[0]), VoxelState::Occupied);
   EXPECT_EQ(stateAt(grid, dir * 8.0f), VoxelState::Unobserved);  // behind the point: unknown
+}
+
+TEST(Integrator, ReturnsBeyondMaxRangeClearSpaceButNotTheirOwnSurface) {
+  // A return 0.1 m beyond the range limit: its clearing ray must stop two voxels short of it, as
+  // an integrated ray leaves its end voxel and that voxel's neighbours alone; else the surface's
+  // voxel turns free and, once the surface comes into range, "occupied": a false candidate.
+  LabelerConfig config = plain();
+  config.max_range_m = 10.0;
+  const auto seq = scanOf({{31, 1024, 10.1f}, {31, 1000, 25.0f}});
+  const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+  ASSERT_EQ(p.clearing_ends.size(), 2u);
+  std::vector<float> ends;
+  for (const auto& e : p.clearing_ends) ends.push_back(e.norm());
+  std::sort(ends.begin(), ends.end());
+  EXPECT_NEAR(ends[0], 10.1f - 2.0f * config.voxel_size_m, 1e-4f);
+  EXPECT_NEAR(ends[1], 10.0f, 1e-4f);  // a far return clears up to the limit
 }
 
 TEST(Integrator, ADiscontinuityBlocksTheFarRayBeyondTheNearRange) {

@@ -1,4 +1,5 @@
 // Ground removal, the two clustering stages and validation, on constructed point sets.
+#include <algorithm>
 #include <iostream>
 
 #include <gtest/gtest.h>
@@ -98,6 +99,40 @@ TEST(GroundRemoval, FindsACeilingAboveTheSensor) {
   EXPECT_GT(ceiling, 0.95 * roof_points);
 }
 
+TEST(GroundRemoval, AnOverheadSurfaceBelowDoorHeightIsNoCeiling) {
+  // Heads and shoulders of a crowd around a hand-held sensor fit a plane just above it; a
+  // slab 1.9 m above the ground stands in for them. The sensor is at 1.7 m.
+  test::SyntheticScene scene;
+  scene.addBox({0, 0, 2.0}, {30.0, 30.0, 0.2});
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  auto ceilingPoints = [&](double min_height) {
+    GroundParams params;
+    params.ceiling_min_height_m = min_height;
+    const auto surface = detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, params);
+    return std::count(surface.begin(), surface.end(), Surface::Ceiling);
+  };
+  EXPECT_GT(ceilingPoints(0.0), 1000) << "without the rule the slab is a ceiling";
+  EXPECT_EQ(ceilingPoints(GroundParams{}.ceiling_min_height_m), 0);
+}
+
+TEST(GroundRemoval, TheUndersideOfOneObjectOverheadIsNoCeiling) {
+  // A 1.2 m box lifted 2.5 m above the ground, 4 m away: flat and overhead, but it covers
+  // 17 degrees of azimuth where a ceiling spans the view.
+  test::SyntheticScene scene;
+  scene.addBox({4, 0, 3.1}, {1.2, 1.2, 1.2});
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  auto ceilingPoints = [&](double min_azimuth) {
+    GroundParams params;
+    params.ceiling_min_azimuth_deg = min_azimuth;
+    const auto surface = detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, params);
+    return std::count(surface.begin(), surface.end(), Surface::Ceiling);
+  };
+  EXPECT_GT(ceilingPoints(0.0), 50) << "without the rule its underside is a ceiling";
+  EXPECT_EQ(ceilingPoints(GroundParams{}.ceiling_min_azimuth_deg), 0);
+}
+
 TEST(RangeImageClustering, SeparatesObjectsAtDifferentDepths) {
   test::SyntheticScene scene;
   scene.addBox({5, 0, 1.0}, {0.6, 0.6, 2.0});    // a pillar ...
@@ -172,6 +207,41 @@ TEST(ClusterValidation, NeedsMostPointsToBeCandidatesAndAMinimumSize) {
   EXPECT_EQ(tiny_dynamic, 0u);  // below the seed diameter / point count
   EXPECT_EQ(seg.objects, 1u);
   EXPECT_GT(front_marked, 0u);
+}
+
+TEST(ClusterValidation, GroundJoinsAClusterOnlyWhereItsVoxelIsACandidate) {
+  // A walker's feet are flagged ground but stand in voxels that were free before; the ground
+  // around them was never free. The ground up to 0.6 m in front of the box stands for the feet
+  // (candidates), the ground beside it for plain ground. (The OS1's lowest beam reaches the
+  // ground 5.7 m out, hence the box at 8 m.)
+  test::SyntheticScene scene;
+  scene.addBox({8, 0, 0.9}, {0.5, 0.5, 1.8});
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  std::vector<Surface> surface(p.points.size(), Surface::None);
+  std::vector<std::uint8_t> candidates(p.points.size(), 0);
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (!p.in_range[i]) continue;
+    const auto& q = p.points[i];
+    if (q.z() < 0.02f) {
+      surface[i] = Surface::Ground;
+      candidates[i] = q.x() > 7.15f && q.x() < 7.75f && std::abs(q.y()) < 0.25f;  // the feet
+    } else if (std::abs(q.x() - 8.0f) < 0.3f && std::abs(q.y()) < 0.3f) {
+      candidates[i] = 1;
+    }
+  }
+  auto groundInObject = [&](bool needs_candidate, bool candidate) {
+    occupancy::LabelerConfig config;
+    config.surface_border_needs_candidate = needs_candidate;
+    const auto seg = segmentDynamicObjects(p, candidates, surface, config);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.points.size(); ++i)
+      n += surface[i] == Surface::Ground && seg.object[i] >= 0 && candidates[i] == candidate;
+    return n;
+  };
+  EXPECT_GT(groundInObject(true, true), 0u) << "the feet join";
+  EXPECT_EQ(groundInObject(true, false), 0u) << "plain ground does not";
+  EXPECT_GT(groundInObject(false, false), 0u) << "the paper's rule lets any border ground join";
 }
 
 }  // namespace
