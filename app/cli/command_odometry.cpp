@@ -53,6 +53,7 @@ void addOdometryCommand(CLI::App& app) {
     std::int64_t set = -1;
     bool dynamic_aware = false, gt_labels = false, json = false, inline_only = false;
     int mapping_period = 10;
+    int deskew_passes = 1;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -69,6 +70,10 @@ void addOdometryCommand(CLI::App& app) {
   cmd->add_option("--set", opt->set, "Label set id (with --project)");
   cmd->add_option("--mapping-period", opt->mapping_period,
                   "Scan-to-map matching at every n-th scan (LOAM: 10, i.e. 1 Hz)")
+      ->capture_default_str();
+  cmd->add_option("--deskew-passes", opt->deskew_passes,
+                  "Run the recorded sequence N times, undistorting each sweep with the motion the "
+                  "pass before estimated over it (1: online LOAM)")
       ->capture_default_str();
   cmd->add_flag("--single-thread", opt->inline_only,
                 "Read and extract features on the main thread too (one core)");
@@ -115,6 +120,7 @@ void addOdometryCommand(CLI::App& app) {
     odometry::OdometryOptions options;
     options.loam.mapping_period = opt->mapping_period;
     options.threads = opt->inline_only ? 0 : 1;
+    options.deskew_passes = opt->deskew_passes;
     odometry::OdometryRun run;
     {
       ProgressPrinter progress(opt->json);

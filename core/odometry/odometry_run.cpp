@@ -8,6 +8,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/ordered_prefetcher.hpp"
+#include "core/geometry/deskew.hpp"
 
 namespace dynalabel::odometry {
 namespace {
@@ -56,21 +57,25 @@ double OdometryRun::maxCorrection() const {
   return m;
 }
 
-OdometryRun runOdometry(const Sequence& sequence, const LabelLookup& labels,
-                        const OdometryOptions& options, const jobs::JobContext& context) {
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+/// One pass of LOAM over the sequence. With `motion` (the previous pass's trajectory) each
+/// scan is undistorted by it first, and LOAM's own constant-velocity undistortion is switched
+/// off by zeroing the point times.
+OdometryRun runPass(const Sequence& sequence, const LabelLookup& labels,
+                    const OdometryOptions& options, const jobs::JobContext& context,
+                    const Pose& origin, const Trajectory* motion, const std::string& stage) {
   OdometryRun run;
   run.dynamic_aware = static_cast<bool>(labels);
   const std::size_t n = sequence.size();
-  if (n == 0) fail("the sequence has no scans");
-  Pose origin = Pose::Identity();
-  if (options.start_at_first_pose && !sequence.trajectory().empty())
-    origin = sequence.trajectory().at(sequence.stamp(0)).value_or(Pose::Identity());
-
   const FeatureConfig& feature_config = options.loam.features;
   OrderedPrefetcher<PreparedScan> prepared(n, std::max(0, options.threads), 4, [&](std::size_t i) {
     PreparedScan p;
     p.scan = sequence.readScan(i);
+    if (motion) {
+      deskew(p.scan, *motion);
+      std::fill(p.scan.time.begin(), p.scan.time.end(), 0.0f);
+    }
     std::optional<std::vector<std::uint8_t>> flags;
     if (labels) {
       if (const auto l = labels(i)) {
@@ -97,7 +102,7 @@ OdometryRun runOdometry(const Sequence& sequence, const LabelLookup& labels,
       fail("scan " + std::to_string(i) + " is not later than the scan before it");
     poses.push_back({p.scan.stamp_ns, step.pose});
     run.steps.push_back(step);
-    context.report("odometry", i + 1, n);
+    context.report(stage, i + 1, n);
   }
   run.trajectory = Trajectory(std::move(poses));
   if (options.keep_map) {
@@ -106,6 +111,34 @@ OdometryRun runOdometry(const Sequence& sequence, const LabelLookup& labels,
     run.map_points.insert(run.map_points.end(), edges.begin(), edges.end());
     run.discarded_points = loam.discardedPoints();
   }
+  return run;
+}
+
+}  // namespace
+
+OdometryRun runOdometry(const Sequence& sequence, const LabelLookup& labels,
+                        const OdometryOptions& options, const jobs::JobContext& context) {
+  const auto start = std::chrono::steady_clock::now();
+  if (sequence.size() == 0) fail("the sequence has no scans");
+  if (options.deskew_passes < 1 || options.deskew_passes > 10)
+    fail("deskew passes must be between 1 and 10, not " + std::to_string(options.deskew_passes));
+  Pose origin = Pose::Identity();
+  if (options.start_at_first_pose && !sequence.trajectory().empty())
+    origin = sequence.trajectory().at(sequence.stamp(0)).value_or(Pose::Identity());
+  OdometryRun run;
+  double odometry_seconds = 0.0;
+  for (int pass = 1; pass <= options.deskew_passes; ++pass) {
+    const std::string stage =
+        options.deskew_passes == 1
+            ? std::string("odometry")
+            : "odometry pass " + std::to_string(pass) + "/" + std::to_string(options.deskew_passes);
+    const Trajectory* motion = pass == 1 ? nullptr : &run.trajectory;
+    OdometryRun next = runPass(sequence, labels, options, context, origin, motion, stage);
+    odometry_seconds += next.odometry_seconds;
+    run = std::move(next);
+  }
+  run.odometry_seconds = odometry_seconds;
+  run.deskew_passes = options.deskew_passes;
   run.seconds = since(start);
   return run;
 }
@@ -125,6 +158,7 @@ nlohmann::json toJson(const OdometryRun& run) {
   }
   j["scans"] = run.steps.size();
   j["dynamic_aware"] = run.dynamic_aware;
+  j["deskew_passes"] = run.deskew_passes;
   j["scans_without_labels"] = run.scans_without_labels;
   j["seconds"] = run.seconds;
   j["seconds_per_scan"] = run.seconds / n;

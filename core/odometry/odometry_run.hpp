@@ -26,16 +26,22 @@ struct OdometryOptions {
   bool start_at_first_pose = true;
   bool keep_map = false;  ///< keep the map and the discarded dynamic points
   int threads = 1;        ///< 1: read and extract features on a second thread; 0: all inline
+  /// 1: online LOAM, each sweep undistorted at the velocity of the interval before it. N > 1:
+  /// the recorded sequence is run N times, each pass undistorting every sweep with the motion
+  /// the pass before estimated over that very sweep (a hand-held gait changes velocity within
+  /// a tenth of a second, so the interval before is a poor guess).
+  int deskew_passes = 1;
 };
 
 struct OdometryRun {
   Trajectory trajectory;
   std::vector<LoamStep> steps;
   bool dynamic_aware = false;
+  int deskew_passes = 1;
   std::size_t scans_without_labels = 0;
-  double seconds = 0.0;                     ///< wall time of the whole run
-  double odometry_seconds = 0.0;            ///< feature extraction + matching + mapping, summed
-  std::vector<Eigen::Vector3f> map_points;  ///< with keep_map
+  double seconds = 0.0;           ///< wall time of the whole run
+  double odometry_seconds = 0.0;  ///< feature extraction + matching + mapping, all passes summed
+  std::vector<Eigen::Vector3f> map_points;        ///< with keep_map
   std::vector<Eigen::Vector3f> discarded_points;  ///< with keep_map (dynamic-aware only)
 
   double odometrySecondsPerScan() const;

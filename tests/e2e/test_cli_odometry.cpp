@@ -102,6 +102,10 @@ TEST_F(OdometryCli, BadRequestsAreClearErrors) {
   auto no_labels = runCli({"odometry", seq("static"), "--out", file("x.txt"), "--dynamic-aware"});
   EXPECT_EQ(no_labels.exit_code, 1);
   EXPECT_NE(no_labels.err.find("--dynamic-aware needs"), std::string::npos) << no_labels.err;
+  auto passes = runCli({"odometry", seq("static"), "--out", file("x.txt"), "--deskew-passes", "0"});
+  EXPECT_EQ(passes.exit_code, 1);
+  EXPECT_NE(passes.err.find("deskew passes must be between 1 and 10"), std::string::npos)
+      << passes.err;
   auto missing = runCli({"traj-eval", "--est", file("nothing.txt"), "--gt", seq("static")});
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("nothing.txt"), std::string::npos) << missing.err;

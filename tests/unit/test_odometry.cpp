@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <set>
 #include <tuple>
 
 #include "core/common/error.hpp"
+#include "core/evaluation/trajectory_metrics.hpp"
 #include "core/odometry/loam.hpp"
 #include "core/odometry/odometry_run.hpp"
 #include "core/scan/labels.hpp"
@@ -196,6 +198,27 @@ TEST(OdometryRun, IsDeterministicAndCountsDiscardedFeatures) {
   const OdometryRun standard = runOdometry(*sequence, {}, options, {});
   EXPECT_FALSE(standard.dynamic_aware);
   for (const auto& s : standard.steps) EXPECT_EQ(s.discarded_edges + s.discarded_planes, 0u);
+}
+
+TEST(OdometryRun, DeskewPassesUndoTheDistortionOfAHandHeldGait) {
+  // The gait's pitch, roll and sway change the velocity within a sweep; online LOAM undistorts
+  // each sweep at the velocity of the interval before. Later passes use the motion estimated
+  // over the sweep itself.
+  const auto sequence = cornerScene(1.2).simulate(40, 0.01);
+  OdometryOptions options;
+  auto relativeError = [&](int passes) {
+    options.deskew_passes = passes;
+    const OdometryRun run = runOdometry(*sequence, {}, options, {});
+    EXPECT_EQ(run.deskew_passes, passes);
+    return evaluation::evaluateTrajectory(run.trajectory, sequence->trajectory())
+        .mean_translation_percent;
+  };
+  const double online = relativeError(1), refined = relativeError(3);
+  std::cout << "relative translation error: online " << online << " %, three passes " << refined
+            << " %\n";
+  EXPECT_LT(refined, 0.8 * online);
+  options.deskew_passes = 0;
+  EXPECT_THROW(runOdometry(*sequence, {}, options, {}), Error);
 }
 
 TEST(OdometryRun, RejectsLabelsOfTheWrongSize) {
