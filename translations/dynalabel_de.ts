@@ -1014,5 +1014,13 @@
         <source>No trajectories yet: run the comparison.</source>
         <translation>Noch keine Trajektorien: den Vergleich ausführen.</translation>
     </message>
+    <message>
+        <source>Deskew passes:</source>
+        <translation>Entzerrungsdurchläufe:</translation>
+    </message>
+    <message>
+        <source>1: online LOAM, each sweep undistorted at the velocity of the one before. More: the recorded sequence is run again, undistorting each sweep by the motion the pass before estimated over it (more accurate, each pass as slow as the first).</source>
+        <translation>1: Online-LOAM, jeder Umlauf mit der Geschwindigkeit des vorigen entzerrt. Mehr: Die aufgezeichnete Sequenz wird erneut durchlaufen und jeder Umlauf mit der Bewegung entzerrt, die der vorige Durchlauf für ihn geschätzt hat (genauer, jeder Durchlauf so langsam wie der erste).</translation>
+    </message>
 </context>
 </TS>

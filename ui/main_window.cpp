@@ -543,7 +543,8 @@ int MainWindow::runOdometryComparison(std::optional<std::int64_t> labels) {
   }
   auto maps = std::make_shared<OdometryMaps>();
   return runner_->start(labels ? tr("LOAM and dynamic-aware LOAM") : tr("LOAM"),
-                        odometryJob(session_->projectPath(), session_->sequenceId(), labels, maps),
+                        odometryJob(session_->projectPath(), session_->sequenceId(), labels,
+                                    trajectory_dock_->deskewPasses(), maps),
                         [this, maps](const QString&) {
                           trajectory_dock_->refresh();
                           trajectory_dock_->show();

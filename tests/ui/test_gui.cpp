@@ -248,9 +248,11 @@ class GuiTest : public QObject {
   void loamComparisonShowsTrajectoriesMetricsAndTheMap() {
     const std::int64_t auto_set = setOfKind(store::LabelSetKind::Auto);
     QVERIFY(auto_set > 0);
+    auto* dock = window_->trajectoryDock();
+    QCOMPARE(dock->deskewPasses(), 1);
+    dock->setDeskewPasses(2);
     QVERIFY(window_->runOdometryComparison(auto_set) > 0);
     window_->jobs().waitForAll();
-    auto* dock = window_->trajectoryDock();
     QCOMPARE(dock->rows(), 2);                 // LOAM and dynamic-aware LOAM
     QCOMPARE(dock->plottedTrajectories(), 3);  // and the ground truth
     for (int row = 0; row < 2; ++row) {
@@ -266,6 +268,8 @@ class GuiTest : public QObject {
     QCOMPARE(static_cast<int>(stored.size()), 2);
     QCOMPARE(QString::fromStdString(stored[1].kind), QString("loam-dynamic-aware"));
     QVERIFY(stored[1].label_set_id == auto_set);
+    for (const auto& t : stored)  // the passes chosen in the dock are what ran
+      QVERIFY(QString::fromStdString(t.params).contains("\"deskew_passes\":2"));
     dock->grab().save(artifact("trajectories.png"));
   }
 

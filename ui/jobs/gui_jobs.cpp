@@ -123,7 +123,7 @@ JobRunner::Work inferenceJob(const QString& project_path, std::int64_t sequence_
 }
 
 JobRunner::Work odometryJob(const QString& project_path, std::int64_t sequence_id,
-                            std::optional<std::int64_t> label_set,
+                            std::optional<std::int64_t> label_set, int deskew_passes,
                             std::shared_ptr<OdometryMaps> maps) {
   return [=](const jobs::JobContext& context) {
     store::Project project(project_path.toStdString(), store::Project::Mode::Open);
@@ -132,6 +132,7 @@ JobRunner::Work odometryJob(const QString& project_path, std::int64_t sequence_i
     if (label_set) set = project.labelSet(*label_set);
     odometry::OdometryOptions options;
     options.keep_map = !set;
+    options.deskew_passes = deskew_passes;
     const auto standard = odometry::runOdometry(*sequence, {}, options, context);
     maps->trajectory_ids.push_back(
         odometry::storeOdometryRun(project, sequence_id, standard, std::nullopt));

@@ -38,9 +38,10 @@ struct OdometryMaps {
   std::vector<Eigen::Vector3f> map_points, discarded_points;
   std::vector<std::int64_t> trajectory_ids;
 };
-/// Standard LOAM and, given a label set, dynamic-aware LOAM with it; both stored.
+/// Standard LOAM and, given a label set, dynamic-aware LOAM with it; both stored. See
+/// odometry::OdometryOptions::deskew_passes for `deskew_passes`.
 JobRunner::Work odometryJob(const QString& project, std::int64_t sequence_id,
-                            std::optional<std::int64_t> label_set,
+                            std::optional<std::int64_t> label_set, int deskew_passes,
                             std::shared_ptr<OdometryMaps> maps);
 /// Simulates the demo sequence and creates its project (see demo.hpp).
 JobRunner::Work demoJob(const QString& folder);

@@ -9,10 +9,12 @@
 #include <QChart>
 #include <QChartView>
 #include <QCoreApplication>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -75,9 +77,19 @@ TrajectoryDock::TrajectoryDock(ProjectSession& session, QWidget* parent)
   summary_ = new QLabel(body);
   summary_->setWordWrap(true);
   layout->addWidget(summary_);
+  auto* run_row = new QHBoxLayout;
+  run_row->addWidget(new QLabel(tr("Deskew passes:"), body));
+  passes_ = new QSpinBox(body);
+  passes_->setRange(1, 5);
+  passes_->setToolTip(
+      tr("1: online LOAM, each sweep undistorted at the velocity of the one before. More: the "
+         "recorded sequence is run again, undistorting each sweep by the motion the pass before "
+         "estimated over it (more accurate, each pass as slow as the first)."));
+  run_row->addWidget(passes_);
   auto* compare = new QPushButton(tr("Run LOAM and dynamic-aware LOAM"), body);
   connect(compare, &QPushButton::clicked, this, &TrajectoryDock::compareRequested);
-  layout->addWidget(compare);
+  run_row->addWidget(compare, 1);
+  layout->addLayout(run_row);
   setWidget(body);
   connect(&session_, &ProjectSession::sequenceChanged, this, &TrajectoryDock::refresh);
   connect(&session_, &ProjectSession::projectChanged, this, &TrajectoryDock::refresh);
@@ -218,6 +230,14 @@ int TrajectoryDock::plottedTrajectories() const {
 QString TrajectoryDock::cell(int row, int column) const {
   const auto* item = table_->item(row, column);
   return item ? item->text() : QString();
+}
+
+int TrajectoryDock::deskewPasses() const {
+  return passes_->value();
+}
+
+void TrajectoryDock::setDeskewPasses(int passes) {
+  passes_->setValue(passes);
 }
 
 }  // namespace dynalabel::ui

@@ -5,6 +5,7 @@
 #include <QDockWidget>
 
 class QChartView;
+class QSpinBox;
 class QTableWidget;
 class QLabel;
 
@@ -22,6 +23,9 @@ class TrajectoryDock : public QDockWidget {
   /// Lines in the top-down plot (ground truth included).
   int plottedTrajectories() const;
   QString cell(int row, int column) const;
+  /// How often the next comparison runs over the sequence (1: online LOAM).
+  int deskewPasses() const;
+  void setDeskewPasses(int passes);
 
  signals:
   void compareRequested();
@@ -32,6 +36,7 @@ class TrajectoryDock : public QDockWidget {
   QChartView* bars_view_ = nullptr;
   QTableWidget* table_ = nullptr;
   QLabel* summary_ = nullptr;
+  QSpinBox* passes_ = nullptr;
 };
 
 }  // namespace dynalabel::ui
