@@ -79,14 +79,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
   const auto occupancy_start = std::chrono::steady_clock::now();
   OrderedPrefetcher<OccupancyInput> prepared(n, workers, lookahead, [&](std::size_t i) {
     OccupancyInput in{prepareScan(sequence, i, config_, offset), {}};
-    segmentation::GroundParams gp;
-    gp.candidate_max_angle_deg = config_.ground_candidate_max_angle_deg;
-    gp.ransac_threshold_m = config_.ground_ransac_threshold_m;
-    gp.ransac_iterations = config_.ground_ransac_iterations;
-    gp.max_slope_deg = config_.ground_max_slope_deg;
-    gp.ceiling_min_height_m = config_.ceiling_min_height_m;
-    gp.ceiling_min_azimuth_deg = config_.ceiling_min_azimuth_deg;
-    gp.seed = i;
+    const segmentation::GroundParams gp(config_, i);
     in.surface = segmentation::detectGroundAndCeiling(in.scan.points, in.scan.in_range,
                                                       in.scan.image, in.scan.origin, gp);
     return in;

@@ -33,32 +33,6 @@ double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-}  // namespace
-
-double OdometryRun::odometrySecondsPerScan() const {
-  return steps.empty() ? 0.0 : odometry_seconds / static_cast<double>(steps.size());
-}
-
-double OdometryRun::meanCorrection() const {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 1; i < steps.size(); ++i)
-    if (steps[i].mapped) {
-      sum += steps[i].correction_m;
-      ++n;
-    }
-  return n ? sum / static_cast<double>(n) : 0.0;
-}
-
-double OdometryRun::maxCorrection() const {
-  double m = 0.0;
-  for (const auto& s : steps)
-    if (s.mapped) m = std::max(m, s.correction_m);
-  return m;
-}
-
-namespace {
-
 /// One pass of LOAM over the sequence. With `motion` (the previous pass's trajectory) each
 /// scan is undistorted by it first, and LOAM's own constant-velocity undistortion is switched
 /// off by zeroing the point times.
@@ -115,6 +89,28 @@ OdometryRun runPass(const Sequence& sequence, const LabelLookup& labels,
 }
 
 }  // namespace
+
+double OdometryRun::odometrySecondsPerScan() const {
+  return steps.empty() ? 0.0 : odometry_seconds / static_cast<double>(steps.size());
+}
+
+double OdometryRun::meanCorrection() const {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 1; i < steps.size(); ++i)
+    if (steps[i].mapped) {
+      sum += steps[i].correction_m;
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+double OdometryRun::maxCorrection() const {
+  double m = 0.0;
+  for (const auto& s : steps)
+    if (s.mapped) m = std::max(m, s.correction_m);
+  return m;
+}
 
 OdometryRun runOdometry(const Sequence& sequence, const LabelLookup& labels,
                         const OdometryOptions& options, const jobs::JobContext& context) {

@@ -52,6 +52,12 @@ Snapshot snapshot(test::SyntheticScene& scene, double t = 0.1) {
   return {occupancy::prepareScan(seq, 0, config, Eigen::Vector3d::Zero()), s.labels};
 }
 
+std::ptrdiff_t ceilingPoints(const Snapshot& s, const GroundParams& params) {
+  const auto& p = s.scan;
+  const auto surface = detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, params);
+  return std::count(surface.begin(), surface.end(), Surface::Ceiling);
+}
+
 TEST(GroundRemoval, FindsATiltedGroundButNotTheObjectsOnIt) {
   test::SyntheticScene scene;
   scene.world().ground.slope_x = 0.05;  // 3 degrees
@@ -104,16 +110,11 @@ TEST(GroundRemoval, AnOverheadSurfaceBelowDoorHeightIsNoCeiling) {
   // slab 1.9 m above the ground stands in for them. The sensor is at 1.7 m.
   test::SyntheticScene scene;
   scene.addBox({0, 0, 2.0}, {30.0, 30.0, 0.2});
-  Snapshot s = snapshot(scene);
-  const auto& p = s.scan;
-  auto ceilingPoints = [&](double min_height) {
-    GroundParams params;
-    params.ceiling_min_height_m = min_height;
-    const auto surface = detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, params);
-    return std::count(surface.begin(), surface.end(), Surface::Ceiling);
-  };
-  EXPECT_GT(ceilingPoints(0.0), 1000) << "without the rule the slab is a ceiling";
-  EXPECT_EQ(ceilingPoints(GroundParams{}.ceiling_min_height_m), 0);
+  const Snapshot s = snapshot(scene);
+  GroundParams without_rule;
+  without_rule.ceiling_min_height_m = 0.0;
+  EXPECT_GT(ceilingPoints(s, without_rule), 1000) << "without the rule the slab is a ceiling";
+  EXPECT_EQ(ceilingPoints(s, GroundParams{}), 0);
 }
 
 TEST(GroundRemoval, TheUndersideOfOneObjectOverheadIsNoCeiling) {
@@ -121,16 +122,11 @@ TEST(GroundRemoval, TheUndersideOfOneObjectOverheadIsNoCeiling) {
   // 17 degrees of azimuth where a ceiling spans the view.
   test::SyntheticScene scene;
   scene.addBox({4, 0, 3.1}, {1.2, 1.2, 1.2});
-  Snapshot s = snapshot(scene);
-  const auto& p = s.scan;
-  auto ceilingPoints = [&](double min_azimuth) {
-    GroundParams params;
-    params.ceiling_min_azimuth_deg = min_azimuth;
-    const auto surface = detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, params);
-    return std::count(surface.begin(), surface.end(), Surface::Ceiling);
-  };
-  EXPECT_GT(ceilingPoints(0.0), 50) << "without the rule its underside is a ceiling";
-  EXPECT_EQ(ceilingPoints(GroundParams{}.ceiling_min_azimuth_deg), 0);
+  const Snapshot s = snapshot(scene);
+  GroundParams without_rule;
+  without_rule.ceiling_min_azimuth_deg = 0.0;
+  EXPECT_GT(ceilingPoints(s, without_rule), 50) << "without the rule its underside is a ceiling";
+  EXPECT_EQ(ceilingPoints(s, GroundParams{}), 0);
 }
 
 TEST(RangeImageClustering, SeparatesObjectsAtDifferentDepths) {
