@@ -48,6 +48,12 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--batch", opt->config.batch, "Batch size")->capture_default_str();
   cmd->add_option("--learning-rate", opt->config.learning_rate, "Adam learning rate")
       ->capture_default_str();
+  cmd->add_option("--final-lr-fraction", opt->config.final_learning_rate_fraction,
+                  "Learning rate of the last epoch as a fraction of the first (cosine decay; "
+                  "1: constant)")
+      ->capture_default_str();
+  cmd->add_option("--init-from", opt->config.init_from,
+                  "Start from this model's weights (fine-tuning; same variant)");
   cmd->add_option("--crop", opt->config.crop_columns, "Training crop width in columns")
       ->capture_default_str();
   cmd->add_option("--crops-per-scan", opt->config.crops_per_scan,

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -120,7 +122,18 @@ nlohmann::json TrainConfig::toJson() const {
           {"flip_probability", flip_probability},
           {"seed", seed},
           {"max_train_scans", max_train_scans},
-          {"class_weighting", class_weighting}};
+          {"class_weighting", class_weighting},
+          {"final_learning_rate_fraction", final_learning_rate_fraction},
+          {"init_from", init_from}};
+}
+
+double learningRateAt(const TrainConfig& config, int epoch) {
+  constexpr double kPi = 3.14159265358979323846;
+  if (config.epochs <= 1) return config.learning_rate;
+  const double progress =
+      static_cast<double>(std::clamp(epoch, 1, config.epochs) - 1) / (config.epochs - 1);
+  const double floor = config.learning_rate * config.final_learning_rate_fraction;
+  return floor + 0.5 * (config.learning_rate - floor) * (1.0 + std::cos(kPi * progress));
 }
 
 namespace {
@@ -168,6 +181,18 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
   if (config.epochs < 1 || config.batch < 1 || config.crop_columns < 16 ||
       config.crop_columns % 16 != 0)
     fail("epochs and batch must be positive, crop columns a positive multiple of 16");
+  if (!(config.final_learning_rate_fraction > 0.0 && config.final_learning_rate_fraction <= 1.0))
+    fail("the final learning rate fraction must be in (0, 1]");
+  // Read the starting model first: a wrong file fails before minutes of loading scans.
+  ModelInfo init_info;
+  std::optional<MiniNet3D> init_net;
+  if (!config.init_from.empty()) {
+    init_net = loadModel(config.init_from, init_info);
+    if (init_info.variant != config.variant)
+      failInFile(config.init_from, "is a '" + toString(init_info.variant) +
+                                       "' model; the training is for '" + toString(config.variant) +
+                                       "'");
+  }
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));
   torch::manual_seed(config.seed);
@@ -184,13 +209,19 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
   std::vector<NetworkInput> sample_inputs;
   for (std::size_t k = 0; k < train.size(); k += std::max<std::size_t>(1, train.size() / 50))
     sample_inputs.push_back({train[k].image, train[k].mask, RangeImage()});
-  const Normalization norm = estimateNormalization(sample_inputs);
+  // A starting model's weights expect the inputs scaled as in its own training.
+  const Normalization norm =
+      init_net ? init_info.normalization : estimateNormalization(sample_inputs);
+  if (init_net && (init_info.rows != rows || init_info.columns != cols))
+    failInFile(config.init_from, "was trained on " + std::to_string(init_info.rows) + " x " +
+                                     std::to_string(init_info.columns) + " scans; these are " +
+                                     std::to_string(rows) + " x " + std::to_string(cols));
   normalize(train, norm);
   normalize(val, norm);
   report.train_scans = train.size();
   report.val_scans = val.size();
 
-  MiniNet3D net(config.variant);
+  MiniNet3D net = init_net ? *init_net : MiniNet3D(config.variant);
   report.parameters = net->parameterCount();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
   const std::string checkpoint = out_model + ".checkpoint";
@@ -251,6 +282,8 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
       (crops + static_cast<std::size_t>(config.batch) - 1) / static_cast<std::size_t>(config.batch);
   for (int epoch = first_epoch; epoch <= config.epochs; ++epoch) {
     const auto epoch_start = std::chrono::steady_clock::now();
+    for (auto& group : optimizer.param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(learningRateAt(config, epoch));
     std::vector<std::size_t> order(crops);
     for (std::size_t k = 0; k < crops; ++k) order[k] = k % train.size();
     std::shuffle(order.begin(), order.end(), rng);

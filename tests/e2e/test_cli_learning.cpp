@@ -81,6 +81,23 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_EQ(set.kind, store::LabelSetKind::Model);
   EXPECT_TRUE(set.model_id.has_value());
   EXPECT_TRUE(p.loadFlags(set.id, 3).has_value());  // probabilities
+  // Fine-tuning starts from the trained weights: its first epoch's loss is below that of the
+  // first epoch from random weights.
+  std::vector<std::string> tune = train;
+  tune[tune.size() - 2] = (tmp / "tuned.pt").string();
+  tune[10] = "1";  // --epochs
+  tune.insert(tune.end() - 1, {"--init-from", model});
+  const json tuned = runJson(tune);
+  ASSERT_EQ(tuned["epochs"].size(), 1u);
+  EXPECT_LT(tuned["epochs"][0]["train_loss"].get<double>(),
+            epochs.front()["train_loss"].get<double>());
+  // ... and only for the variant it was trained as.
+  std::vector<std::string> wrong = tune;
+  wrong[8] = "small";  // --variant
+  const auto mismatch = runCli(wrong);
+  EXPECT_EQ(mismatch.exit_code, 1);
+  EXPECT_NE(mismatch.err.find("is a 'tiny' model"), std::string::npos) << mismatch.err;
+
   // A model that does not fit is a clear error.
   test::writeText(tmp / "broken.pt", "xx");
   const auto broken = runCli(

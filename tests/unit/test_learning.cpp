@@ -8,6 +8,7 @@
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
+#include "core/learning/trainer.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace dynalabel::learning {
@@ -151,6 +152,20 @@ TEST(ModelFile, CalibrationDividesOutTheLossWeights) {
   const torch::Tensor p = torch::softmax(calibratedLogits(logits, {0.5f, 2.0f}), 1);
   EXPECT_NEAR(p[0][1][1][2].item<float>(), 0.2f, 1e-6);
   EXPECT_TRUE(torch::allclose(calibratedLogits(logits, {1.0f, 1.0f}), logits));
+}
+
+TEST(Trainer, LearningRateFallsAlongACosineToItsFinalFraction) {
+  learning::TrainConfig config;
+  config.epochs = 11;
+  config.learning_rate = 1e-3;
+  config.final_learning_rate_fraction = 0.1;
+  EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 1), 1e-3);
+  EXPECT_NEAR(learning::learningRateAt(config, 6), 0.55e-3, 1e-12);  // half way
+  EXPECT_NEAR(learning::learningRateAt(config, 11), 1e-4, 1e-12);
+  for (int e = 2; e <= config.epochs; ++e)
+    EXPECT_LT(learning::learningRateAt(config, e), learning::learningRateAt(config, e - 1));
+  config.final_learning_rate_fraction = 1.0;
+  EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 7), 1e-3);
 }
 
 TEST(Predictor, LabelsEveryPointWithAProbability) {
