@@ -9,8 +9,11 @@ void Integrator::integrate(const PreparedScan& p, Pass pass, std::int32_t stamp,
   const float voxel = static_cast<float>(grid_.voxelSize());
   // 1. Voxels observed now; their neighbours are blocked against noise in points and poses.
   for (std::int32_t i : p.ray_points) {
-    const VoxelIndex& v = p.voxel[static_cast<std::size_t>(i)];
-    grid_.at(v).mark(Voxel::kOccupiedNow, stamp);
+    Voxel& x = grid_.at(p.voxel[static_cast<std::size_t>(i)]);
+    // A scan without points in it ends a held candidate (stamps of one pass are consecutive).
+    if (x.mark_scan != stamp && !x.has(Voxel::kOccupiedNow, stamp - 1))
+      x.history &= static_cast<std::uint8_t>(~Voxel::kHeldCandidate);
+    x.mark(Voxel::kOccupiedNow, stamp);
   }
   if (config_.block_neighbours)
     for (std::int32_t i : p.ray_points)
@@ -37,19 +40,31 @@ void Integrator::integrate(const PreparedScan& p, Pass pass, std::int32_t stamp,
       if (x.marks & Voxel::kBlockedNow) return true;    // keeps its state
     }
     x.state = VoxelState::Free;
-    x.ever_free = true;
+    x.history |= Voxel::kEverFree;
+    if (!x.has(Voxel::kFreedNow, stamp)) {
+      x.mark(Voxel::kFreedNow, stamp);
+      if (x.free_streak < 255) ++x.free_streak;
+    }
     return true;
   };
   for (std::int32_t i : p.ray_points)
     castRay(p.origin, p.points[static_cast<std::size_t>(i)], voxel, false, carve);
   for (const auto& end : p.clearing_ends) castRay(p.origin, end, voxel, true, carve);
 
-  // 4. Occupancy: free -> occupied makes a candidate voxel.
-  if (!occupancy) return;
+  // 4. Occupancy: free -> occupied makes a candidate voxel. It is held while it keeps its
+  // points only where it had been seen free for a while: foliage that a ray once passed flickers
+  // free and occupied from scan to scan.
+  const int held_streak = config_.candidate_window_scans;
   for (std::int32_t i : p.ray_points) {
     Voxel& x = grid_.at(p.voxel[static_cast<std::size_t>(i)]);
-    if (x.state == VoxelState::Free) x.candidate_scan = scan;
-    x.state = VoxelState::Occupied;
+    if (occupancy) {
+      if (x.state == VoxelState::Free) {
+        x.candidate_scan = scan;
+        if (x.free_streak >= held_streak) x.history |= Voxel::kHeldCandidate;
+      }
+      x.state = VoxelState::Occupied;
+    }
+    x.free_streak = 0;
   }
 }
 
@@ -62,8 +77,9 @@ std::vector<std::uint8_t> Integrator::candidatePoints(const PreparedScan& p,
     const Voxel* v = grid_.find(p.voxel[i]);
     if (!v) continue;
     const bool recent = v->candidate_scan >= 0 && v->candidate_scan >= oldest;
-    const bool still_dynamic = v->dynamic_scan == scan - 1 && v->ever_free;
-    candidate[i] = (recent || still_dynamic) ? 1 : 0;
+    const bool still_dynamic = v->dynamic_scan == scan - 1 && v->everFree();
+    const bool held = config_.hold_continuously_occupied && v->heldCandidate();
+    candidate[i] = (recent || still_dynamic || held) ? 1 : 0;
   }
   return candidate;
 }

@@ -25,7 +25,9 @@ class Integrator {
   /// Candidate points of scan `scan` (after integrating it in the occupancy pass): points in
   /// voxels that turned occupied during the last `candidate_window_scans` scans, and points in
   /// voxels labelled dynamic in the previous scan that have been free at least once (in this
-  /// pass or in the free-space pass, which knows all space that was free during the sequence).
+  /// pass or in the free-space pass, which knows all space that was free during the sequence);
+  /// with `hold_continuously_occupied`, also points in voxels that turned occupied after a free
+  /// streak of the window's length and have held points in every scan since.
   std::vector<std::uint8_t> candidatePoints(const PreparedScan& p, std::int32_t scan) const;
 
   /// Records the voxels of the points labelled dynamic in `scan`.

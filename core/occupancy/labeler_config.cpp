@@ -23,6 +23,7 @@ void forEachField(LabelerConfig& c, F&& f) {
   f("block_discontinuities", c.block_discontinuities);
   f("block_neighbours", c.block_neighbours);
   f("candidate_window_scans", c.candidate_window_scans);
+  f("hold_continuously_occupied", c.hold_continuously_occupied);
   f("ground_candidate_max_angle_deg", c.ground_candidate_max_angle_deg);
   f("ground_ransac_threshold_m", c.ground_ransac_threshold_m);
   f("ground_ransac_iterations", c.ground_ransac_iterations);

@@ -20,6 +20,11 @@ struct LabelerConfig {
   bool block_discontinuities = true;  ///< range-image discontinuities block voxels behind r1
   bool block_neighbours = true;       ///< voxels next to currently occupied ones are blocked
   int candidate_window_scans = 5;     ///< candidates of t-5..t count for scan t
+  /// A voxel that turns occupied after being seen free for `candidate_window_scans` scans stays
+  /// a candidate while it holds points in every scan: the side of an object sliding along itself
+  /// fills the same voxels for longer than the window. Foliage that a ray passed once was free
+  /// for a scan, not for the window, and is not held.
+  bool hold_continuously_occupied = true;
   // Ground and ceiling removal
   double ground_candidate_max_angle_deg = 30.0;  ///< RANSAC input: elevation angle below this
   double ground_ransac_threshold_m = 0.25;

@@ -18,11 +18,20 @@ struct Voxel {
   std::int32_t candidate_scan = -1;  ///< last scan in which it turned free -> occupied
   std::int32_t dynamic_scan = -1;    ///< last scan in which its points were labelled dynamic
   VoxelState state = VoxelState::Unobserved;
-  std::uint8_t marks = 0;  ///< kOccupiedNow | kBlockedNow, valid when mark_scan matches
-  bool ever_free = false;  ///< set free by a ray in either pass (known free space)
+  std::uint8_t marks = 0;        ///< kOccupiedNow | kBlockedNow, valid when mark_scan matches
+  std::uint8_t history = 0;      ///< kEverFree | kHeldCandidate
+  std::uint8_t free_streak = 0;  ///< scans observed free since it last held points (saturates)
 
   static constexpr std::uint8_t kOccupiedNow = 1;
   static constexpr std::uint8_t kBlockedNow = 2;
+  static constexpr std::uint8_t kFreedNow = 4;
+  /// Set free by a ray in either pass (known free space).
+  static constexpr std::uint8_t kEverFree = 1;
+  /// Turned free -> occupied after a free streak and has held points in every scan since.
+  static constexpr std::uint8_t kHeldCandidate = 2;
+
+  bool everFree() const { return history & kEverFree; }
+  bool heldCandidate() const { return history & kHeldCandidate; }
 
   bool has(std::uint8_t mark, std::int32_t scan) const {
     return mark_scan == scan && (marks & mark);
@@ -35,6 +44,9 @@ struct Voxel {
     marks |= mark;
   }
 };
+
+// A 1,000-scan sequence allocates a few million voxels: keep each at 16 bytes.
+static_assert(sizeof(Voxel) == 16, "Voxel grew");
 
 using VoxelIndex = Eigen::Vector3i;
 

@@ -114,6 +114,34 @@ TEST(Integrator, BlockedVoxelsKeepTheirStateAndFreeToOccupiedMakesCandidates) {
   EXPECT_EQ(integrator.candidatePoints(a, 8), std::vector<std::uint8_t>{0});
 }
 
+TEST(Integrator, AVoxelFilledAfterAFreeStreakStaysACandidateWhileItKeepsItsPoints) {
+  const auto wall = scanOf({{31, 1024, 8.0f}});
+  const auto object = scanOf({{31, 1024, 5.0f}});
+  const auto nothing = scanOf({});
+  auto run = [&](bool hold, int free_scans, int gap_at) {
+    LabelerConfig config = plain();
+    config.hold_continuously_occupied = hold;
+    VoxelGrid grid(config.voxel_size_m);
+    Integrator integrator(grid, config);
+    const PreparedScan a = prepareScan(*wall, 0, config, Eigen::Vector3d::Zero());
+    const PreparedScan b = prepareScan(*object, 0, config, Eigen::Vector3d::Zero());
+    const PreparedScan none = prepareScan(*nothing, 0, config, Eigen::Vector3d::Zero());
+    int scan = 0;
+    for (; scan < free_scans; ++scan) integrator.integrate(a, Pass::Occupancy, scan + 1, scan);
+    // The object arrives and stays (an object's side sliding along itself) for 12 scans.
+    for (int k = 0; k < 12; ++k, ++scan)
+      integrator.integrate(k == gap_at ? none : b, Pass::Occupancy, scan + 1, scan);
+    return integrator.candidatePoints(b, scan - 1)[0];
+  };
+  // Seen free for the candidate window (5 scans), filled for 12 > 5 scans: still a candidate.
+  EXPECT_EQ(run(true, 5, -1), 1);
+  EXPECT_EQ(run(false, 5, -1), 0);  // the paper's window alone has forgotten it
+  // Free in one scan only, as foliage a ray passed once: the window's candidate, not held.
+  EXPECT_EQ(run(true, 1, -1), 0);
+  // A scan without its points ends the hold (the voxel stays occupied, so no new candidate).
+  EXPECT_EQ(run(true, 5, 4), 0);
+}
+
 TEST(Integrator, VoxelsNextToCurrentPointsAreNotFreed) {
   LabelerConfig config = plain();
   config.block_neighbours = true;

@@ -59,6 +59,28 @@ TEST(Labeler, FindsASlowlyMovingBox) {
   EXPECT_LT(score.falseRate(), 0.001);
 }
 
+TEST(Labeler, FindsABoxLiftedAlongItsOwnSides) {
+  // Lifted at 0.8 m/s, a 1.2 m box's side faces stay in the same voxels for 15 scans, three
+  // times the candidate window, and only its top and bottom rows change voxels. At the top of
+  // its travel the box rises above the wall behind it, into voxels never seen free (sky): its
+  // candidate ratio drops there, and the paper's hold, which needs the previous scan's
+  // detection, cannot pick it up again.
+  SyntheticScene scene;
+  scene.addMovingBox({5, 0, 1.0}, {5, 0, 3.4}, {1.2, 1.2, 1.2}, 0.8);
+  scene.addBox({9, 0, 1.8}, {0.3, 20, 3.6});
+  scene.walk({0, 0}, {1, 0}, 0.0);
+  const auto seq = scene.simulate(60);
+  LabelerConfig window_only = quiet();
+  window_only.hold_continuously_occupied = false;
+  const auto held = labelAndScore(*seq, quiet(), 5);
+  const auto window = labelAndScore(*seq, window_only, 5);
+  std::cout << "lifted box recall " << held.recall() << " (window only " << window.recall()
+            << "), false rate " << held.falseRate() << "\n";
+  EXPECT_GT(held.recall(), 0.8);
+  EXPECT_GT(held.recall(), window.recall() + 0.1);
+  EXPECT_LT(held.falseRate(), 0.001);
+}
+
 TEST(Labeler, FreeSpacePassFindsAnObjectMovingAwayAlongTheBeam) {
   // Moving away along the beam, the box only ever enters space it hid itself: one pass has no
   // knowledge that this space was free, the free-space pass learns it from later scans.
