@@ -943,6 +943,18 @@
         <source>Train</source>
         <translation>Trainieren</translation>
     </message>
+    <message>
+        <source>random weights</source>
+        <translation>zufällige Gewichte</translation>
+    </message>
+    <message>
+        <source>Start from model</source>
+        <translation>Ausgangsmodell wählen</translation>
+    </message>
+    <message>
+        <source>Start from</source>
+        <translation>Ausgehend von</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::TrajectoryDock</name>

@@ -4,6 +4,7 @@
 // screenshots checked for content.
 #include <QComboBox>
 #include <QDir>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QScreen>
@@ -15,6 +16,7 @@
 
 #include "core/scan/label_table.hpp"
 #include "ui/app_settings.hpp"
+#include "ui/dialogs/train_dialog.hpp"
 #include "ui/jobs/job_runner.hpp"
 #include "ui/main_window.hpp"
 #include "ui/panels/review_dock.hpp"
@@ -284,6 +286,18 @@ class GuiTest : public QObject {
     QVERIFY(window_->trainModel({auto_set}, {truth}, config, model) > 0);
     window_->jobs().waitForAll();
     QVERIFY(QFileInfo::exists(model));
+    // Fine-tuning from the dialog: the model chosen to start from reaches the training.
+    TrainDialog dialog(window_->session());
+    dialog.findChild<QLineEdit*>("initFrom")->setText(model);
+    learning::TrainConfig tune = dialog.config();
+    QCOMPARE(QString::fromStdString(tune.init_from), model);
+    tune.variant = learning::Variant::Tiny;
+    tune.epochs = 1;
+    tune.max_train_scans = 3;
+    const QString tuned = dir_.filePath("models/tiny-tuned.pt");
+    QVERIFY(window_->trainModel({auto_set}, {truth}, tune, tuned) > 0);
+    window_->jobs().waitForAll();
+    QVERIFY(QFileInfo::exists(tuned));
     const std::int64_t shown_before = window_->session().shownSet();
     QVERIFY(window_->runInference(model) > 0);
     window_->jobs().waitForAll();

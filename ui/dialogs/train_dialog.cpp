@@ -72,6 +72,19 @@ TrainDialog::TrainDialog(ProjectSession& session, QWidget* parent) : QDialog(par
   epochs_->setRange(1, 500);
   epochs_->setValue(learning::TrainConfig{}.epochs);
   form->addRow(tr("Epochs"), epochs_);
+  auto* start_row = new QHBoxLayout;
+  init_from_ = new QLineEdit(this);
+  init_from_->setObjectName("initFrom");
+  init_from_->setPlaceholderText(tr("random weights"));
+  auto* pick = new QPushButton(tr("Browse..."), this);
+  connect(pick, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Start from model"), QString(),
+                                                      tr("3D-MiniNet models (*.pt)"));
+    if (!file.isEmpty()) init_from_->setText(file);
+  });
+  start_row->addWidget(init_from_, 1);
+  start_row->addWidget(pick);
+  form->addRow(tr("Start from"), start_row);
   auto* row = new QHBoxLayout;
   model_ = new QLineEdit(defaultModelPath(session.projectPath(), "small"), this);
   connect(variant_, &QComboBox::currentIndexChanged, this, [this, &session] {
@@ -104,6 +117,7 @@ learning::TrainConfig TrainDialog::config() const {
   learning::TrainConfig c;
   c.variant = learning::parseVariant(variant_->currentData().toString().toStdString());
   c.epochs = epochs_->value();
+  c.init_from = init_from_->text().trimmed().toStdString();
   return c;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Choosing what 3D-MiniNet trains on: label sets for training (by default the automatic ones)
 // and held-out sets for validation (by default ground truth of other locations), the variant,
-// the epochs and where the model goes.
+// the epochs, an optional trained model to start from (fine-tuning) and where the model goes.
 #include <vector>
 
 #include <QDialog>
@@ -32,6 +32,7 @@ class TrainDialog : public QDialog {
   QComboBox* variant_ = nullptr;
   QSpinBox* epochs_ = nullptr;
   QLineEdit* model_ = nullptr;
+  QLineEdit* init_from_ = nullptr;
 };
 
 /// Where a new model goes by default: a models/ folder beside the project.
