@@ -186,7 +186,19 @@ class GuiTest : public QObject {
                           ->widgetPosition(data->scan.ring[moving], data->scan.column[moving])
                           .toPoint();
     QTest::mouseClick(window_->rangeView(), Qt::LeftButton, Qt::NoModifier, at);
-    QVERIFY(window_->session().selection().points.size() > 30);
+    const std::size_t picked = window_->session().selection().points.size();
+    QVERIFY(picked > 30);
+    window_->session().undoStack()->undo();
+    // The pick segments with the labeler's settings: at 85 degrees even a body facing the
+    // sensor falls apart.
+    const occupancy::LabelerConfig saved = AppSettings::labelerConfig();
+    occupancy::LabelerConfig strict = saved;
+    strict.segmentation_angle_deg = 85.0;
+    AppSettings::setLabelerConfig(strict);
+    QTest::mouseClick(window_->rangeView(), Qt::LeftButton, Qt::NoModifier, at);
+    AppSettings::setLabelerConfig(saved);
+    QVERIFY(!window_->session().selection().points.empty());
+    QVERIFY(window_->session().selection().points.size() < picked);
     window_->session().undoStack()->undo();  // keep the scan as the labeler made it
     window_->setTool(Tool::Navigate);
   }

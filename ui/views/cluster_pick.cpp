@@ -7,7 +7,7 @@
 namespace dynalabel::ui {
 
 std::vector<std::uint32_t> pickCluster(const ScanData& data, const std::vector<std::uint8_t>& flags,
-                                       std::uint32_t seed) {
+                                       std::uint32_t seed, const occupancy::LabelerConfig& config) {
   const Scan& s = data.scan;
   const std::size_t n = s.size();
   std::vector<float> range(n);
@@ -23,12 +23,12 @@ std::vector<std::uint32_t> pickCluster(const ScanData& data, const std::vector<s
   } else {
     // No labeler diagnostics for this set: find ground and ceiling here.
     const auto surface = segmentation::detectGroundAndCeiling(
-        data.world, usable, data.image, data.sensor, segmentation::GroundParams{});
+        data.world, usable, data.image, data.sensor, segmentation::GroundParams(config, 0));
     for (std::size_t i = 0; i < n; ++i) no_growth[i] = surface[i] != segmentation::Surface::None;
   }
   const auto cluster = segmentation::growClustersFromSeeds(
-      s.xyz, range, data.image, usable, no_growth, {static_cast<std::int32_t>(seed)}, 10.0f, s.ring,
-      s.column);
+      s.xyz, range, data.image, usable, no_growth, {static_cast<std::int32_t>(seed)},
+      static_cast<float>(config.segmentation_angle_deg), s.ring, s.column);
   std::vector<std::uint32_t> out;
   for (std::size_t i = 0; i < n; ++i)
     if (cluster[i] == 0) out.push_back(static_cast<std::uint32_t>(i));

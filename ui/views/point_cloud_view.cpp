@@ -25,6 +25,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "core/geometry/voxel_key.hpp"
+#include "ui/app_settings.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/views/cluster_pick.hpp"
 
@@ -455,7 +456,8 @@ void PointCloudView::mousePressEvent(QMouseEvent* e) {
     const std::int64_t seed = nearestPoint(e->position(), 12.0);
     if (seed >= 0) {
       Selection s;
-      s.add(pickCluster(*session_.scanData(), session_.flags(), static_cast<std::uint32_t>(seed)));
+      s.add(pickCluster(*session_.scanData(), session_.flags(), static_cast<std::uint32_t>(seed),
+                        AppSettings::labelerConfig()));
       session_.setSelection(s);
       session_.applyLabel(s.points, session_.targetLabel(), tr("cluster pick"));
     }

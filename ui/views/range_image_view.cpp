@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/segmentation/dynamic_clusters.hpp"
+#include "ui/app_settings.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/views/cluster_pick.hpp"
 
@@ -179,7 +180,8 @@ void RangeImageView::mousePressEvent(QMouseEvent* e) {
         !scan_data->image.empty(r, c)) {
       Selection s;
       s.add(pickCluster(*scan_data, session_.flags(),
-                        static_cast<std::uint32_t>(scan_data->image.index(r, c))));
+                        static_cast<std::uint32_t>(scan_data->image.index(r, c)),
+                        AppSettings::labelerConfig()));
       session_.setSelection(s);
       session_.applyLabel(s.points, session_.targetLabel(), tr("cluster pick"));
     }
