@@ -290,26 +290,23 @@ class GuiTest : public QObject {
   void trainingAndInferenceRunAsJobs() {
     const std::int64_t auto_set = setOfKind(store::LabelSetKind::Auto);
     const std::int64_t truth = setOfKind(store::LabelSetKind::GroundTruth);
-    learning::TrainConfig config;
-    config.variant = learning::Variant::Tiny;
-    config.epochs = 1;
-    config.max_train_scans = 3;
+    // A one-epoch tiny training on three scans as a job; true when the model file appeared.
+    auto trainTiny = [&](learning::TrainConfig config, const QString& file) {
+      config.variant = learning::Variant::Tiny;
+      config.epochs = 1;
+      config.max_train_scans = 3;
+      if (window_->trainModel({auto_set}, {truth}, config, file) <= 0) return false;
+      window_->jobs().waitForAll();
+      return QFileInfo::exists(file);
+    };
     const QString model = dir_.filePath("models/tiny.pt");
-    QVERIFY(window_->trainModel({auto_set}, {truth}, config, model) > 0);
-    window_->jobs().waitForAll();
-    QVERIFY(QFileInfo::exists(model));
+    QVERIFY(trainTiny({}, model));
     // Fine-tuning from the dialog: the model chosen to start from reaches the training.
     TrainDialog dialog(window_->session());
     dialog.findChild<QLineEdit*>("initFrom")->setText(model);
-    learning::TrainConfig tune = dialog.config();
+    const learning::TrainConfig tune = dialog.config();
     QCOMPARE(QString::fromStdString(tune.init_from), model);
-    tune.variant = learning::Variant::Tiny;
-    tune.epochs = 1;
-    tune.max_train_scans = 3;
-    const QString tuned = dir_.filePath("models/tiny-tuned.pt");
-    QVERIFY(window_->trainModel({auto_set}, {truth}, tune, tuned) > 0);
-    window_->jobs().waitForAll();
-    QVERIFY(QFileInfo::exists(tuned));
+    QVERIFY(trainTiny(tune, dir_.filePath("models/tiny-tuned.pt")));
     const std::int64_t shown_before = window_->session().shownSet();
     QVERIFY(window_->runInference(model) > 0);
     window_->jobs().waitForAll();
