@@ -17,6 +17,7 @@ add_library(dynalabel_base STATIC
   scan/sensor_model.cpp
   scan/range_image.cpp
   scan/image_coordinates.cpp
+  scan/sweep_coverage.cpp
   io/kitti_files.cpp
   io/trajectory_io.cpp
   io/semantic_kitti.cpp

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/cli/cli_common.hpp"
+#include "core/common/error.hpp"
 #include "core/scan/sequence.hpp"
 
 namespace dynalabel::cli {
@@ -31,17 +32,28 @@ void addInfoCommand(CLI::App& app) {
                         {"labelled_scans", info.labelled_scans},
                         {"image_coordinates", info.image_coordinates},
                         {"notes", info.notes}};
+    // Every file, not just the first: a label run should not fail an hour in.
+    const std::vector<std::string> problems = sequence->checkFiles();
+    j["damaged_files"] = problems;
     if (!sequence->trajectory().empty()) {
-      const auto& poses = sequence->trajectory().poses();
+      // Along the scans' own poses (the trajectory may reach a sweep beyond either end).
+      const Trajectory& trajectory = sequence->trajectory();
       double length = 0.0;
-      for (std::size_t i = 1; i < poses.size(); ++i)
-        length += (poses[i].pose.translation() - poses[i - 1].pose.translation()).norm();
+      for (std::size_t i = 1; i < info.scans; ++i)
+        length += (trajectory.at(sequence->stamp(i))->translation() -
+                   trajectory.at(sequence->stamp(i - 1))->translation())
+                      .norm();
       j["trajectory_length_m"] = length;
       j["duration_s"] =
           static_cast<double>(sequence->stamp(info.scans - 1) - sequence->stamp(0)) * 1e-9;
     }
+    const auto failIfDamaged = [&] {
+      if (!problems.empty())
+        fail(std::to_string(problems.size()) + " damaged file(s), the first: " + problems.front());
+    };
     if (opt->json) {
       printJson(j);
+      failIfDamaged();
       return;
     }
     std::cout << "path:      " << info.path << "\nformat:    " << info.format
@@ -54,6 +66,8 @@ void addInfoCommand(CLI::App& app) {
       std::cout << "trajectory: " << j["trajectory_length_m"].get<double>() << " m over "
                 << j["duration_s"].get<double>() << " s\n";
     for (const auto& note : info.notes) std::cout << "note:      " << note << "\n";
+    for (const auto& problem : problems) std::cout << "damaged:   " << problem << "\n";
+    failIfDamaged();
   });
 }
 

@@ -107,6 +107,7 @@ void addLabelCommand(CLI::App& app) {
                                    {"poses_refined", stats.poses_refined},
                                    {"pose_median_correction_m", stats.pose_median_correction_m},
                                    {"pose_check_seconds", stats.pose_check_seconds},
+                                   {"sequence_notes", sequence->info().notes},
                                    {"labeler", labeler.config().toJson()}};
     if (out)
       writeFileAtomically(std::filesystem::path(opt->out) / "labeler.json", result.dump(2) + "\n");
@@ -127,6 +128,7 @@ void addLabelCommand(CLI::App& app) {
                 << stats.dynamic_points << " points; grid "
                 << static_cast<double>(stats.grid_bytes) / 1e6 << " MB\n";
       if (!stats.pose_summary.empty()) std::cerr << stats.pose_summary << "\n";
+      for (const auto& note : sequence->info().notes) std::cerr << "note: " << note << "\n";
     }
   });
 }

@@ -15,6 +15,9 @@ namespace {
 // Poses are sampled at this many instants across the sweep; the nearest sample is used per
 // point. At 0.1 s sweeps that is 0.1 ms apart: < 0.3 mm at 3 m/s.
 constexpr int kSamples = 1024;
+// Per-point times are float32 seconds: a sweep's first or last point may fall a few microseconds
+// outside the span the trajectory was extended to cover.
+constexpr std::int64_t kTimeRounding_ns = 1'000'000;
 
 void deskewWith(Scan& scan, const std::function<Pose(std::int64_t)>& pose_at) {
   if (scan.empty()) return;
@@ -47,11 +50,17 @@ void deskew(Scan& scan, const Trajectory& trajectory) {
   const auto [tmin_it, tmax_it] = std::minmax_element(scan.time.begin(), scan.time.end());
   for (double t : {0.0, static_cast<double>(*tmin_it), static_cast<double>(*tmax_it)}) {
     const auto stamp = scan.stamp_ns + static_cast<std::int64_t>(std::llround(t * 1e9));
-    if (!trajectory.at(stamp))
-      fail("no pose for time " + std::to_string(stamp) +
-           " ns: the trajectory does not cover scan " + std::to_string(scan.stamp_ns));
+    if (!trajectory.at(stamp, kTimeRounding_ns))
+      fail("no pose at " + std::to_string(static_cast<double>(stamp) * 1e-9) +
+           " s, inside the sweep stamped " +
+           std::to_string(static_cast<double>(scan.stamp_ns) * 1e-9) +
+           " s: the trajectory covers " +
+           (trajectory.empty()
+                ? std::string("nothing")
+                : std::to_string(static_cast<double>(trajectory.firstStamp()) * 1e-9) + " to " +
+                      std::to_string(static_cast<double>(trajectory.lastStamp()) * 1e-9) + " s"));
   }
-  deskewWith(scan, [&](std::int64_t t) { return *trajectory.at(t); });
+  deskewWith(scan, [&](std::int64_t t) { return *trajectory.at(t, kTimeRounding_ns); });
 }
 
 void deskewBetween(Scan& scan, std::int64_t t0_ns, const Pose& pose0, std::int64_t t1_ns,

@@ -36,4 +36,13 @@ std::optional<Pose> Trajectory::at(std::int64_t stamp_ns, std::int64_t max_extra
   return interpolate(a.pose, b.pose, alpha);
 }
 
+Trajectory Trajectory::extendedTo(std::int64_t first_ns, std::int64_t last_ns) const {
+  if (poses_.empty()) fail("cannot extend an empty trajectory");
+  std::vector<StampedPose> poses = poses_;
+  if (first_ns < firstStamp())
+    poses.insert(poses.begin(), {first_ns, *at(first_ns, firstStamp() - first_ns)});
+  if (last_ns > lastStamp()) poses.push_back({last_ns, *at(last_ns, last_ns - lastStamp())});
+  return Trajectory(std::move(poses));
+}
+
 }  // namespace dynalabel

@@ -24,11 +24,19 @@ class Trajectory {
   const std::vector<StampedPose>& poses() const { return poses_; }
   const StampedPose& operator[](std::size_t i) const { return poses_[i]; }
 
+  std::int64_t firstStamp() const { return poses_.front().stamp_ns; }
+  std::int64_t lastStamp() const { return poses_.back().stamp_ns; }
+
   /// Pose at `stamp_ns`, interpolated between the two nearest poses. Beyond either end it
-  /// extrapolates at constant velocity for at most `max_extrapolation_ns`; further out, or for
-  /// an empty trajectory, there is no pose.
-  std::optional<Pose> at(std::int64_t stamp_ns,
-                         std::int64_t max_extrapolation_ns = 100'000'000) const;
+  /// extrapolates at constant velocity for at most `max_extrapolation_ns` (none by default:
+  /// readers extend a trajectory explicitly, see extendedTo); further out, or for an empty
+  /// trajectory, there is no pose.
+  std::optional<Pose> at(std::int64_t stamp_ns, std::int64_t max_extrapolation_ns = 0) const;
+
+  /// A copy reaching back to `first_ns` and on to `last_ns`: where they lie outside, a pose is
+  /// added at that end, extrapolated at the constant velocity of the nearest interval (a single
+  /// pose stays where it is). Throws Error on an empty trajectory.
+  Trajectory extendedTo(std::int64_t first_ns, std::int64_t last_ns) const;
 
  private:
   std::vector<StampedPose> poses_;

@@ -11,6 +11,7 @@
 #include "core/io/kitti_files.hpp"
 #include "core/io/pcd.hpp"
 #include "core/io/trajectory_io.hpp"
+#include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel::io {
 namespace fs = std::filesystem;
@@ -51,6 +52,9 @@ class PcdDirectorySequence final : public Sequence {
     readPoses();
     const PcdCloud first = load(0);
     chooseSensor(first.points.scan);
+    trajectory_ = coverSweeps(
+        trajectory_, stamps_, sensor_, [&](std::size_t i) { return files_[i].filename().string(); },
+        info_.notes);
     labelled_ = !first.points.labels.empty();
     info_.labelled_scans = labelled_ ? files_.size() : 0;
     info_.image_coordinates = first.points.has_ring ? "file" : "recovered";
@@ -126,9 +130,6 @@ class PcdDirectorySequence final : public Sequence {
                                        " poses for " + std::to_string(files_.size()) + " scans");
     } else {
       trajectory_ = readTrajectory(poses.string(), format);
-      for (std::size_t i = 0; i < files_.size(); ++i)
-        if (!trajectory_.at(stamps_[i]))
-          failInFile(poses.string(), "no pose near the stamp of " + files_[i].filename().string());
     }
     info_.has_poses = true;
   }

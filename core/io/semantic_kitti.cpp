@@ -12,6 +12,7 @@
 #include "core/common/file_util.hpp"
 #include "core/io/kitti_files.hpp"
 #include "core/scan/image_coordinates.hpp"
+#include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel::io {
 namespace fs = std::filesystem;
@@ -53,6 +54,10 @@ class SemanticKittiSequence final : public Sequence {
     }
     readStampsAndPoses();
     chooseSensor();
+    trajectory_ = coverSweeps(
+        trajectory_, stamps_, sensor_,
+        [&](std::size_t i) { return (fs::path("velodyne") / (stems_[i] + ".bin")).string(); },
+        info_.notes);
     has_point_info_ = fs::is_directory(dir_ / "point_info");
     if (has_point_info_) {
       info_.image_coordinates = "file";
@@ -80,6 +85,36 @@ class SemanticKittiSequence final : public Sequence {
     scan.stamp_ns = stamps_[i];
     if (!trajectory_.empty()) scan.pose = *trajectory_.at(scan.stamp_ns);
     return scan;
+  }
+
+  std::vector<std::string> checkFiles() const override {
+    std::vector<std::string> problems;
+    for (const auto& stem : stems_) {
+      const fs::path bin = dir_ / "velodyne" / (stem + ".bin");
+      const auto bytes = fs::file_size(bin);
+      if (bytes % 16 != 0) {
+        problems.push_back(bin.string() + ": truncated: " + std::to_string(bytes) +
+                           " bytes is not a whole number of 16-byte points");
+        continue;
+      }
+      const auto points = bytes / 16;
+      auto expect = [&](const fs::path& file, std::uintmax_t record, const char* what) {
+        if (!fs::exists(file)) return;
+        const auto size = fs::file_size(file);
+        if (size != points * record)
+          problems.push_back(file.string() + ": " + std::to_string(size) + " bytes, expected " +
+                             std::to_string(points * record) + " (" + std::to_string(points) +
+                             " points x " + std::to_string(record) + "-byte " + what + ")");
+      };
+      expect(labelPath(stem), 4, "labels");
+      if (has_point_info_) {
+        const fs::path info = dir_ / "point_info" / (stem + ".bin");
+        if (!fs::exists(info))
+          problems.push_back(info.string() + ": missing (point_info/ holds the other scans)");
+        expect(info, 8, "ring/column/time records");
+      }
+    }
+    return problems;
   }
 
   std::optional<Labels> readLabels(std::size_t i) const override {

@@ -54,7 +54,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
   }
   stats.pose_check_seconds = secondsSince(check_start);
   const Sequence& sequence = refined ? static_cast<const Sequence&>(*refined) : sequence_;
-  const Eigen::Vector3d offset = sequence.trajectory()[0].pose.translation();
+  const Eigen::Vector3d offset = sequence.trajectory().at(sequence.stamp(0))->translation();
   VoxelGrid grid(config_.voxel_size_m);
   Integrator integrator(grid, config_);
   // Workers prepare scans (read, deskew, rays, ground) while this thread integrates in order.

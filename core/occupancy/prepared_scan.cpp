@@ -53,7 +53,13 @@ PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const Labe
   p.index = index;
   p.scan = sequence.readScan(index);
   Scan& scan = p.scan;
-  if (config.deskew) deskew(scan, sequence.trajectory());
+  if (config.deskew) {
+    try {
+      deskew(scan, sequence.trajectory());
+    } catch (const Error& e) {
+      fail("scan " + std::to_string(index) + ": " + e.what());
+    }
+  }
   const std::size_t n = scan.size();
   const SensorModel& sensor = sequence.sensor();
   p.image = RangeImage::fromScan(scan, sensor.rings, sensor.columns);

@@ -9,6 +9,7 @@
 #include "core/common/error.hpp"
 #include "core/common/ordered_prefetcher.hpp"
 #include "core/geometry/deskew.hpp"
+#include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel::odometry {
 namespace {
@@ -128,7 +129,9 @@ OdometryRun runOdometry(const Sequence& sequence, const LabelLookup& labels,
         options.deskew_passes == 1
             ? std::string("odometry")
             : "odometry pass " + std::to_string(pass) + "/" + std::to_string(options.deskew_passes);
-    const Trajectory* motion = pass == 1 ? nullptr : &run.trajectory;
+    // The previous pass's poses are at the scan stamps; the sweeps reach beyond the last one.
+    const Trajectory covered = pass == 1 ? Trajectory() : coverSweeps(run.trajectory, sequence);
+    const Trajectory* motion = pass == 1 ? nullptr : &covered;
     OdometryRun next = runPass(sequence, labels, options, context, origin, motion, stage);
     odometry_seconds += next.odometry_seconds;
     run = std::move(next);

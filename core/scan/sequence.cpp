@@ -1,6 +1,7 @@
 #include "core/scan/sequence.hpp"
 
 #include "core/common/error.hpp"
+#include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel {
 
@@ -8,8 +9,14 @@ InMemorySequence::InMemorySequence(SensorModel sensor, std::vector<Scan> scans,
                                    std::vector<Labels> labels)
     : sensor_(std::move(sensor)), scans_(std::move(scans)), labels_(std::move(labels)) {
   std::vector<StampedPose> poses;
-  for (const Scan& s : scans_) poses.push_back({s.stamp_ns, s.pose});
-  trajectory_ = Trajectory(std::move(poses));
+  std::vector<std::int64_t> stamps;
+  for (const Scan& s : scans_) {
+    poses.push_back({s.stamp_ns, s.pose});
+    stamps.push_back(s.stamp_ns);
+  }
+  trajectory_ = coverSweeps(
+      Trajectory(std::move(poses)), stamps, sensor_,
+      [](std::size_t i) { return std::to_string(i); }, info_.notes);
   info_.format = "memory";
   info_.sensor = sensor_.name;
   info_.scans = scans_.size();
@@ -22,6 +29,21 @@ InMemorySequence::InMemorySequence(SensorModel sensor, std::vector<Scan> scans,
       ++info_.labelled_scans;
     }
   }
+}
+
+std::vector<std::string> Sequence::checkFiles() const {
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < size(); ++i) {
+    try {
+      const Scan scan = readScan(i);
+      if (const auto labels = readLabels(i); labels && labels->size() != scan.size())
+        problems.push_back("scan " + std::to_string(i) + ": " + std::to_string(labels->size()) +
+                           " labels for " + std::to_string(scan.size()) + " points");
+    } catch (const Error& e) {
+      problems.push_back(e.what());
+    }
+  }
+  return problems;
 }
 
 std::optional<Labels> InMemorySequence::readLabels(std::size_t i) const {

@@ -37,6 +37,9 @@ class Sequence {
   virtual Scan readScan(std::size_t i) const = 0;
   virtual bool hasLabels(std::size_t i) const = 0;
   virtual std::optional<Labels> readLabels(std::size_t i) const = 0;
+  /// Checks every scan (and label) file without keeping it: one line per damaged file, naming
+  /// it. The default reads each scan and its labels; formats with fixed record sizes check sizes.
+  virtual std::vector<std::string> checkFiles() const;
 
   std::size_t size() const { return info().scans; }
 };

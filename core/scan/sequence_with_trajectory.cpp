@@ -1,11 +1,12 @@
 #include "core/scan/sequence_with_trajectory.hpp"
 
 #include "core/common/error.hpp"
+#include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel {
 
 SequenceWithTrajectory::SequenceWithTrajectory(const Sequence& base, Trajectory trajectory)
-    : base_(base), trajectory_(std::move(trajectory)), info_(base.info()) {
+    : base_(base), trajectory_(coverSweeps(trajectory, base)), info_(base.info()) {
   info_.has_poses = !trajectory_.empty();
 }
 

@@ -6,3 +6,9 @@ dynalabel_add_unit_test(test_cli_labeler test_cli_labeler.cpp LABEL e2e)
 dynalabel_add_unit_test(test_cli_project test_cli_project.cpp LABEL e2e)
 dynalabel_add_unit_test(test_cli_learning test_cli_learning.cpp LABEL e2e)
 dynalabel_add_unit_test(test_cli_odometry test_cli_odometry.cpp LABEL e2e)
+
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+dynalabel_add_unit_test(test_cli_foreign_writers test_cli_foreign_writers.cpp LABEL e2e)
+target_compile_definitions(test_cli_foreign_writers PRIVATE
+  DYNALABEL_PYTHON="${Python3_EXECUTABLE}"
+  DYNALABEL_FOREIGN_WRITER="${CMAKE_CURRENT_SOURCE_DIR}/writers/foreign_kitti_writer.py")

@@ -29,6 +29,8 @@ std::filesystem::path kittiSequence();
 
 void writeBytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 void writeText(const std::filesystem::path& path, const std::string& text);
+/// The whole file as text (empty when it cannot be read).
+std::string readText(const std::filesystem::path& path);
 
 struct CommandResult {
   int exit_code = -1;

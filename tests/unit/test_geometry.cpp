@@ -23,13 +23,30 @@ TEST(Pose, InterpolationIsLinearInTranslationAndSlerpInRotation) {
   EXPECT_NEAR(rotationAngle(a.inverse() * ahead), 1.5, 1e-9);
 }
 
-TEST(Trajectory, InterpolatesBetweenAndRefusesFarOutside) {
+TEST(Trajectory, InterpolatesBetweenAndExtrapolatesOnlyWhenAsked) {
   Trajectory t(
       {{0, poseFromXyzRpy(0, 0, 0, 0, 0, 0)}, {100'000'000, poseFromXyzRpy(1, 0, 0, 0, 0, 0)}});
   EXPECT_NEAR(t.at(25'000'000)->translation().x(), 0.25, 1e-12);
-  EXPECT_NEAR(t.at(150'000'000)->translation().x(), 1.5, 1e-12);  // 50 ms extrapolation
-  EXPECT_FALSE(t.at(300'000'001).has_value());
+  EXPECT_FALSE(t.at(100'000'001).has_value());  // no silent extrapolation
+  EXPECT_NEAR(t.at(150'000'000, 50'000'000)->translation().x(), 1.5, 1e-12);
+  EXPECT_FALSE(t.at(300'000'001, 50'000'000).has_value());
   EXPECT_FALSE(Trajectory().at(0).has_value());
+}
+
+TEST(Trajectory, ExtendsAtTheVelocityOfTheNearestInterval) {
+  // 1 m/s along x, then 3 m/s: the end is extended at 3 m/s, the start at 1 m/s.
+  const Trajectory t({{0, poseFromXyzRpy(0, 0, 0, 0, 0, 0)},
+                      {100'000'000, poseFromXyzRpy(0.1, 0, 0, 0, 0, 0)},
+                      {200'000'000, poseFromXyzRpy(0.4, 0, 0, 0, 0, 0)}});
+  const Trajectory e = t.extendedTo(-50'000'000, 300'000'000);
+  ASSERT_EQ(e.size(), 5u);
+  EXPECT_NEAR(e.at(-50'000'000)->translation().x(), -0.05, 1e-9);
+  EXPECT_NEAR(e.at(300'000'000)->translation().x(), 0.7, 1e-9);
+  EXPECT_NEAR(e.at(250'000'000)->translation().x(), 0.55, 1e-9);
+  // Inside the span nothing changes, and a span already covered adds no pose.
+  EXPECT_NEAR(e.at(150'000'000)->translation().x(), 0.25, 1e-9);
+  EXPECT_EQ(t.extendedTo(0, 200'000'000).size(), 3u);
+  EXPECT_THROW(Trajectory().extendedTo(0, 1), Error);
 }
 
 TEST(Trajectory, RejectsStampsThatDoNotIncrease) {

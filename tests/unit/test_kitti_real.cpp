@@ -170,7 +170,7 @@ TEST_F(KittiReal, PosesAreLidarPosesThatAlignTheScans) {
   EXPECT_LT(after, 0.75f);
   EXPECT_LT(after, 0.7f * before);
   // LiDAR x points forward: the car drives about 4.3 m along +x in 5 scans.
-  const Eigen::Vector3d t5 = sequence_->trajectory()[5].pose.translation();
+  const Eigen::Vector3d t5 = sequence_->readScan(5).pose.translation();
   EXPECT_GT(t5.x(), 4.0);
   EXPECT_LT(std::abs(t5.y()), 0.5);
 }

@@ -8,6 +8,7 @@
 #include "core/scan/range_image.hpp"
 #include "core/scan/scan.hpp"
 #include "core/scan/sensor_model.hpp"
+#include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel {
 namespace {
@@ -86,6 +87,82 @@ TEST(RangeImage, KeepsTheClosestPointPerPixelAndCountsCollisions) {
   EXPECT_EQ(image.filledPixels(), 1u);
   EXPECT_TRUE(image.empty(0, 0));
   EXPECT_EQ(image.wrapColumn(-1), 15);
+}
+
+}  // namespace
+}  // namespace dynalabel
+
+namespace dynalabel {
+namespace {
+
+std::vector<std::int64_t> stampsEvery100ms(std::size_t n) {
+  std::vector<std::int64_t> stamps;
+  for (std::size_t i = 0; i < n; ++i) stamps.push_back(static_cast<std::int64_t>(i) * 100'000'000);
+  return stamps;
+}
+
+Trajectory onePosePerStamp(const std::vector<std::int64_t>& stamps) {
+  std::vector<StampedPose> poses;
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    Pose p = Pose::Identity();
+    p.translation().x() = static_cast<double>(i);  // 10 m/s
+    poses.push_back({stamps[i], p});
+  }
+  return Trajectory(std::move(poses));
+}
+
+std::string name(std::size_t i) {
+  return "scan-" + std::to_string(i);
+}
+
+TEST(SweepCoverage, OusterSweepsStartAtTheStampSoTheLastOneIsExtendedOnce) {
+  const auto stamps = stampsEvery100ms(5);
+  std::vector<std::string> notes;
+  const Trajectory t =
+      coverSweeps(onePosePerStamp(stamps), stamps, SensorModel::os1_64(), name, notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("0.100 s after the last pose"), std::string::npos) << notes[0];
+  EXPECT_EQ(notes[0].find("before"), std::string::npos) << notes[0];
+  // The last sweep ends 0.1 s after the last pose, 1 m farther on at 10 m/s.
+  ASSERT_TRUE(t.at(500'000'000));
+  EXPECT_NEAR(t.at(500'000'000)->translation().x(), 5.0, 1e-9);
+  EXPECT_FALSE(t.at(-1));
+}
+
+TEST(SweepCoverage, KittiSweepsStraddleTheStampSoBothEndsAreExtended) {
+  const auto stamps = stampsEvery100ms(5);
+  std::vector<std::string> notes;
+  const Trajectory t =
+      coverSweeps(onePosePerStamp(stamps), stamps, SensorModel::hdl_64(), name, notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("0.050 s before the first pose and 0.050 s after"), std::string::npos)
+      << notes[0];
+  EXPECT_NEAR(t.at(-50'000'000)->translation().x(), -0.5, 1e-9);
+  EXPECT_NEAR(t.at(450'000'000)->translation().x(), 4.5, 1e-9);
+}
+
+TEST(SweepCoverage, AScanBeyondOneSweepOfThePosesIsNamed) {
+  auto stamps = stampsEvery100ms(5);
+  const Trajectory poses = onePosePerStamp(stamps);
+  stamps.push_back(900'000'000);  // four sweeps after the last pose
+  std::vector<std::string> notes;
+  try {
+    coverSweeps(poses, stamps, SensorModel::os1_64(), name, notes);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("scan scan-5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.900 s to 1.000 s"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepCoverage, ACoveredTrajectoryIsLeftAsItIsWithoutANote) {
+  const auto stamps = stampsEvery100ms(5);
+  const std::vector<std::int64_t> inner(stamps.begin() + 1, stamps.end() - 2);
+  std::vector<std::string> notes;
+  const Trajectory t =
+      coverSweeps(onePosePerStamp(stamps), inner, SensorModel::os1_64(), name, notes);
+  EXPECT_TRUE(notes.empty());
+  EXPECT_EQ(t.size(), stamps.size());
 }
 
 }  // namespace

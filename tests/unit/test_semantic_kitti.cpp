@@ -150,8 +150,7 @@ TEST(SemanticKitti, CalibrationTurnsCameraPosesIntoLidarPoses) {
   cam1.translation() = Eigen::Vector3d(0, 0, 2.0);  // 2 m forward in camera coordinates
   test::writeText(dir / "poses.txt", io::formatKittiPoses({Pose::Identity(), cam1}));
   const auto seq = openSequence(dir.string());
-  EXPECT_NEAR((seq->trajectory()[1].pose.translation() - Eigen::Vector3d(2, 0, 0)).norm(), 0.0,
-              1e-9);
+  EXPECT_NEAR((seq->readScan(1).pose.translation() - Eigen::Vector3d(2, 0, 0)).norm(), 0.0, 1e-9);
 }
 
 TEST(SemanticKitti, NotASequenceIsAClearError) {

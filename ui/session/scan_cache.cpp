@@ -10,7 +10,8 @@ namespace dynalabel::ui {
 ScanCache::ScanCache(std::shared_ptr<const Sequence> sequence, std::size_t capacity,
                      QObject* parent)
     : QObject(parent), sequence_(std::move(sequence)), capacity_(capacity) {
-  if (!sequence_->trajectory().empty()) origin_ = sequence_->trajectory()[0].pose.translation();
+  if (!sequence_->trajectory().empty())
+    origin_ = sequence_->trajectory().at(sequence_->stamp(0))->translation();
   pool_.setMaxThreadCount(1);
 }
 

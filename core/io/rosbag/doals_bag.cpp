@@ -14,6 +14,7 @@
 #include "core/io/doals_indices.hpp"
 #include "core/io/rosbag/pointcloud2.hpp"
 #include "core/io/rosbag/transform_tree.hpp"
+#include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel::io {
 struct CloudHeaderOnly {
@@ -111,6 +112,14 @@ class DoalsBagSequence final : public Sequence {
     sensor_ = sensorForCloud(first.second.height > 1 ? first.second.height : 64,
                              first.second.height > 1 ? first.second.width : 2048);
     info_.sensor = sensor_.name;
+    try {
+      trajectory_ = coverSweeps(
+          trajectory_, stamps_, sensor_,
+          [&](std::size_t i) { return "cloud " + std::to_string(i) + " (/tf of the LiDAR)"; },
+          info_.notes);
+    } catch (const Error& e) {
+      failInFile(path_.string(), e.what());
+    }
     info_.image_coordinates = first.first.has_ring ? "file" : "recovered";
     if (first.first.non_finite > 0)
       info_.notes.push_back("non-finite points are read as points without return");
@@ -207,10 +216,6 @@ class DoalsBagSequence final : public Sequence {
     } catch (const Error& e) {
       failInFile(path_.string(), e.what());
     }
-    for (std::size_t i = 0; i < stamps_.size(); ++i)
-      if (!trajectory_.at(stamps_[i]))
-        failInFile(path_.string(), "no /tf pose of " + lidar + " near cloud " + std::to_string(i) +
-                                       " (stamp " + std::to_string(stamps_[i]) + " ns)");
     info_.has_poses = true;
   }
 
