@@ -58,6 +58,7 @@ add_library(dynalabel_core STATIC
   registration/point_to_plane_icp.cpp
   registration/trajectory_refinement.cpp
   occupancy/labeler_config.cpp
+  occupancy/range_choice.cpp
   occupancy/voxel_grid.cpp
   occupancy/prepared_scan.cpp
   occupancy/integrator.cpp

@@ -89,6 +89,9 @@ void addEvalCommand(CLI::App& app) {
         metrics.recall.std);
     std::printf("SemanticKITTI-MOS protocol (pooled): IoU %.3f, precision %.3f, recall %.3f\n",
                 metrics.pooled.iou(), metrics.pooled.precision(), metrics.pooled.recall());
+    if (metrics.unlabeled_predictions > 0)
+      std::printf("left out: %zu points the prediction leaves unlabeled (%zu of them moving)\n",
+                  metrics.unlabeled_predictions, metrics.unlabeled_moving);
   });
 }
 

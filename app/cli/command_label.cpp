@@ -108,6 +108,7 @@ void addLabelCommand(CLI::App& app) {
                                    {"pose_median_correction_m", stats.pose_median_correction_m},
                                    {"pose_check_seconds", stats.pose_check_seconds},
                                    {"sequence_notes", sequence->info().notes},
+                                   {"max_range_reason", stats.max_range_reason},
                                    {"labeler", labeler.config().toJson()}};
     if (out)
       writeFileAtomically(std::filesystem::path(opt->out) / "labeler.json", result.dump(2) + "\n");

@@ -33,11 +33,16 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
   const float hi2 = static_cast<float>(options.max_range_m * options.max_range_m);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const std::uint16_t gt_class = label::classOf(truth[i]);
-    if (gt_class == label::kUnlabeled) continue;
+    if (gt_class == label::kUnlabeled || gt_class == label::kOutlier) continue;
     const float r2 = scan.xyz[i].squaredNorm();
     if (r2 < lo2 || r2 > hi2) continue;
     const bool gt =
         label::isMovingClass(gt_class) || (options.persons_dynamic && gt_class == label::kPerson);
+    if (label::classOf(predicted[i]) == label::kUnlabeled) {
+      ++m.unlabeled_predictions;
+      m.unlabeled_moving += gt ? 1 : 0;
+      continue;
+    }
     const bool pred = label::isMoving(predicted[i]);
     ++m.evaluated_points;
     if (gt && pred)
@@ -57,6 +62,8 @@ SequenceMetrics summarize(std::vector<ScanMetrics> scans) {
   std::vector<double> iou, precision, recall;
   for (const auto& s : scans) {
     m.pooled += s.confusion;
+    m.unlabeled_predictions += s.unlabeled_predictions;
+    m.unlabeled_moving += s.unlabeled_moving;
     iou.push_back(s.confusion.iou());
     precision.push_back(s.confusion.precision());
     recall.push_back(s.confusion.recall());
@@ -85,7 +92,9 @@ nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool
       {"pooled_precision", m.pooled.precision()},
       {"pooled_recall", m.pooled.recall()},
       {"pooled",
-       {{"tp", m.pooled.tp}, {"fp", m.pooled.fp}, {"fn", m.pooled.fn}, {"tn", m.pooled.tn}}}};
+       {{"tp", m.pooled.tp}, {"fp", m.pooled.fp}, {"fn", m.pooled.fn}, {"tn", m.pooled.tn}}},
+      {"unlabeled_predictions", m.unlabeled_predictions},
+      {"unlabeled_moving", m.unlabeled_moving}};
   if (per_scan) {
     nlohmann::json scans = nlohmann::json::array();
     for (const auto& s : m.scans)
@@ -96,7 +105,8 @@ nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool
                        {"tp", s.confusion.tp},
                        {"fp", s.confusion.fp},
                        {"fn", s.confusion.fn},
-                       {"points", s.evaluated_points}});
+                       {"points", s.evaluated_points},
+                       {"unlabeled_predictions", s.unlabeled_predictions}});
     j["scans"] = scans;
   }
   return j;

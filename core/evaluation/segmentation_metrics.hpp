@@ -38,6 +38,9 @@ struct ScanMetrics {
   std::size_t scan = 0;
   Confusion confusion;
   std::size_t evaluated_points = 0;
+  /// Left out because the prediction is unlabeled (0): outside the labeller's range, say.
+  std::size_t unlabeled_predictions = 0;
+  std::size_t unlabeled_moving = 0;  ///< of those, moving in the ground truth
 };
 
 struct Summary {
@@ -48,10 +51,12 @@ struct SequenceMetrics {
   std::vector<ScanMetrics> scans;
   Summary iou, precision, recall;  ///< DOALS: over scans
   Confusion pooled;                ///< SemanticKITTI-MOS: over all points
+  std::size_t unlabeled_predictions = 0, unlabeled_moving = 0;  ///< left out, over all scans
 };
 
 /// Compares predicted with ground-truth labels of one scan. Points whose ground truth is
-/// unlabeled (class 0) or outside the range interval are left out. Throws Error on a size mismatch.
+/// unlabeled (class 0) or an outlier (1), whose prediction is unlabeled (0), or outside the range
+/// interval are left out; unlabeled predictions are counted. Throws Error on a size mismatch.
 ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels& truth,
                          const EvalOptions& options, std::size_t index = 0);
 

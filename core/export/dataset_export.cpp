@@ -1,5 +1,6 @@
 #include "core/export/dataset_export.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -166,6 +167,10 @@ ExportSummary exportDataset(store::Project& project, const ExportOptions& o,
         {"split", toString(o.split)},
         {"min_range_m", o.min_range_m},
         {"max_range_m", std::isfinite(o.max_range_m) ? json(o.max_range_m) : json(nullptr)}}},
+      {"unlabeled",
+       "label 0 marks points nobody labelled: no return, or outside the automatic labeller's "
+       "range (min_range_m and max_range_m in each label set's params). They are neither "
+       "static nor moving; leave them out of training and evaluation."},
       {"sequences", json::array()}};
   std::vector<std::pair<std::string, std::string>> outputs;
   const auto sequences = project.sequences();
@@ -204,6 +209,9 @@ ExportSummary exportDataset(store::Project& project, const ExportOptions& o,
                                     std::to_string(scan.size()) + " points, its stored labels " +
                                     std::to_string(labels->size()));
       Labels out_labels = curated(scan, std::move(*labels), o);
+      std::size_t unlabeled = 0;  // returns only: points without one are dropped or empty
+      for (std::size_t p = 0; p < scan.size(); ++p)
+        unlabeled += scan.hasReturn(p) && label::classOf(out_labels[p]) == label::kUnlabeled;
       if (o.format == Format::Doals) {
         indices[scan.stamp_ns] = io::indicesFromLabels(out_labels);
       } else {
@@ -221,6 +229,7 @@ ExportSummary exportDataset(store::Project& project, const ExportOptions& o,
                        {"source", i},
                        {"stamp_ns", scan.stamp_ns},
                        {"points", scan.size()},
+                       {"unlabeled_points", unlabeled},
                        {"review", store::toString(review.status)},
                        {"reviewer", review.reviewer},
                        {"comment", review.comment}});

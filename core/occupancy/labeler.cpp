@@ -7,6 +7,7 @@
 #include "core/common/parallel.hpp"
 #include "core/occupancy/integrator.hpp"
 #include "core/occupancy/prepared_scan.hpp"
+#include "core/occupancy/range_choice.hpp"
 #include "core/registration/trajectory_refinement.hpp"
 #include "core/scan/sequence_with_trajectory.hpp"
 #include "core/segmentation/dynamic_clusters.hpp"
@@ -29,6 +30,13 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 Labeler::Labeler(const Sequence& sequence, LabelerConfig config)
     : sequence_(sequence), config_(config) {
   config_.validate("labeler config");
+  if (config_.max_range_m == 0.0) {
+    const RangeChoice choice = chooseMaxRange(sequence_);
+    config_.max_range_m = std::max(choice.max_range_m, config_.min_range_m + config_.voxel_size_m);
+    max_range_reason_ = choice.reason;
+  } else {
+    max_range_reason_ = "set in the configuration";
+  }
 }
 
 LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
@@ -37,6 +45,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
     fail(sequence_.info().path + ": the labeler needs sensor poses and this sequence has none");
   LabelerStats stats;
   stats.scans = n;
+  stats.max_range_reason = max_range_reason_;
   const auto check_start = std::chrono::steady_clock::now();
   std::unique_ptr<SequenceWithTrajectory> refined;
   if (config_.refine_poses != "never" && n >= 2) {
@@ -99,7 +108,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
     out.objects = seg.objects;
     out.labels.assign(p.points.size(), label::make(label::kUnlabeled));
     for (std::size_t k = 0; k < p.points.size(); ++k) {
-      if (p.range[k] <= 0.0f) continue;
+      if (!p.in_range[k]) continue;  // never looked at: unlabeled, not static
       if (seg.object[k] >= 0) {
         dynamic[k] = 1;
         out.labels[k] = label::make(

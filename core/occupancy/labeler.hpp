@@ -15,7 +15,9 @@ namespace dynalabel::occupancy {
 
 struct LabeledScan {
   std::size_t index = 0;
-  Labels labels;  ///< 251 (instance = object id + 1) moving, 9 static, 0 no return
+  /// 251 (instance = object id + 1) moving, 9 static, 0 no return or outside the labelled
+  /// range [min_range_m, max_range_m]
+  Labels labels;
   std::vector<std::uint8_t> flags;  ///< segmentation::flag bits per point
   std::size_t objects = 0;
 };
@@ -35,6 +37,7 @@ struct LabelerStats {
   double pose_median_correction_m = 0.0;  ///< ICP vs given motion between sampled scan pairs
   bool poses_refined = false;
   std::string pose_summary;
+  std::string max_range_reason;  ///< why the labeller looked this far
 };
 
 class Labeler {
@@ -46,11 +49,13 @@ class Labeler {
   /// Throws Error when the sequence has no poses, Cancelled when cancelled.
   LabelerStats run(const jobs::JobContext& context, const Sink& sink);
 
+  /// The configuration it runs with: a maximum range of 0 is replaced by the chosen one.
   const LabelerConfig& config() const { return config_; }
 
  private:
   const Sequence& sequence_;
   LabelerConfig config_;
+  std::string max_range_reason_;
 };
 
 }  // namespace dynalabel::occupancy

@@ -11,32 +11,36 @@
 namespace dynalabel::occupancy {
 namespace {
 
-/// One table of (name, member) drives reading, writing and the unknown-key check.
+constexpr const char* kPaper = "paper";
+constexpr const char* kBeyondPaper = "beyond_paper";
+constexpr const char* kExecution = "execution";
+
+/// One table of (group, name, member) drives reading, writing and the unknown-key check.
 template <typename F>
 void forEachField(LabelerConfig& c, F&& f) {
-  f("voxel_size_m", c.voxel_size_m);
-  f("min_range_m", c.min_range_m);
-  f("max_range_m", c.max_range_m);
-  f("deskew", c.deskew);
-  f("refine_poses", c.refine_poses);
-  f("two_passes", c.two_passes);
-  f("block_discontinuities", c.block_discontinuities);
-  f("block_neighbours", c.block_neighbours);
-  f("candidate_window_scans", c.candidate_window_scans);
-  f("hold_continuously_occupied", c.hold_continuously_occupied);
-  f("ground_candidate_max_angle_deg", c.ground_candidate_max_angle_deg);
-  f("ground_ransac_threshold_m", c.ground_ransac_threshold_m);
-  f("ground_ransac_iterations", c.ground_ransac_iterations);
-  f("ground_max_slope_deg", c.ground_max_slope_deg);
-  f("ceiling_min_height_m", c.ceiling_min_height_m);
-  f("ceiling_min_azimuth_deg", c.ceiling_min_azimuth_deg);
-  f("candidate_cluster_radius_m", c.candidate_cluster_radius_m);
-  f("min_seed_cluster_diameter_m", c.min_seed_cluster_diameter_m);
-  f("surface_border_needs_candidate", c.surface_border_needs_candidate);
-  f("segmentation_angle_deg", c.segmentation_angle_deg);
-  f("min_candidate_ratio", c.min_candidate_ratio);
-  f("min_cluster_points", c.min_cluster_points);
-  f("threads", c.threads);
+  f(kPaper, "voxel_size_m", c.voxel_size_m);
+  f(kPaper, "deskew", c.deskew);
+  f(kPaper, "two_passes", c.two_passes);
+  f(kPaper, "block_discontinuities", c.block_discontinuities);
+  f(kPaper, "block_neighbours", c.block_neighbours);
+  f(kPaper, "candidate_window_scans", c.candidate_window_scans);
+  f(kPaper, "ground_candidate_max_angle_deg", c.ground_candidate_max_angle_deg);
+  f(kPaper, "ground_ransac_threshold_m", c.ground_ransac_threshold_m);
+  f(kPaper, "ground_max_slope_deg", c.ground_max_slope_deg);
+  f(kPaper, "candidate_cluster_radius_m", c.candidate_cluster_radius_m);
+  f(kPaper, "min_seed_cluster_diameter_m", c.min_seed_cluster_diameter_m);
+  f(kPaper, "segmentation_angle_deg", c.segmentation_angle_deg);
+  f(kPaper, "min_candidate_ratio", c.min_candidate_ratio);
+  f(kPaper, "min_cluster_points", c.min_cluster_points);
+  f(kBeyondPaper, "min_range_m", c.min_range_m);
+  f(kBeyondPaper, "max_range_m", c.max_range_m);
+  f(kBeyondPaper, "refine_poses", c.refine_poses);
+  f(kBeyondPaper, "ground_ransac_iterations", c.ground_ransac_iterations);
+  f(kBeyondPaper, "hold_continuously_occupied", c.hold_continuously_occupied);
+  f(kBeyondPaper, "ceiling_min_height_m", c.ceiling_min_height_m);
+  f(kBeyondPaper, "ceiling_min_azimuth_deg", c.ceiling_min_azimuth_deg);
+  f(kBeyondPaper, "surface_border_needs_candidate", c.surface_border_needs_candidate);
+  f(kExecution, "threads", c.threads);
 }
 
 nlohmann::json yamlToJson(const YAML::Node& node) {
@@ -75,15 +79,36 @@ LabelerConfig LabelerConfig::naiveBaseline() {
 nlohmann::json LabelerConfig::toJson() const {
   nlohmann::json j;
   LabelerConfig copy = *this;
-  forEachField(copy, [&](const char* name, auto& value) { j[name] = value; });
+  forEachField(copy,
+               [&](const char* group, const char* name, auto& value) { j[group][name] = value; });
   return j;
 }
 
-LabelerConfig LabelerConfig::fromJson(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object()) failInFile(source, "labeler config must be a map of parameters");
+nlohmann::json LabelerConfig::toFlatJson() const {
+  nlohmann::json j;
+  LabelerConfig copy = *this;
+  forEachField(copy, [&](const char*, const char* name, auto& value) { j[name] = value; });
+  return j;
+}
+
+LabelerConfig LabelerConfig::fromJson(const nlohmann::json& grouped_or_flat,
+                                      const std::string& source) {
+  if (!grouped_or_flat.is_object())
+    failInFile(source, "labeler config must be a map of parameters");
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, value] : grouped_or_flat.items()) {
+    const bool group = key == kPaper || key == kBeyondPaper || key == kExecution;
+    if (group && !value.is_object())
+      failInFile(source, "'" + key + "' must be a map of parameters");
+    if (!group) {
+      j[key] = value;
+      continue;
+    }
+    for (const auto& [name, v] : value.items()) j[name] = v;
+  }
   LabelerConfig c;
   std::map<std::string, bool> known;
-  forEachField(c, [&](const char* name, auto& value) {
+  forEachField(c, [&](const char*, const char* name, auto& value) {
     known[name] = true;
     if (!j.contains(name)) return;
     try {
@@ -117,7 +142,8 @@ void LabelerConfig::validate(const std::string& source) const {
     if (!ok) failInFile(source, what);
   };
   require(voxel_size_m >= 0.05 && voxel_size_m <= 2.0, "voxel_size_m must be in [0.05, 2]");
-  require(min_range_m >= 0.0 && max_range_m > min_range_m, "need 0 <= min_range_m < max_range_m");
+  require(min_range_m >= 0.0 && (max_range_m == 0.0 || max_range_m > min_range_m),
+          "need 0 <= min_range_m < max_range_m (or max_range_m 0: chosen for the sensor)");
   require(max_range_m <= 300.0, "max_range_m must be <= 300");
   require(candidate_window_scans >= 0 && candidate_window_scans <= 100,
           "candidate_window_scans in [0, 100]");

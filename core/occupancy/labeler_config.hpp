@@ -8,52 +8,63 @@
 namespace dynalabel::occupancy {
 
 struct LabelerConfig {
+  // --- The paper's method and parameters -------------------------------------------------
   // Voxel integration
-  double voxel_size_m = 0.3;  ///< paper: 0.3 m
-  double min_range_m = 0.5;   ///< closer returns (the person carrying the sensor) are ignored
-  double max_range_m = 30.0;  ///< rays are integrated up to this range (voxblox-style limit)
-  bool deskew = true;         ///< undistort by per-point time and interpolated poses
-  /// "auto": check a few scan pairs with ICP and refine the poses when they disagree with the
-  /// scans (> 5 cm); "always"; "never" (use the given poses as they are).
-  std::string refine_poses = "auto";
+  double voxel_size_m = 0.3;          ///< paper: 0.3 m
+  bool deskew = true;                 ///< undistort by per-point time and interpolated poses
   bool two_passes = true;             ///< free-space pass over the whole sequence first
   bool block_discontinuities = true;  ///< range-image discontinuities block voxels behind r1
   bool block_neighbours = true;       ///< voxels next to currently occupied ones are blocked
   int candidate_window_scans = 5;     ///< candidates of t-5..t count for scan t
+  // Ground and ceiling removal
+  double ground_candidate_max_angle_deg = 30.0;  ///< RANSAC input: elevation angle below this
+  double ground_ransac_threshold_m = 0.25;
+  double ground_max_slope_deg = 10.0;  ///< Bogoslavskyi growth: walkable slopes stay below ~10 deg
+  // Two-stage clustering and validation
+  double candidate_cluster_radius_m = 0.6;  ///< 2 x voxel size
+  double min_seed_cluster_diameter_m = 0.2;
+  double segmentation_angle_deg = 10.0;  ///< Bogoslavskyi's beta threshold
+  double min_candidate_ratio = 0.6;
+  int min_cluster_points = 5;
+
+  // --- Beyond the paper ---------------------------------------------------------------------
+  double min_range_m = 0.5;  ///< closer returns (the person carrying the sensor) are ignored
+  /// Rays are integrated and points labelled up to this range; points beyond get label 0
+  /// (unlabeled). 0: chosen from the sensor and platform when labelling starts (chooseMaxRange):
+  /// 50 m for a car-mounted sensor, the paper's hand-held 30 m otherwise.
+  double max_range_m = 0.0;
+  /// "auto": check a few scan pairs with ICP and refine the poses when they disagree with the
+  /// scans (> 5 cm); "always"; "never" (use the given poses as they are).
+  std::string refine_poses = "auto";
+  int ground_ransac_iterations = 100;
   /// A voxel that turns occupied after being seen free for `candidate_window_scans` scans stays
   /// a candidate while it holds points in every scan: the side of an object sliding along itself
   /// fills the same voxels for longer than the window. Foliage that a ray passed once was free
   /// for a scan, not for the window, and is not held.
   bool hold_continuously_occupied = true;
-  // Ground and ceiling removal
-  double ground_candidate_max_angle_deg = 30.0;  ///< RANSAC input: elevation angle below this
-  double ground_ransac_threshold_m = 0.25;
-  int ground_ransac_iterations = 100;
-  double ground_max_slope_deg = 10.0;  ///< Bogoslavskyi growth: walkable slopes stay below ~10 deg
   /// A ceiling is at least door height above the ground; a lower "ceiling" is the heads and
   /// shoulders of a crowd around the sensor.
   double ceiling_min_height_m = 2.0;
   /// ...and spans the view above the sensor: its RANSAC inliers cover at least this azimuth
   /// range (the flat underside of one object lifted overhead covers a few degrees).
   double ceiling_min_azimuth_deg = 90.0;
-  // Two-stage clustering and validation
-  double candidate_cluster_radius_m = 0.6;  ///< 2 x voxel size
-  double min_seed_cluster_diameter_m = 0.2;
   /// Ground and ceiling points join a cluster's border only where their voxel is a candidate:
   /// the feet of a walker stand in voxels that were free before, the ground around them not.
   bool surface_border_needs_candidate = true;
-  double segmentation_angle_deg = 10.0;  ///< Bogoslavskyi's beta threshold
-  double min_candidate_ratio = 0.6;
-  int min_cluster_points = 5;
-  // Execution
+
+  // --- Execution ------------------------------------------------------------------------------
   int threads = 0;  ///< 0: all cores; 1: single-threaded (benchmarks)
 
   /// The naive ray-tracing baseline: one pass, no blocked voxels.
   static LabelerConfig naiveBaseline();
 
+  /// Grouped as {"paper": ..., "beyond_paper": ..., "execution": ...}.
   nlohmann::json toJson() const;
+  /// One level: name -> value (the settings table).
+  nlohmann::json toFlatJson() const;
   /// Reads a YAML or JSON file; unknown keys are an error (a typo must not go unnoticed).
   static LabelerConfig fromFile(const std::string& path);
+  /// Reads the grouped form or a flat map of parameters.
   static LabelerConfig fromJson(const nlohmann::json& j, const std::string& source);
   /// Throws Error when a value is out of its meaningful range.
   void validate(const std::string& source) const;

@@ -49,6 +49,8 @@ std::vector<std::int32_t> closestPerVoxel(const std::vector<VoxelIndex>& voxel,
 
 PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const LabelerConfig& config,
                          const Eigen::Vector3d& grid_offset) {
+  if (config.max_range_m <= config.min_range_m)
+    fail("the labeller's maximum range is not set (0 means: choose it, see chooseMaxRange)");
   PreparedScan p;
   p.index = index;
   p.scan = sequence.readScan(index);

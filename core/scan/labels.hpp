@@ -10,6 +10,7 @@ using Labels = std::vector<Label>;
 
 namespace label {
 inline constexpr std::uint16_t kUnlabeled = 0;
+inline constexpr std::uint16_t kOutlier = 1;   ///< SemanticKITTI "outlier": ignored like 0
 inline constexpr std::uint16_t kStatic = 9;    ///< LiDAR-MOS "static"
 inline constexpr std::uint16_t kPerson = 30;   ///< a person that is not moving
 inline constexpr std::uint16_t kMoving = 251;  ///< LiDAR-MOS generic "moving"

@@ -26,6 +26,7 @@ std::unique_ptr<InMemorySequence> scanOf(const std::vector<std::tuple<int, int, 
 
 LabelerConfig plain() {
   LabelerConfig c;
+  c.max_range_m = 30.0;
   c.deskew = false;
   c.block_neighbours = false;
   return c;

@@ -48,6 +48,7 @@ Snapshot snapshot(test::SyntheticScene& scene, double t = 0.1) {
   sim::SimulatedScan s = lidar.simulate(0, t);
   InMemorySequence seq(SensorModel::os1_64(), {s.scan}, {s.labels});
   occupancy::LabelerConfig config;
+  config.max_range_m = 30.0;
   config.deskew = false;
   return {occupancy::prepareScan(seq, 0, config, Eigen::Vector3d::Zero()), s.labels};
 }

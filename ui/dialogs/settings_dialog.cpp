@@ -38,7 +38,7 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
   parameters_ = new QTableWidget(0, 2, this);
   parameters_->setHorizontalHeaderLabels({tr("Parameter"), tr("Value")});
   parameters_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  const nlohmann::json current = AppSettings::labelerConfig().toJson();
+  const nlohmann::json current = AppSettings::labelerConfig().toFlatJson();
   for (const auto& [key, value] : current.items()) {
     const int row = parameters_->rowCount();
     parameters_->insertRow(row);
@@ -53,7 +53,7 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
   connect(buttons, &QDialogButtonBox::accepted, this, &SettingsDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   connect(buttons->button(QDialogButtonBox::RestoreDefaults), &QPushButton::clicked, this, [this] {
-    const auto defaults = occupancy::LabelerConfig{}.toJson();
+    const auto defaults = occupancy::LabelerConfig{}.toFlatJson();
     for (int r = 0; r < parameters_->rowCount(); ++r)
       parameters_->item(r, 1)->setText(
           QString::fromStdString(defaults[parameters_->item(r, 0)->text().toStdString()].dump()));
