@@ -67,7 +67,11 @@ add_library(dynalabel_core STATIC
   segmentation/euclidean_clustering.cpp
   segmentation/range_image_clustering.cpp
   segmentation/dynamic_clusters.cpp
+  tracking/object_registration.cpp
+  tracking/tracker.cpp
+  tracking/track_json.cpp
   evaluation/segmentation_metrics.cpp
+  evaluation/travelled_objects.cpp
   evaluation/trajectory_metrics.cpp
   odometry/loam_features.cpp
   odometry/feature_cloud_ops.cpp

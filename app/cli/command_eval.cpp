@@ -1,10 +1,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <set>
 
 #include "app/cli/cli_common.hpp"
 #include "core/common/error.hpp"
 #include "core/evaluation/segmentation_metrics.hpp"
+#include "core/evaluation/travelled_objects.hpp"
 #include "core/io/label_folder.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
@@ -36,8 +39,19 @@ void addEvalCommand(CLI::App& app) {
   cmd->add_flag(
       "--persons-dynamic", opt->eval.persons_dynamic,
       "Count standing persons (class 30) as dynamic, as appearance-based annotation does");
+  cmd->add_option("--min-travel", opt->eval.min_travel_m,
+                  "Leave out moving objects whose centroid travels less than this (m) in the "
+                  "sequence: a short clip shows no motion of a slow one")
+      ->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
-  cmd->callback([opt] {
+  // The objects that travel far enough, when the protocol asks for it.
+  auto travelledObjects =
+      [opt](const Sequence& sequence,
+            const evaluation::TruthLookup& truth) -> std::optional<std::set<Label>> {
+    if (opt->eval.min_travel_m <= 0.0) return std::nullopt;
+    return evaluation::objectsThatTravel(sequence, truth, opt->eval.min_travel_m);
+  };
+  cmd->callback([opt, travelledObjects] {
     std::vector<evaluation::ScanMetrics> scans;
     std::unique_ptr<store::Project> project;
     if (!opt->project.empty()) {
@@ -48,24 +62,28 @@ void addEvalCommand(CLI::App& app) {
       if (pred_set.sequence_id != gt_set.sequence_id)
         fail("the two label sets belong to different sequences");
       const auto sequence = openSequence(project->sequence(pred_set.sequence_id).path);
+      const auto travelled = travelledObjects(
+          *sequence, [&](std::size_t i) { return project->loadLabels(gt_set.id, i); });
       for (std::size_t i = 0; i < sequence->size(); ++i) {
         const auto truth = project->loadLabels(gt_set.id, i);
         const auto pred = project->loadLabels(pred_set.id, i);
         if (!truth || !pred) continue;
-        scans.push_back(
-            evaluation::evaluateScan(sequence->readScan(i), *pred, *truth, opt->eval, i));
+        scans.push_back(evaluation::evaluateScan(sequence->readScan(i), *pred, *truth, opt->eval, i,
+                                                 travelled ? &*travelled : nullptr));
       }
     } else {
       if (opt->pred.empty() || opt->gt.empty())
         fail("give --pred and --gt, or --project with --pred-set and --gt-set");
       const auto sequence = openSequence(opt->gt);
       const io::LabelFolder pred(opt->pred);
+      const auto travelled =
+          travelledObjects(*sequence, [&](std::size_t i) { return sequence->readLabels(i); });
       for (std::size_t i = 0; i < sequence->size(); ++i) {
         if (!sequence->hasLabels(i)) continue;
         const Scan scan = sequence->readScan(i);
         const auto truth = sequence->readLabels(i);
-        scans.push_back(
-            evaluation::evaluateScan(scan, pred.read(i, scan.size()), *truth, opt->eval, i));
+        scans.push_back(evaluation::evaluateScan(scan, pred.read(i, scan.size()), *truth, opt->eval,
+                                                 i, travelled ? &*travelled : nullptr));
       }
     }
     if (scans.empty()) fail("no scan has both predicted and ground-truth labels");
@@ -89,6 +107,9 @@ void addEvalCommand(CLI::App& app) {
         metrics.recall.std);
     std::printf("SemanticKITTI-MOS protocol (pooled): IoU %.3f, precision %.3f, recall %.3f\n",
                 metrics.pooled.iou(), metrics.pooled.precision(), metrics.pooled.recall());
+    if (metrics.slow_moving > 0)
+      std::printf("left out: %zu moving points of objects that travel less than %.2f m\n",
+                  metrics.slow_moving, opt->eval.min_travel_m);
     if (metrics.unlabeled_predictions > 0)
       std::printf("left out: %zu points the prediction leaves unlabeled (%zu of them moving)\n",
                   metrics.unlabeled_predictions, metrics.unlabeled_moving);

@@ -11,6 +11,7 @@
 #include "core/occupancy/labeler.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
+#include "core/tracking/track_json.hpp"
 
 namespace dynalabel::cli {
 
@@ -100,6 +101,8 @@ void addLabelCommand(CLI::App& app) {
                                    {"occupancy_seconds", stats.occupancy_seconds},
                                    {"dynamic_points", stats.dynamic_points},
                                    {"dynamic_objects", stats.dynamic_objects},
+                                   {"tracks", stats.tracks.size()},
+                                   {"tracked_points", stats.tracked_points},
                                    {"voxel_blocks", stats.voxel_blocks},
                                    {"grid_megabytes", static_cast<double>(stats.grid_bytes) / 1e6},
                                    {"free_voxels", stats.free_voxels},
@@ -110,8 +113,12 @@ void addLabelCommand(CLI::App& app) {
                                    {"sequence_notes", sequence->info().notes},
                                    {"max_range_reason", stats.max_range_reason},
                                    {"labeler", labeler.config().toJson()}};
-    if (out)
+    if (out) {
       writeFileAtomically(std::filesystem::path(opt->out) / "labeler.json", result.dump(2) + "\n");
+      if (labeler.config().tracks)
+        writeFileAtomically(std::filesystem::path(opt->out) / "tracks.json",
+                            tracking::toJson(stats.tracks, stats.grid_offset).dump() + "\n");
+    }
     if (project) {
       project->updateLabelSetParams(set,
                                     nlohmann::json({{"labeler", labeler.config().toJson()},

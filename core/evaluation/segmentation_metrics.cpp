@@ -22,7 +22,8 @@ Summary summaryOf(const std::vector<double>& values) {
 }  // namespace
 
 ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels& truth,
-                         const EvalOptions& options, std::size_t index) {
+                         const EvalOptions& options, std::size_t index,
+                         const std::set<Label>* travelled) {
   if (predicted.size() != scan.size() || truth.size() != scan.size())
     fail("scan " + std::to_string(index) + ": " + std::to_string(predicted.size()) +
          " predicted and " + std::to_string(truth.size()) + " true labels for " +
@@ -38,6 +39,10 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
     if (r2 < lo2 || r2 > hi2) continue;
     const bool gt =
         label::isMovingClass(gt_class) || (options.persons_dynamic && gt_class == label::kPerson);
+    if (gt && travelled && label::isMovingClass(gt_class) && !travelled->count(truth[i])) {
+      ++m.slow_moving;
+      continue;
+    }
     if (label::classOf(predicted[i]) == label::kUnlabeled) {
       ++m.unlabeled_predictions;
       m.unlabeled_moving += gt ? 1 : 0;
@@ -64,6 +69,7 @@ SequenceMetrics summarize(std::vector<ScanMetrics> scans) {
     m.pooled += s.confusion;
     m.unlabeled_predictions += s.unlabeled_predictions;
     m.unlabeled_moving += s.unlabeled_moving;
+    m.slow_moving += s.slow_moving;
     iou.push_back(s.confusion.iou());
     precision.push_back(s.confusion.precision());
     recall.push_back(s.confusion.recall());
@@ -80,7 +86,8 @@ nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool
       {"protocol",
        {{"min_range_m", options.min_range_m},
         {"max_range_m", options.max_range_m},
-        {"persons_dynamic", options.persons_dynamic}}},
+        {"persons_dynamic", options.persons_dynamic},
+        {"min_travel_m", options.min_travel_m}}},
       {"scans_evaluated", m.scans.size()},
       {"mean_iou", m.iou.mean},
       {"std_iou", m.iou.std},
@@ -94,7 +101,8 @@ nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool
       {"pooled",
        {{"tp", m.pooled.tp}, {"fp", m.pooled.fp}, {"fn", m.pooled.fn}, {"tn", m.pooled.tn}}},
       {"unlabeled_predictions", m.unlabeled_predictions},
-      {"unlabeled_moving", m.unlabeled_moving}};
+      {"unlabeled_moving", m.unlabeled_moving},
+      {"slow_moving_left_out", m.slow_moving}};
   if (per_scan) {
     nlohmann::json scans = nlohmann::json::array();
     for (const auto& s : m.scans)

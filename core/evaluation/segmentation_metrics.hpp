@@ -4,6 +4,7 @@
 // deviation of per-scan values, a metric with a zero denominator counts as 1) and
 // SemanticKITTI-MOS (one confusion matrix pooled over all scans).
 #include <cstdint>
+#include <set>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -17,6 +18,9 @@ struct EvalOptions {
   double min_range_m = 0.5;
   double max_range_m = 20.0;
   bool persons_dynamic = false;  ///< count ground-truth class 30 (standing person) as dynamic
+  /// > 0: moving objects whose centroid travels less than this within the sequence are left out
+  /// (see objectsThatTravel); 0 scores every moving point.
+  double min_travel_m = 0.0;
 };
 
 struct Confusion {
@@ -41,6 +45,7 @@ struct ScanMetrics {
   /// Left out because the prediction is unlabeled (0): outside the labeller's range, say.
   std::size_t unlabeled_predictions = 0;
   std::size_t unlabeled_moving = 0;  ///< of those, moving in the ground truth
+  std::size_t slow_moving = 0;       ///< left out: moving objects that travel too little
 };
 
 struct Summary {
@@ -51,14 +56,16 @@ struct SequenceMetrics {
   std::vector<ScanMetrics> scans;
   Summary iou, precision, recall;  ///< DOALS: over scans
   Confusion pooled;                ///< SemanticKITTI-MOS: over all points
-  std::size_t unlabeled_predictions = 0, unlabeled_moving = 0;  ///< left out, over all scans
+  std::size_t unlabeled_predictions = 0, unlabeled_moving = 0, slow_moving = 0;  ///< left out
 };
 
 /// Compares predicted with ground-truth labels of one scan. Points whose ground truth is
 /// unlabeled (class 0) or an outlier (1), whose prediction is unlabeled (0), or outside the range
 /// interval are left out; unlabeled predictions are counted. Throws Error on a size mismatch.
+/// With `travelled` (the objects that travel far enough), other moving points are left out.
 ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels& truth,
-                         const EvalOptions& options, std::size_t index = 0);
+                         const EvalOptions& options, std::size_t index = 0,
+                         const std::set<Label>* travelled = nullptr);
 
 SequenceMetrics summarize(std::vector<ScanMetrics> scans);
 

@@ -84,6 +84,16 @@ std::vector<std::uint8_t> Integrator::candidatePoints(const PreparedScan& p,
   return candidate;
 }
 
+std::vector<std::uint8_t> Integrator::occupiedBefore(const PreparedScan& p) const {
+  std::vector<std::uint8_t> before(p.points.size(), 0);
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (!p.in_range[i]) continue;
+    const Voxel* v = grid_.find(p.voxel[i]);
+    before[i] = v && v->state == VoxelState::Occupied ? 1 : 0;
+  }
+  return before;
+}
+
 void Integrator::markDynamic(const PreparedScan& p, const std::vector<std::uint8_t>& dynamic,
                              std::int32_t scan) {
   for (std::size_t i = 0; i < p.points.size(); ++i)

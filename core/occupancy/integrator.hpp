@@ -30,6 +30,11 @@ class Integrator {
   /// streak of the window's length and have held points in every scan since.
   std::vector<std::uint8_t> candidatePoints(const PreparedScan& p, std::int32_t scan) const;
 
+  /// Per point: its voxel holds points from earlier scans (occupied, not carved free since).
+  /// Asked before integrating the scan: where a tracked object enters such voxels, it is more
+  /// likely a static surface seen anew than an object moving.
+  std::vector<std::uint8_t> occupiedBefore(const PreparedScan& p) const;
+
   /// Records the voxels of the points labelled dynamic in `scan`.
   void markDynamic(const PreparedScan& p, const std::vector<std::uint8_t>& dynamic,
                    std::int32_t scan);

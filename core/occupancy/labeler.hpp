@@ -10,6 +10,7 @@
 #include "core/occupancy/labeler_config.hpp"
 #include "core/scan/labels.hpp"
 #include "core/scan/sequence.hpp"
+#include "core/tracking/tracker.hpp"
 
 namespace dynalabel::occupancy {
 
@@ -37,7 +38,10 @@ struct LabelerStats {
   double pose_median_correction_m = 0.0;  ///< ICP vs given motion between sampled scan pairs
   bool poses_refined = false;
   std::string pose_summary;
-  std::string max_range_reason;  ///< why the labeller looked this far
+  std::string max_range_reason;         ///< why the labeller looked this far
+  std::size_t tracked_points = 0;       ///< moving through a track only (of dynamic_points)
+  std::vector<tracking::Track> tracks;  ///< centroids in the grid frame: add grid_offset
+  Eigen::Vector3d grid_offset = Eigen::Vector3d::Zero();
 };
 
 class Labeler {

@@ -40,6 +40,11 @@ void forEachField(LabelerConfig& c, F&& f) {
   f(kBeyondPaper, "ceiling_min_height_m", c.ceiling_min_height_m);
   f(kBeyondPaper, "ceiling_min_azimuth_deg", c.ceiling_min_azimuth_deg);
   f(kBeyondPaper, "surface_border_needs_candidate", c.surface_border_needs_candidate);
+  f(kBeyondPaper, "tracks", c.tracks);
+  f(kBeyondPaper, "track_window_scans", c.track_window_scans);
+  f(kBeyondPaper, "track_motion_window_scans", c.track_motion_window_scans);
+  f(kBeyondPaper, "track_min_displacement_m", c.track_min_displacement_m);
+  f(kBeyondPaper, "track_min_validated_scans", c.track_min_validated_scans);
   f(kExecution, "threads", c.threads);
 }
 
@@ -164,6 +169,11 @@ void LabelerConfig::validate(const std::string& source) const {
   require(min_candidate_ratio >= 0 && min_candidate_ratio <= 1, "min_candidate_ratio in [0, 1]");
   require(min_cluster_points >= 1, "min_cluster_points must be >= 1");
   require(threads >= 0 && threads <= 256, "threads in [0, 256]");
+  require(track_window_scans >= 1 && track_window_scans <= 100, "track_window_scans in [1, 100]");
+  require(track_motion_window_scans >= 0 && track_motion_window_scans <= track_window_scans,
+          "track_motion_window_scans in [0, track_window_scans]");
+  require(track_min_displacement_m >= 0, "track_min_displacement_m must be >= 0");
+  require(track_min_validated_scans >= 1, "track_min_validated_scans must be >= 1");
   require(refine_poses == "auto" || refine_poses == "always" || refine_poses == "never",
           "refine_poses must be auto, always or never");
 }

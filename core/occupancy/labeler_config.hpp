@@ -51,6 +51,15 @@ struct LabelerConfig {
   /// Ground and ceiling points join a cluster's border only where their voxel is a candidate:
   /// the feet of a walker stand in voxels that were free before, the ground around them not.
   bool surface_border_needs_candidate = true;
+  /// Object tracks: validated clusters are associated from scan to scan, and a track is
+  /// followed forwards and backwards into scans where the evidence missed it; there it is
+  /// labelled moving when it travels `track_min_displacement_m` within
+  /// `track_motion_window_scans` either side and was validated in `track_min_validated_scans`.
+  bool tracks = true;
+  int track_window_scans = 10;  ///< how far back a track is followed
+  int track_motion_window_scans = 5;
+  double track_min_displacement_m = 0.3;  ///< one voxel: less is not a measured motion
+  int track_min_validated_scans = 2;
 
   // --- Execution ------------------------------------------------------------------------------
   int threads = 0;  ///< 0: all cores; 1: single-threaded (benchmarks)

@@ -140,4 +140,13 @@ PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const Labe
   return p;
 }
 
+void PreparedScan::trimAfterIntegration() {
+  std::vector<std::int32_t>().swap(ray_points);
+  std::vector<VoxelIndex>().swap(voxel);
+  std::vector<Eigen::Vector3f>().swap(clearing_ends);
+  std::vector<BlockedSegment>().swap(blocked_segments);
+  std::vector<float>().swap(scan.intensity);
+  std::vector<float>().swap(scan.time);
+}
+
 }  // namespace dynalabel::occupancy

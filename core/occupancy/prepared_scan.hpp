@@ -31,6 +31,9 @@ struct PreparedScan {
     float from_range;
   };
   std::vector<BlockedSegment> blocked_segments;
+
+  /// Frees what only the integrator needs (rays, voxels), for scans held back for tracking.
+  void trimAfterIntegration();
 };
 
 /// Reads and prepares scan `index`. `grid_offset` is subtracted from world coordinates so the

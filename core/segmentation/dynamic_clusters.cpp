@@ -14,9 +14,11 @@ DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& p,
   out.flags.assign(n, 0);
   out.object.assign(n, -1);
   std::vector<std::int32_t> candidate_points;
-  std::vector<std::uint8_t> no_growth(n, 0), usable(n, 0);
+  std::vector<std::uint8_t>&no_growth = out.no_growth, &usable = out.usable;
+  no_growth.assign(n, 0);
+  usable.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    usable[i] = p.range[i] >= static_cast<float>(config.min_range_m) ? 1 : 0;
+    usable[i] = p.in_range[i];
     if (config.surface_border_needs_candidate && surface[i] != Surface::None && !candidates[i])
       usable[i] = 0;
     if (surface[i] == Surface::Ground) out.flags[i] |= flag::kGround;
@@ -80,6 +82,14 @@ DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& p,
     }
   }
   return out;
+}
+
+std::vector<std::vector<std::int32_t>> DynamicSegmentation::objectPoints() const {
+  std::vector<std::vector<std::int32_t>> points(objects);
+  for (std::size_t i = 0; i < object.size(); ++i)
+    if (object[i] >= 0)
+      points[static_cast<std::size_t>(object[i])].push_back(static_cast<std::int32_t>(i));
+  return points;
 }
 
 }  // namespace dynalabel::segmentation

@@ -19,6 +19,7 @@ inline constexpr std::uint8_t kCeiling = 4;
 inline constexpr std::uint8_t kSeed = 8;       ///< in a seed cluster of the first stage
 inline constexpr std::uint8_t kRejected = 16;  ///< in a grown cluster that failed validation
 inline constexpr std::uint8_t kDynamic = 32;
+inline constexpr std::uint8_t kTracked = 64;  ///< moving through a track, not a validation
 }  // namespace flag
 
 struct DynamicSegmentation {
@@ -26,6 +27,13 @@ struct DynamicSegmentation {
   std::vector<std::int32_t> object;  ///< per point: dynamic object id (0-based) or -1
   std::size_t objects = 0;
   std::size_t rejected_clusters = 0;
+  /// Per point: may belong to an object (in range; ground only where a candidate) ...
+  std::vector<std::uint8_t> usable;
+  /// ... and is ground or ceiling, which joins an object's border but does not extend it.
+  std::vector<std::uint8_t> no_growth;
+
+  /// The points of each dynamic object.
+  std::vector<std::vector<std::int32_t>> objectPoints() const;
 };
 
 DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& scan,

@@ -26,6 +26,14 @@ void SyntheticScene::addMovingBox(const Eigen::Vector3d& a, const Eigen::Vector3
       next_instance_++, sim::Box{Eigen::Vector3d::Zero(), 0.5 * size, 0.0}, motion, 0.5));
 }
 
+void SyntheticScene::addWalker(std::vector<sim::PathMotion::Waypoint> waypoints, double speed,
+                               double height) {
+  sim::PedestrianBody body;
+  body.height = height;
+  world_->actors.push_back(std::make_unique<sim::Pedestrian>(
+      next_instance_++, sim::PathMotion(std::move(waypoints), speed), body));
+}
+
 void SyntheticScene::walk(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double speed) {
   sim::GaitConfig gait;
   gait.speed = speed;

@@ -19,6 +19,9 @@ class SyntheticScene {
   /// A box sliding back and forth between a and b (box centres) at `speed`.
   void addMovingBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& size,
                     double speed);
+  /// A person walking through `waypoints` (pausing as each says) at `speed`, `height` tall.
+  void addWalker(std::vector<sim::PathMotion::Waypoint> waypoints, double speed,
+                 double height = 1.75);
   /// The sensor walks from `from` towards `to` (and on) at `speed` m/s; speed 0 keeps it at `from`.
   void walk(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double speed = 1.2);
 

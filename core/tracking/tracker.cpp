@@ -1,0 +1,466 @@
+#include "core/tracking/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "core/common/error.hpp"
+#include "core/geometry/voxel_key.hpp"
+#include "core/segmentation/range_image_clustering.hpp"
+#include "core/tracking/object_registration.hpp"
+
+namespace dynalabel::tracking {
+namespace {
+
+/// Scans either side over which a track's speed at a scan is measured.
+constexpr std::int64_t kLocalScans = 2;
+/// How far an object may move in one scan before the tracker knows its velocity (20 m/s).
+constexpr float kMaxStep_m = 2.0f;
+
+/// The median velocity over the steps of [first, last), component by component: one step that
+/// jumps (two objects taken for one) does not make a standing object move, and a cluster that
+/// flickers back and forth goes nowhere.
+Eigen::Vector3d medianVelocity(std::vector<TrackStep>::const_iterator first,
+                               std::vector<TrackStep>::const_iterator last) {
+  std::vector<double> v[3];
+  for (auto it = first; it + 1 < last; ++it) {
+    const double dt = (it + 1)->time_s - it->time_s;
+    if (dt <= 0.0) continue;
+    const Eigen::Vector3d d = ((it + 1)->position - it->position).cast<double>() / dt;
+    for (int k = 0; k < 3; ++k) v[k].push_back(d[k]);
+  }
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    if (v[k].empty()) continue;
+    std::nth_element(v[k].begin(), v[k].begin() + static_cast<std::ptrdiff_t>(v[k].size() / 2),
+                     v[k].end());
+    out[k] = v[k][v[k].size() / 2];
+  }
+  return out;
+}
+
+}  // namespace
+
+struct Tracker::Observation {
+  const std::vector<Eigen::Vector3f>* world = nullptr;
+  std::vector<std::int32_t> points;
+  Eigen::Vector3f centroid = Eigen::Vector3f::Zero(), lo, hi;
+  float range = 0.0f;  ///< mean distance from the sensor
+  const std::vector<std::uint8_t>* slot_occupied_before = nullptr;
+  bool validated = false;
+  bool on_old_surface = false;
+  /// Where registration put it relative to the observation it was followed from (none for the
+  /// first observation of a track).
+  std::optional<Eigen::Vector3f> moved_by;
+  float diagonal() const { return (hi - lo).norm(); }
+};
+
+struct Tracker::Slot {
+  ScanView view;
+  std::vector<std::int32_t> owner;                                  ///< per point: track id or -1
+  std::vector<std::uint8_t> available;                              ///< usable and not owned
+  std::vector<std::pair<std::uint32_t, Observation>> observations;  ///< by track
+  /// (voxel key, point) of the points an object may grow from, sorted; built on first use.
+  std::vector<std::pair<std::uint64_t, std::int32_t>> index;
+  bool indexed = false;
+
+  const Observation* of(std::uint32_t track) const {
+    for (const auto& [id, obs] : observations)
+      if (id == track) return &obs;
+    return nullptr;
+  }
+  /// Free points in the box [lo, hi] (index built first), by voxel columns of the index.
+  std::vector<std::int32_t> pointsIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                                     float inverse_voxel) const {
+    std::vector<std::int32_t> out;
+    const Eigen::Vector3i a = voxelOf(lo, inverse_voxel), b = voxelOf(hi, inverse_voxel);
+    const auto& world = *view.world;
+    for (int x = a.x(); x <= b.x(); ++x)
+      for (int y = a.y(); y <= b.y(); ++y)
+        for (int z = a.z(); z <= b.z(); ++z) {
+          const std::uint64_t k = voxelKey(x, y, z);
+          for (auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(k, -1));
+               it != index.end() && it->first == k; ++it) {
+            const auto i = static_cast<std::size_t>(it->second);
+            if (available[i] && inBox(world[i], lo, hi)) out.push_back(it->second);
+          }
+        }
+    return out;
+  }
+  void buildIndex(float inverse_voxel) {
+    if (indexed) return;
+    indexed = true;
+    const auto& world = *view.world;
+    for (std::size_t i = 0; i < world.size(); ++i)
+      if ((*view.usable)[i] && !(*view.no_growth)[i])
+        index.push_back({voxelKey(world[i], inverse_voxel), static_cast<std::int32_t>(i)});
+    std::sort(index.begin(), index.end());
+  }
+};
+
+Tracker::Tracker(TrackerConfig config) : config_(config) {
+  if (config_.window_scans < 1 || config_.motion_window_scans < 0 ||
+      config_.motion_window_scans > config_.window_scans)
+    fail("tracker: need 1 <= window and 0 <= motion window <= window");
+}
+
+Tracker::~Tracker() = default;
+
+Tracker::Observation Tracker::observe(const Slot& slot, std::vector<std::int32_t> points,
+                                      bool validated) const {
+  Observation o;
+  o.world = slot.view.world;
+  o.slot_occupied_before = slot.view.occupied_before;
+  o.validated = validated;
+  o.lo = Eigen::Vector3f::Constant(1e30f);
+  o.hi = Eigen::Vector3f::Constant(-1e30f);
+  for (const auto i : points) {
+    const Eigen::Vector3f& p = (*o.world)[static_cast<std::size_t>(i)];
+    o.range += (*slot.view.range)[static_cast<std::size_t>(i)];
+    o.centroid += p;
+    o.lo = o.lo.cwiseMin(p);
+    o.hi = o.hi.cwiseMax(p);
+  }
+  if (!points.empty()) {
+    o.centroid /= static_cast<float>(points.size());
+    o.range /= static_cast<float>(points.size());
+  }
+  o.points = std::move(points);
+  return o;
+}
+
+void Tracker::record(std::uint32_t track, Slot& slot, Observation obs) {
+  for (const auto i : obs.points) {
+    slot.owner[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(track);
+    slot.available[static_cast<std::size_t>(i)] = 0;
+  }
+  Track& t = tracks_[track];
+  TrackStep step;
+  step.scan = slot.view.scan;
+  step.time_s = slot.view.time_s;
+  step.centroid = obs.centroid;
+  step.points = obs.points.size();
+  step.diagonal = obs.diagonal();
+  step.range = obs.range;
+  step.on_old_surface = obs.on_old_surface;
+  step.validated = step.moving = obs.validated;
+  const bool forward = t.steps.empty() || t.steps.back().scan < step.scan;
+  // The track's path chains the registered moves: unlike the centroid, it does not wander as
+  // different parts of an object come into view.
+  step.position = obs.centroid;
+  if (!t.steps.empty() && obs.moved_by)
+    step.position = (forward ? t.steps.back() : t.steps.front()).position + *obs.moved_by;
+  if (forward)
+    t.steps.push_back(step);
+  else
+    t.steps.insert(t.steps.begin(), step);
+  t.validated_scans += obs.validated ? 1 : 0;
+  slot.observations.emplace_back(track, std::move(obs));
+}
+
+Eigen::Vector3f Tracker::velocity(std::uint32_t track, bool at_end) const {
+  const auto& steps = tracks_[track].steps;
+  if (steps.size() < 2) return Eigen::Vector3f::Zero();
+  const std::size_t span = std::min<std::size_t>(3, steps.size() - 1);
+  const TrackStep& a = at_end ? steps[steps.size() - 1 - span] : steps[0];
+  const TrackStep& b = at_end ? steps.back() : steps[span];
+  const double dt = b.time_s - a.time_s;
+  if (dt <= 0.0) return Eigen::Vector3f::Zero();
+  return (b.position - a.position) / static_cast<float>(dt);
+}
+
+Tracker::Reference Tracker::reference(std::uint32_t track, bool at_end) const {
+  const auto& steps = tracks_[track].steps;
+  Reference r;
+  const auto take = [&](const TrackStep& s) {
+    r.points = s.points;
+    r.diagonal = s.diagonal;
+    r.range = s.range;
+  };
+  if (at_end) {
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it)
+      if (it->validated) return take(*it), r;
+  } else {
+    for (const auto& s : steps)
+      if (s.validated) return take(s), r;
+  }
+  return r;
+}
+
+std::optional<Tracker::Observation> Tracker::extend(const Observation& from,
+                                                    const Eigen::Vector3f& shift,
+                                                    bool known_velocity, const Reference& reference,
+                                                    Slot& into) {
+  const float voxel = config_.voxel_size_m;
+  const ScanView& v = into.view;
+  // Where to look: the expected box, widened by how far the object may be from where it is
+  // expected (without a velocity yet it may have moved a metre or more: a car at 13 m/s).
+  const float reach = known_velocity ? 2.0f * voxel : kMaxStep_m;
+  const Eigen::Vector3f widen(reach, reach, voxel);
+  const Eigen::Vector3f lo = from.lo + shift - widen, hi = from.hi + shift + widen;
+  into.buildIndex(1.0f / voxel);
+  const std::vector<std::int32_t> seeds = into.pointsIn(lo, hi, 1.0f / voxel);
+  if (seeds.size() < static_cast<std::size_t>(config_.min_points)) return std::nullopt;
+  const auto grown = segmentation::growClustersFromSeeds(
+      *v.sensor, *v.range, *v.image, into.available, *v.no_growth, seeds,
+      config_.segmentation_angle_deg, *v.ring, *v.column);
+  std::vector<std::int32_t> candidates;
+  for (std::size_t i = 0; i < grown.size(); ++i)
+    if (grown[i] >= 0 && inBox((*v.world)[i], lo, hi))
+      candidates.push_back(static_cast<std::int32_t>(i));
+  // The same surface a scan later lies within half a voxel of its previous points, or within
+  // the beam spacing where the object is far and sampled sparsely.
+  const float near = std::max(0.5f * voxel, from.range * config_.beam_spacing_rad);
+  // Where the object went: the horizontal shift that lays most of its points onto what grew,
+  // then a fine translation-only ICP.
+  const Eigen::Vector3f moved =
+      registerShift(*from.world, from.points, *v.world, candidates, shift, reach, near,
+                    static_cast<std::size_t>(config_.min_points));
+  // The same object a tenth of a second later has about the same shape: what grew beyond that
+  // distance from where its points went leaked into its surroundings (a kerb, the bench a
+  // pedestrian walks past).
+  const PointHash expected_points(*from.world, from.points, moved, near);
+  std::vector<std::int32_t> points;
+  for (const auto i : candidates)
+    if (expected_points.nearest((*v.world)[static_cast<std::size_t>(i)])) points.push_back(i);
+  if (points.size() < static_cast<std::size_t>(config_.min_points)) return std::nullopt;
+  // Nor may it grow much: coming out from behind something it may double in a scan, and it
+  // gains points as the square of its distance when it comes closer; beyond that, or beyond a
+  // few times what was validated, or far larger than that, it has merged with its surroundings.
+  Observation obs = observe(into, std::move(points), false);
+  const float closer =
+      reference.range > 0.0f && obs.range > 0.0f
+          ? std::max(1.0f, reference.range * reference.range / (obs.range * obs.range))
+          : 1.0f;
+  const auto n = static_cast<float>(obs.points.size());
+  if (n > 2.0f * static_cast<float>(from.points.size()) + 10.0f ||
+      n > 3.0f * closer * static_cast<float>(reference.points) + 10.0f)
+    return std::nullopt;
+  if (obs.diagonal() > reference.diagonal + 2.0f * voxel) return std::nullopt;
+  // A cluster without height is a stretch of surface, not a body: the line one beam ring draws
+  // across a table or a roof slides along with the sensor and looks like a moving object.
+  if (obs.hi.z() - obs.lo.z() < voxel) return std::nullopt;
+  obs.on_old_surface = onOldSurface(obs, from, *v.world);
+  obs.moved_by = moved;
+  return obs;
+}
+
+bool Tracker::onOldSurface(const Observation& obs, const Observation& from,
+                           const std::vector<Eigen::Vector3f>& world) const {
+  const auto* before = obs.slot_occupied_before;
+  if (!before) return false;
+  // The object's own voxels of the scan before do not count: a slow object overlaps itself.
+  const float inverse_voxel = 1.0f / config_.voxel_size_m;
+  std::vector<std::uint64_t> own;
+  for (const auto i : from.points)
+    own.push_back(voxelKey((*from.world)[static_cast<std::size_t>(i)], inverse_voxel));
+  std::sort(own.begin(), own.end());
+  std::size_t old = 0;
+  for (const auto i : obs.points) {
+    const auto k = static_cast<std::size_t>(i);
+    old += (*before)[k] &&
+           !std::binary_search(own.begin(), own.end(), voxelKey(world[k], inverse_voxel));
+  }
+  return 2 * old > obs.points.size();
+}
+
+void Tracker::associate(Slot& slot) {
+  const std::size_t t = slot.view.scan;
+  const float voxel = config_.voxel_size_m;
+  const Slot* previous = slots_.size() >= 2 ? slots_[slots_.size() - 2].get() : nullptr;
+  if (previous && previous->view.scan + 1 != t) previous = nullptr;
+  const double dt = previous ? slot.view.time_s - previous->view.time_s : 0.0;
+  // Each validated object against each track seen in the previous scan: the track's points,
+  // moved at its velocity (or aligned when it has none yet) onto the object, must cover a
+  // third of the smaller of the two. The pairs that cover the most points go together first.
+  struct Match {
+    std::size_t covered;        ///< track points near the object
+    std::size_t object_inside;  ///< object points near the moved track
+    std::size_t object;
+    std::uint32_t track;
+    Eigen::Vector3f shift;
+  };
+  std::vector<Match> matches;
+  const auto& world = *slot.view.world;
+  std::vector<Observation> objects;
+  for (const auto& points : slot.view.validated) objects.push_back(observe(slot, points, true));
+  std::sort(objects.begin(), objects.end(), [](const Observation& a, const Observation& b) {
+    return lexicographic(a.centroid, b.centroid);
+  });
+  if (previous) {
+    for (const auto& [id, obs] : previous->observations) {
+      const bool known = tracks_[id].steps.size() >= 2;
+      const Eigen::Vector3f predicted = velocity(id, true) * static_cast<float>(dt);
+      const float gate = known ? 2.0f * voxel : kMaxStep_m;
+      for (std::size_t o = 0; o < objects.size(); ++o) {
+        const Observation& object = objects[o];
+        if (((obs.lo + predicted).array() - gate > object.hi.array()).any() ||
+            ((obs.hi + predicted).array() + gate < object.lo.array()).any())
+          continue;
+        const float near = std::max(0.5f * voxel, obs.range * config_.beam_spacing_rad);
+        const Eigen::Vector3f shift =
+            registerShift(*obs.world, obs.points, world, object.points, predicted,
+                          known ? 2.0f * voxel : kMaxStep_m, near, 1);
+        const PointHash target(world, object.points, Eigen::Vector3f::Zero(), voxel);
+        const PointHash moved(*obs.world, obs.points, shift, voxel);
+        Match m{0, 0, o, id, shift};
+        for (const auto i : obs.points)
+          m.covered += target.nearest((*obs.world)[static_cast<std::size_t>(i)] + shift) ? 1 : 0;
+        for (const auto i : object.points)
+          m.object_inside += moved.nearest(world[static_cast<std::size_t>(i)]) ? 1 : 0;
+        if (10 * m.covered >= 3 * std::min(obs.points.size(), object.points.size()))
+          matches.push_back(m);
+      }
+    }
+  }
+  std::sort(matches.begin(), matches.end(), [](const Match& a, const Match& b) {
+    return std::tie(b.covered, a.object, a.track) < std::tie(a.covered, b.object, b.track);
+  });
+  // One object per track; an object split in two (a walker's legs apart from the body) joins
+  // the track whose moved points hold most of it.
+  std::vector<std::int64_t> object_track(objects.size(), -1);
+  std::vector<std::uint32_t> tracks_taken;
+  std::vector<Eigen::Vector3f> shift_of_track;  // parallel to tracks_taken
+  for (const auto& m : matches) {
+    if (object_track[m.object] >= 0 ||
+        std::find(tracks_taken.begin(), tracks_taken.end(), m.track) != tracks_taken.end())
+      continue;
+    object_track[m.object] = m.track;
+    tracks_taken.push_back(m.track);
+    shift_of_track.push_back(m.shift);
+  }
+  for (const auto& m : matches)
+    if (object_track[m.object] < 0 && 2 * m.object_inside > objects[m.object].points.size() &&
+        std::find(tracks_taken.begin(), tracks_taken.end(), m.track) != tracks_taken.end())
+      object_track[m.object] = m.track;
+  for (std::size_t k = 0; k < tracks_taken.size(); ++k) {
+    const std::uint32_t track = tracks_taken[k];
+    std::vector<std::int32_t> points;
+    for (std::size_t o = 0; o < objects.size(); ++o)
+      if (object_track[o] == static_cast<std::int64_t>(track))
+        points.insert(points.end(), objects[o].points.begin(), objects[o].points.end());
+    // Validated in part only (the rest of a walker failed the candidate ratio this scan): the
+    // track is followed into the scan as well and keeps what it finds.
+    const Observation* last = previous->of(track);
+    if (last && 2 * points.size() < last->points.size()) {
+      if (auto more = extend(*last, velocity(track, true) * static_cast<float>(dt),
+                             tracks_[track].steps.size() >= 2, reference(track, true), slot))
+        points.insert(points.end(), more->points.begin(), more->points.end());
+    }
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    Observation obs = observe(slot, std::move(points), true);
+    obs.moved_by = shift_of_track[k];
+    record(track, slot, std::move(obs));
+  }
+  std::vector<std::uint32_t> born;
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    if (object_track[o] >= 0) continue;
+    const auto id = static_cast<std::uint32_t>(tracks_.size());
+    tracks_.push_back(Track{id, {}, 0});
+    record(id, slot, std::move(objects[o]));
+    born.push_back(id);
+  }
+  // Tracks the evidence missed in this scan are followed into it.
+  if (previous) {
+    for (const auto& [id, last] : previous->observations) {
+      if (std::find(tracks_taken.begin(), tracks_taken.end(), id) != tracks_taken.end()) continue;
+      if (auto obs = extend(last, velocity(id, true) * static_cast<float>(dt),
+                            tracks_[id].steps.size() >= 2, reference(id, true), slot))
+        record(id, slot, std::move(*obs));
+    }
+  }
+  for (const auto id : born) extendBackward(id);
+}
+
+void Tracker::extendBackward(std::uint32_t track) {
+  // From the newest slot back through the ones not yet final.
+  for (std::size_t k = slots_.size() - 1; k-- > 0;) {
+    Slot& into = *slots_[k];
+    const Slot& from_slot = *slots_[k + 1];
+    const Observation* from = from_slot.of(track);
+    if (!from || into.of(track)) return;
+    const double dt = into.view.time_s - from_slot.view.time_s;  // negative
+    auto obs = extend(*from, velocity(track, false) * static_cast<float>(dt),
+                      tracks_[track].steps.size() >= 2, reference(track, false), into);
+    if (!obs) return;
+    record(track, into, std::move(*obs));
+  }
+}
+
+void Tracker::add(ScanView scan) {
+  if (finished_) fail("tracker: add after finish");
+  if (!slots_.empty() && scan.scan != slots_.back()->view.scan + 1)
+    fail("tracker: scans must come in order");
+  auto slot = std::make_unique<Slot>();
+  const std::size_t n = scan.world->size();
+  slot->owner.assign(n, -1);
+  slot->available.assign(scan.usable->begin(), scan.usable->end());
+  slot->view = std::move(scan);
+  slots_.push_back(std::move(slot));
+  associate(*slots_.back());
+}
+
+void Tracker::settle(Slot& slot) {
+  const auto s = static_cast<std::int64_t>(slot.view.scan);
+  const std::int64_t w = config_.motion_window_scans;
+  for (auto& [id, obs] : slot.observations) {
+    Track& t = tracks_[id];
+    auto step = std::find_if(t.steps.begin(), t.steps.end(), [&](const TrackStep& x) {
+      return static_cast<std::int64_t>(x.scan) == s;
+    });
+    if (step == t.steps.end()) continue;
+    if (!obs.validated && t.validated_scans >= config_.min_validated_scans) {
+      // Steps are consecutive scans: a window is a range of them.
+      const auto first_scan = static_cast<std::int64_t>(t.steps.front().scan);
+      const auto last_scan = static_cast<std::int64_t>(t.steps.back().scan);
+      const auto index = [&](std::int64_t scan) {
+        return static_cast<std::ptrdiff_t>(std::clamp(scan, first_scan, last_scan) - first_scan);
+      };
+      const auto begin = t.steps.cbegin();
+      const auto a = begin + index(s - w), b = begin + index(s + w) + 1;
+      // Moving over the window, and still moving at this scan: a walker who stops is at rest
+      // within a few scans, not only once the window has passed.
+      const auto la = begin + index(s - kLocalScans), lb = begin + index(s + kLocalScans) + 1;
+      const double window_s = static_cast<double>(2 * w) * ((b - 1)->time_s - a->time_s) /
+                              std::max<double>(1.0, static_cast<double>(b - 1 - a));
+      const double travelled = medianVelocity(a, b).norm() * window_s;
+      const double travelled_now = medianVelocity(la, lb).norm() * window_s;
+      step->moving = !step->on_old_surface && b - a >= 3 &&
+                     travelled >= config_.min_displacement_m &&
+                     travelled_now >= config_.min_displacement_m;
+    }
+  }
+}
+
+std::optional<TrackedScan> Tracker::takeFinal() {
+  if (slots_.empty()) return std::nullopt;
+  if (!finished_ && slots_.size() <= static_cast<std::size_t>(config_.window_scans))
+    return std::nullopt;
+  Slot& slot = *slots_.front();
+  settle(slot);
+  TrackedScan out;
+  out.scan = slot.view.scan;
+  const std::size_t n = slot.owner.size();
+  out.track = slot.owner;
+  out.moving.assign(n, 0);
+  out.added.assign(n, 0);
+  for (const auto& [id, obs] : slot.observations) {
+    const auto& steps = tracks_[id].steps;
+    const auto step = std::find_if(steps.begin(), steps.end(),
+                                   [&](const TrackStep& x) { return x.scan == out.scan; });
+    const bool moving = step != steps.end() && step->moving;
+    for (const auto i : obs.points) {
+      out.moving[static_cast<std::size_t>(i)] = moving ? 1 : 0;
+      out.added[static_cast<std::size_t>(i)] = obs.validated ? 0 : 1;
+    }
+  }
+  slots_.pop_front();
+  return out;
+}
+
+void Tracker::finish() {
+  finished_ = true;
+}
+
+}  // namespace dynalabel::tracking

@@ -1,0 +1,118 @@
+// Object tracks in the labeller: the occupancy evidence validates objects scan by scan; tracks
+// follow them into the scans where the evidence missed them, and label them only where they move.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+#include "core/occupancy/labeler.hpp"
+#include "core/tracking/track_json.hpp"
+#include "core/tracking/tracker.hpp"
+#include "tests/support/synthetic_scenes.hpp"
+
+namespace dynalabel {
+namespace {
+using occupancy::LabelerConfig;
+using test::labelAndScore;
+using test::SyntheticScene;
+
+LabelerConfig withTracks(bool on) {
+  LabelerConfig c;
+  c.threads = 1;
+  c.tracks = on;
+  return c;
+}
+
+/// A walker going straight away from a sensor standing still, a wall far behind: the voxels
+/// ahead of them are hidden by their own body until they step in, so the occupancy evidence
+/// sees them only at the start of a short clip (the pedestrian of SemanticKITTI clip 07).
+SyntheticScene walkerGoingAway() {
+  SyntheticScene scene;
+  scene.addBox({22, 0, 2.0}, {0.3, 30, 4});
+  scene.addWalker({{{6.0, 0.3}, 0.0}, {{16.0, 0.3}, 0.0}}, 1.1);
+  return scene;
+}
+
+TEST(Tracks, FollowAWalkerGoingAwayAlongTheBeamsThroughAShortClip) {
+  const auto seq = walkerGoingAway().simulate(12);
+  const auto paper = labelAndScore(*seq, withTracks(false));
+  const auto tracked = labelAndScore(*seq, withTracks(true));
+  std::cout << "walker going away: recall " << paper.recall() << " without tracks, "
+            << tracked.recall() << " with; false rate " << tracked.falseRate() << "\n";
+  EXPECT_LT(paper.recall(), 0.7);
+  EXPECT_GT(tracked.recall(), 0.9);
+  EXPECT_LT(tracked.falseRate(), 0.001);
+}
+
+TEST(Tracks, AddNoMovingLabelsOnceTheWalkerStands) {
+  // Walks for 2 s, then stands for 3 s: what tracks add in the standing phase is their error.
+  SyntheticScene scene;
+  scene.addBox({14, 0, 2.0}, {0.3, 30, 4});
+  scene.addWalker({{{4.0, -3.0}, 0.0}, {{4.0, -0.6}, 10.0}}, 1.2);
+  const auto seq = scene.simulate(50);
+  const auto paper = labelAndScore(*seq, withTracks(false), 30);
+  const auto tracked = labelAndScore(*seq, withTracks(true), 30);
+  std::cout << "standing phase, points labelled moving: " << paper.false_moving
+            << " without tracks, " << tracked.false_moving << " with\n";
+  EXPECT_LE(tracked.false_moving, paper.false_moving + 20);
+}
+
+TEST(Tracks, FindAStarterBeforeTheEvidenceAlone) {
+  // Stands for 1 s, then walks off slowly (0.5 m/s) across the view: tracks reach back from
+  // the first validations and forwards through the scans the window loses.
+  SyntheticScene scene;
+  scene.addBox({12, 0, 2.0}, {0.3, 30, 4});
+  scene.addWalker({{{5.0, -2.0}, 1.0}, {{5.0, 3.0}, 0.0}}, 0.5);
+  const auto seq = scene.simulate(30);
+  const auto paper = labelAndScore(*seq, withTracks(false));
+  const auto tracked = labelAndScore(*seq, withTracks(true));
+  std::cout << "starter: recall " << paper.recall() << " without tracks, " << tracked.recall()
+            << " with; false rate " << paper.falseRate() << " / " << tracked.falseRate() << "\n";
+  EXPECT_GT(tracked.recall(), paper.recall() + 0.05);
+  EXPECT_LE(tracked.falseRate(), paper.falseRate() + 0.0005);
+}
+
+TEST(Tracks, MovingPointsCarryTheirTrackAsInstanceAcrossScans) {
+  const auto seq = walkerGoingAway().simulate(12);
+  occupancy::Labeler labeler(*seq, withTracks(true));
+  std::vector<std::uint16_t> main_instance;  // per scan, the instance most moving points carry
+  const auto stats = labeler.run({}, [&](occupancy::LabeledScan&& s) {
+    std::map<std::uint16_t, std::size_t> count;
+    for (const Label l : s.labels)
+      if (label::isMoving(l)) ++count[label::instanceOf(l)];
+    ASSERT_FALSE(count.empty()) << "scan " << s.index;
+    main_instance.push_back(std::max_element(count.begin(), count.end(), [](auto& a, auto& b) {
+                              return a.second < b.second;
+                            })->first);
+  });
+  // The walker keeps one instance id from the first scan to the last.
+  ASSERT_EQ(main_instance.size(), 12u);
+  EXPECT_TRUE(std::all_of(main_instance.begin(), main_instance.end(),
+                          [&](std::uint16_t i) { return i == main_instance.front(); }));
+  const auto& walker = stats.tracks.at(main_instance.front() - 1u);
+  EXPECT_EQ(walker.steps.size(), 12u);
+  EXPECT_GE(walker.validated_scans, 2);
+  // The JSON the CLI writes reads back the same.
+  const auto back =
+      tracking::tracksFromJson(tracking::toJson(stats.tracks, stats.grid_offset), "t");
+  ASSERT_EQ(back.size(), stats.tracks.size());
+  EXPECT_EQ(back[walker.id].steps.size(), walker.steps.size());
+  EXPECT_NEAR(back[walker.id].steps[3].position.x(),
+              walker.steps[3].position.x() + static_cast<float>(stats.grid_offset.x()), 1e-3);
+}
+
+TEST(Tracks, BadInputIsRefused) {
+  tracking::TrackerConfig config;
+  config.motion_window_scans = config.window_scans + 1;
+  EXPECT_THROW(tracking::Tracker{config}, Error);
+  EXPECT_THROW(tracking::tracksFromJson(nlohmann::json::parse(R"([{"id": 1}])"), "t.json"), Error);
+  LabelerConfig c;
+  c.track_window_scans = 0;
+  EXPECT_THROW(c.validate("test"), Error);
+}
+
+}  // namespace
+}  // namespace dynalabel
