@@ -12,3 +12,4 @@ dynalabel_add_unit_test(test_cli_foreign_writers test_cli_foreign_writers.cpp LA
 target_compile_definitions(test_cli_foreign_writers PRIVATE
   DYNALABEL_PYTHON="${Python3_EXECUTABLE}"
   DYNALABEL_FOREIGN_WRITER="${CMAKE_CURRENT_SOURCE_DIR}/writers/foreign_kitti_writer.py")
+dynalabel_add_unit_test(test_cli_real_clips test_cli_real_clips.cpp LABEL e2e)

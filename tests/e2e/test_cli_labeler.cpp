@@ -97,7 +97,7 @@ TEST_F(Simulated, BadInputIsAOneLineError) {
 
 TEST(CliLabelerReal, FindsTheKittiMotorcyclistAndLeavesParkedCarsStatic) {
   const fs::path kitti = test::kittiSequence();
-  if (kitti.empty()) GTEST_SKIP() << "real KITTI data not found";
+  DYNALABEL_NEED_SHARED_DATA(kitti);
   test::TempDir tmp;
   const json label = runJson({"label", kitti.string(), "--out", (tmp / "out").string(), "--json"});
   // The sample's poses disagree with its scans by ~15 cm per scan: the labeler notices and refines.

@@ -27,10 +27,19 @@ TempDir::~TempDir() {
 }
 
 fs::path kittiSequence() {
-  const char* env = std::getenv("DYNALABEL_KITTI_DATA");
-  const fs::path p =
-      env ? fs::path(env) : fs::path(DYNALABEL_SHARED_DATA) / "kitti00-first6" / "sequences" / "00";
-  return fs::exists(p / "velodyne") ? p : fs::path();
+  const fs::path p = sharedData("kitti00-first6/sequences/00");
+  return !p.empty() && fs::exists(p / "velodyne") ? p : fs::path();
+}
+
+fs::path sharedData(const std::string& relative) {
+  const char* env = std::getenv("DYNALABEL_SHARED_DATA");
+  const fs::path p = fs::path(env ? env : DYNALABEL_SHARED_DATA) / relative;
+  return fs::exists(p) ? p : fs::path();
+}
+
+bool sharedDataRequired() {
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
 }
 
 void writeBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {

@@ -26,6 +26,20 @@ class TempDir {
 
 /// The real KITTI sequence folder (sequences/00), or empty when the data is not present.
 std::filesystem::path kittiSequence();
+/// A folder of the real data in ../shared/data (or $DYNALABEL_SHARED_DATA), e.g.
+/// "semantickitti-clips/sequences/04", or empty when it is not there.
+std::filesystem::path sharedData(const std::string& relative);
+/// Under CI (CI=true) missing real data fails a test; elsewhere it skips it.
+bool sharedDataRequired();
+
+/// Skips the test when `path` is empty, or fails it under CI.
+#define DYNALABEL_NEED_SHARED_DATA(path)                                       \
+  do {                                                                         \
+    if (!(path).empty()) break;                                                \
+    if (::dynalabel::test::sharedDataRequired())                               \
+      FAIL() << "real data missing under CI (../shared/data, see the README)"; \
+    GTEST_SKIP() << "real data not found (../shared/data)";                    \
+  } while (false)
 
 void writeBytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 void writeText(const std::filesystem::path& path, const std::string& text);

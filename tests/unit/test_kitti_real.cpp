@@ -19,7 +19,7 @@ class KittiReal : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::kittiSequence();
-    if (dir_.empty()) GTEST_SKIP() << "real KITTI data not found (set DYNALABEL_KITTI_DATA)";
+    DYNALABEL_NEED_SHARED_DATA(dir_);
     sequence_ = openSequence(dir_.string());
   }
   fs::path dir_;

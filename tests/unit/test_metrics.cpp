@@ -3,6 +3,7 @@
 
 #include "core/common/error.hpp"
 #include "core/evaluation/segmentation_metrics.hpp"
+#include "core/evaluation/travelled_objects.hpp"
 
 namespace dynalabel::evaluation {
 namespace {
@@ -37,6 +38,47 @@ TEST(SegmentationMetrics, CountsTheConfusionInsideTheRangeInterval) {
   far.max_range_m = 50;
   EXPECT_EQ(evaluateScan(s, pred, truth, far).confusion.fn, 2u);
   EXPECT_THROW(evaluateScan(s, Labels(3), truth, EvalOptions{}), Error);
+}
+
+TEST(SegmentationMetrics, LeavesOutUnlabeledPredictionsAndOutliersAndCountsThem) {
+  // What the labeller never looked at (beyond its range) is 0: neither static nor moving.
+  const Scan s = line({1, 2, 3, 4});
+  const Label M = label::make(251), S = label::make(9), U = label::make(0),
+              O = label::make(label::kOutlier);
+  const ScanMetrics m = evaluateScan(s, {U, U, M, S}, {M, S, M, O}, EvalOptions{});
+  EXPECT_EQ(m.confusion.tp, 1u);
+  EXPECT_EQ(m.confusion.fn + m.confusion.fp + m.confusion.tn, 0u);
+  EXPECT_EQ(m.unlabeled_predictions, 2u);
+  EXPECT_EQ(m.unlabeled_moving, 1u);
+  EXPECT_EQ(summarize({m, m}).unlabeled_predictions, 4u);
+}
+
+TEST(SegmentationMetrics, OnlyObjectsThatTravelCountWhenAsked) {
+  // Two moving objects over three scans of a sensor that itself moves 1 m a scan: A travels
+  // 1.5 m in the world, B stays put (it only seems to move in the sensor frame).
+  std::vector<Scan> scans;
+  std::vector<Labels> truth;
+  const Label A = label::make(252, 1), B = label::make(254, 2), S = label::make(9);
+  for (int i = 0; i < 3; ++i) {
+    Scan scan = line({5, 6, 7});
+    scan.stamp_ns = 100'000'000LL * i;
+    scan.pose.translation() = Eigen::Vector3d(i, 0, 0);
+    scan.xyz[0] = Eigen::Vector3f(5.0f - 0.25f * static_cast<float>(i), 0, 0);  // A: +0.75 m/scan
+    scan.xyz[1] = Eigen::Vector3f(6.0f - static_cast<float>(i), 1, 0);          // B: still
+    scans.push_back(scan);
+    truth.push_back({A, B, S});
+  }
+  const InMemorySequence seq(SensorModel::os1_64(), scans, truth);
+  const auto lookup = [&](std::size_t i) { return seq.readLabels(i); };
+  const auto travelled = objectsThatTravel(seq, lookup, 1.0);
+  EXPECT_EQ(travelled, (std::set<Label>{A}));
+  EvalOptions options;
+  options.min_travel_m = 1.0;
+  const ScanMetrics m =
+      evaluateScan(seq.readScan(0), {S, S, S}, truth[0], options, 0, &travelled);
+  EXPECT_EQ(m.confusion.fn, 1u);  // A missed; B left out
+  EXPECT_EQ(m.slow_moving, 1u);
+  EXPECT_EQ(objectsThatTravel(seq, lookup, 0.1).size(), 1u);
 }
 
 TEST(SegmentationMetrics, EmptyDenominatorsCountAsOneAndSummariesFollowBothProtocols) {
