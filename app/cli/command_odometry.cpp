@@ -134,7 +134,7 @@ void addOdometryCommand(CLI::App& app) {
     result["sequence"] = sequence->info().path;
     result["trajectory"] = opt->out;
     if (!sequence->trajectory().empty()) {
-      const auto errors = evaluation::evaluateTrajectory(run.trajectory, sequence->trajectory());
+      const auto errors = evaluation::evaluateTrajectory(run.trajectory, posesAtScans(*sequence));
       result["against_sequence_poses"] = evaluation::toJson(errors);
     }
     if (project && record)
@@ -187,7 +187,7 @@ void addTrajEvalCommand(CLI::App& app) {
     if (fs::is_directory(opt->gt) || fs::path(opt->gt).extension() == ".bag") {
       const auto sequence = openSequence(opt->gt);
       if (sequence->trajectory().empty()) fail(opt->gt + " has no poses");
-      truth = sequence->trajectory();
+      truth = posesAtScans(*sequence);
     } else {
       const auto gt_format = io::guessTrajectoryFormat(opt->gt);
       truth = io::readTrajectory(opt->gt, gt_format);

@@ -5,6 +5,8 @@
 namespace dynalabel::odometry {
 namespace {
 
+constexpr int kFirstStepRounds = 4;
+
 std::vector<Eigen::Vector3f> thinned(const std::vector<Eigen::Vector3f>& points, float voxel) {
   std::vector<Eigen::Vector3f> out;
   for (const auto i : voxelFilterIndices(points, voxel)) out.push_back(points[i]);
@@ -44,10 +46,14 @@ LoamStep Loam::process(const Scan& scan, ScanFeatures features) {
   if (scans_ > 0) {
     period = static_cast<double>(scan.stamp_ns - previous_stamp_) * 1e-9;
     if (period <= 0.0) period = previous_period_s_;
-    // Constant velocity: the last motion, scaled to this scan's interval.
-    const Pose predicted = interpolate(Pose::Identity(), last_motion_, period / previous_period_s_);
+    // Constant velocity: the last motion, scaled to this scan's interval. The first step has
+    // none to go by and may be a metre or more (a car at 13 m/s): it is searched coarse to fine.
     const ScanToScanResult r =
-        matchScanToScan(features, previous_, predicted, period, config_.scan_to_scan);
+        scans_ == 1 ? matchFirstStep(features, period)
+                    : matchScanToScan(
+                          features, previous_,
+                          interpolate(Pose::Identity(), last_motion_, period / previous_period_s_),
+                          period, config_.scan_to_scan);
     motion = r.motion;
     step.edge_matches = r.edge_matches;
     step.plane_matches = r.plane_matches;
@@ -67,11 +73,53 @@ LoamStep Loam::process(const Scan& scan, ScanFeatures features) {
     for (const auto& p : transformed(undistort(features.discarded, motion, period), step.pose))
       discarded_.push_back(p);
   }
+  if (scans_ == 0) {
+    first_edges_ = features.less_sharp;
+    first_planes_ = features.less_flat;
+  } else if (scans_ == 1) {
+    first_edges_ = FeatureCloud();
+    first_planes_ = FeatureCloud();
+  }
   previous_stamp_ = scan.stamp_ns;
   previous_period_s_ = period;
   last_motion_ = motion;
   ++scans_;
   return step;
+}
+
+ScanToScanResult Loam::matchFirstStep(const ScanFeatures& features, double period) {
+  // Wide correspondences first find the step, narrow ones then fix it.
+  ScanToScanConfig stage = config_.scan_to_scan;
+  Pose motion = Pose::Identity();
+  for (const float scale : {4.0f, 2.0f}) {
+    stage.max_correspondence_m = scale * config_.scan_to_scan.max_correspondence_m;
+    stage.huber_m = scale * config_.scan_to_scan.huber_m;
+    motion = matchScanToScan(features, previous_, motion, period, stage).motion;
+  }
+  // The first sweep could not be undistorted when it came: now its motion is known (the same
+  // velocity). It is undistorted again and matched again, a few times: the target's own
+  // distortion pulls the estimate towards the motion it was undistorted with.
+  stage.max_correspondence_m = config_.scan_to_scan.max_correspondence_m;
+  stage.huber_m = config_.scan_to_scan.huber_m;
+  ScanToScanResult result;
+  std::vector<Eigen::Vector3f> edges, planes;
+  for (int round = 0; round < kFirstStepRounds; ++round) {
+    edges = undistort(first_edges_, motion, period);
+    planes = undistort(first_planes_, motion, period);
+    previous_ = ScanToScanTarget(edges, first_edges_.ring, planes, first_planes_.ring);
+    result = matchScanToScan(features, previous_, motion, period, stage);
+    motion = result.motion;
+  }
+  map_ = FeatureMap(config_.scan_to_map.edge_voxel_m, config_.scan_to_map.plane_voxel_m);
+  addToMap(edges, planes, correction_);
+  return result;
+}
+
+void Loam::addToMap(const std::vector<Eigen::Vector3f>& edges,
+                    const std::vector<Eigen::Vector3f>& planes, const Pose& pose) {
+  const auto& cfg = config_.scan_to_map;
+  map_.addEdges(transformed(thinned(edges, cfg.edge_voxel_m), pose));
+  map_.addPlanes(transformed(thinned(planes, cfg.plane_voxel_m), pose));
 }
 
 void Loam::mapScan(const std::vector<Eigen::Vector3f>& edges,

@@ -48,6 +48,10 @@ class Loam {
  private:
   void mapScan(const std::vector<Eigen::Vector3f>& edges,
                const std::vector<Eigen::Vector3f>& planes, LoamStep& step);
+  /// The step from the first scan to the second, without a velocity to start from.
+  ScanToScanResult matchFirstStep(const ScanFeatures& features, double period);
+  void addToMap(const std::vector<Eigen::Vector3f>& edges,
+                const std::vector<Eigen::Vector3f>& planes, const Pose& pose);
 
   LoamConfig config_;
   FeatureMap map_;
@@ -59,6 +63,7 @@ class Loam {
   Pose odometry_ = Pose::Identity();  ///< chained scan-to-scan motion
   Pose correction_;                   ///< world <- odometry frame, from the latest mapping
   std::vector<Eigen::Vector3f> discarded_;
+  FeatureCloud first_edges_, first_planes_;  ///< the first scan's, until its motion is known
 };
 
 }  // namespace dynalabel::odometry

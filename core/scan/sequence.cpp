@@ -31,6 +31,17 @@ InMemorySequence::InMemorySequence(SensorModel sensor, std::vector<Scan> scans,
   }
 }
 
+Trajectory posesAtScans(const Sequence& sequence) {
+  if (sequence.trajectory().empty()) return {};
+  std::vector<StampedPose> poses;
+  for (std::size_t i = 0; i < sequence.size(); ++i) {
+    const auto pose = sequence.trajectory().at(sequence.stamp(i));
+    if (!pose) fail("no pose for scan " + std::to_string(i));
+    poses.push_back({sequence.stamp(i), *pose});
+  }
+  return Trajectory(std::move(poses));
+}
+
 std::vector<std::string> Sequence::checkFiles() const {
   std::vector<std::string> problems;
   for (std::size_t i = 0; i < size(); ++i) {

@@ -66,6 +66,11 @@ class InMemorySequence : public Sequence {
   Trajectory trajectory_;
 };
 
+/// The sensor pose at each scan's stamp, one per scan: the ground-truth path to compare an
+/// estimate with (a sequence's trajectory may reach a sweep beyond either end). Empty when the
+/// sequence has no poses.
+Trajectory posesAtScans(const Sequence& sequence);
+
 /// Opens a sequence in any supported format, chosen from what the path holds:
 /// a SemanticKITTI sequence folder, a folder of PCD files, or a DOALS .bag file.
 std::unique_ptr<Sequence> openSequence(const std::string& path);

@@ -72,6 +72,17 @@ TEST_P(RealClip, PointsBeyondTheLabelledRangeAreUnlabeledNotStatic) {
   EXPECT_EQ(near_unlabeled, 0u);
 }
 
+TEST_P(RealClip, LoamDriftsLessThanTwoPercentFromAStandingOrAFastStart) {
+  // Clip 04 starts at 13 m/s: the first step (1.25 m) has no velocity to start from.
+  const std::string trajectory = (tmp_ / "loam.txt").string();
+  runJson({"odometry", clip_.string(), "--out", trajectory, "--json"});
+  const json errors = runJson({"traj-eval", "--est", trajectory, "--gt", clip_.string(),
+                               "--segments", "1,2,3,4,5", "--json"});
+  std::cout << "clip " << GetParam().name << ": LOAM " << errors["mean_translation_percent"]
+            << " % over 1-5 m segments, ATE " << errors["ate_rmse_m"] << " m\n";
+  EXPECT_LE(errors["mean_translation_percent"].get<double>(), 2.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(SemanticKitti, RealClip,
                          ::testing::Values(Clip{"04", 0.85}, Clip{"07", 0.85}),
                          [](const auto& clip) { return std::string("clip") + clip.param.name; });

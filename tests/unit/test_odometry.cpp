@@ -133,6 +133,24 @@ TEST(Loam, FollowsAWalkThroughTheScene) {
   EXPECT_GT(loam.map().planeCount(), 1000u);
 }
 
+TEST(Loam, FindsAFastFirstStepWithoutAVelocityToStartFrom) {
+  // A sensor moving 12 m/s from the first scan on (a car on a highway): the first step is
+  // 1.2 m, beyond the fine correspondence search of a zero-velocity start.
+  const auto sequence = cornerScene(12.0).simulate(4, 0.01);
+  Loam loam(LoamConfig{}, sequence->readScan(0).pose);
+  std::vector<Pose> poses;
+  for (std::size_t i = 0; i < sequence->size(); ++i)
+    poses.push_back(loam.process(sequence->readScan(i)).pose);
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const Pose truth = sequence->readScan(i - 1).pose.inverse() * sequence->readScan(i).pose;
+    const Pose estimate = poses[i - 1].inverse() * poses[i];
+    std::cout << "step " << i << ": true " << truth.translation().norm() << " m, estimated "
+              << estimate.translation().norm() << " m\n";
+    EXPECT_NEAR(truth.translation().norm(), 1.2, 0.1);
+    EXPECT_LT((estimate.translation() - truth.translation()).norm(), 0.05) << "step " << i;
+  }
+}
+
 TEST(DynamicAwareFeatures, DropEveryFeatureTouchingADynamicPoint) {
   auto scene = cornerScene(0.0);
   scene.addMovingBox({6, -3, 0.9}, {6, 3, 0.9}, {0.6, 0.6, 1.8}, 1.4);

@@ -105,7 +105,7 @@ void TrajectoryDock::refresh() {
   bars_chart->setTitle(tr("Relative translational error per segment length"));
   summary_->clear();
   if (session_.hasProject() && session_.hasSequence()) {
-    const Trajectory& truth = session_.sequence()->trajectory();
+    const Trajectory truth = posesAtScans(*session_.sequence());
     std::vector<Evaluated> items;
     // The newest stored trajectory of each name (re-runs replace older ones in the view).
     std::map<std::string, store::TrajectoryRecord> newest;

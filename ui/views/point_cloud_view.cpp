@@ -316,7 +316,7 @@ void PointCloudView::updateTrajectory() {
   const Eigen::Vector3d origin = session_.cache()->origin();
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
-  const auto& poses = seq->trajectory().poses();
+  const auto poses = posesAtScans(*seq).poses();
   lines->InsertNextCell(static_cast<vtkIdType>(poses.size()));
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Eigen::Vector3d p = poses[i].pose.translation() - origin;
