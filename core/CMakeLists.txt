@@ -52,6 +52,7 @@ add_library(dynalabel_core STATIC
   sim/actors.cpp
   sim/sensor_path.cpp
   sim/town.cpp
+  sim/avenue.cpp
   sim/lidar_simulator.cpp
   sim/simulate_sequence.cpp
   registration/point_kd_tree.cpp

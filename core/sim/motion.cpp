@@ -30,6 +30,15 @@ PathMotion::PathMotion(std::vector<Waypoint> waypoints, double speed, double sta
   }
 }
 
+PathMotion PathMotion::startingAfter(double pause_s) const {
+  PathMotion later = *this;
+  for (std::size_t i = 0; i < later.knots_.size(); ++i) {
+    if (i > 0) later.knots_[i].arrive += pause_s;
+    later.knots_[i].depart += pause_s;
+  }
+  return later;
+}
+
 std::size_t PathMotion::knotAt(double t) const {
   // Index of the last knot whose arrival is at or before t.
   const auto it = std::upper_bound(knots_.begin(), knots_.end(), t,

@@ -23,6 +23,8 @@ class PathMotion {
   bool movingAt(double t) const;
   double speed() const { return speed_; }
   double endTime() const { return knots_.empty() ? 0.0 : knots_.back().depart; }
+  /// The same path, begun after standing `pause_s` at its first waypoint.
+  PathMotion startingAfter(double pause_s) const;
 
  private:
   struct Knot {

@@ -26,7 +26,8 @@ SimulationSummary simulateSequence(const SimulationConfig& config, const fs::pat
   if (config.format == OutputFormat::DoalsBag && sensor->column0_time_s != 0.0)
     fail("doals-bag output needs an Ouster sensor (os1-64)");
   const double period = sensor->period_s;
-  TownConfig town{config.scenario, config.seed, static_cast<double>(config.scans) * period + 1.0};
+  TownConfig town{config.scenario, config.seed, static_cast<double>(config.scans) * period + 1.0,
+                  config.population};
   const auto world = buildTown(town);
   const LidarSimulator simulator(*world, *sensor, config.noise, config.seed);
   // Stamps start at one sweep so that KITTI-style mid-sweep times stay positive.
@@ -82,13 +83,22 @@ SimulationSummary simulateSequence(const SimulationConfig& config, const fs::pat
     bag->close();
     writeFileAtomically(out / "indices.csv", io::formatDoalsIndices(indices));
   }
-  nlohmann::json meta = {{"scenario", toString(config.scenario)},
-                         {"seed", config.seed},
-                         {"scans", config.scans},
-                         {"sensor", sensor->name},
-                         {"range_sigma_m", config.noise.range_sigma_m},
-                         {"dropout", config.noise.dropout},
-                         {"actors", world->actors.size()}};
+  nlohmann::json meta = {
+      {"scenario", toString(config.scenario)},
+      {"seed", config.seed},
+      {"scans", config.scans},
+      {"sensor", sensor->name},
+      {"range_sigma_m", config.noise.range_sigma_m},
+      {"dropout", config.noise.dropout},
+      {"actors", world->actors.size()},
+      {"population",
+       {{"walker_speed_mps",
+         {config.population.walker_speed_min_mps, config.population.walker_speed_max_mps}},
+        {"person_height_m",
+         {config.population.person_height_min_m, config.population.person_height_max_m}},
+        {"starter_fraction", config.population.starter_fraction},
+        {"sensor_height_m", config.population.sensor_height_m},
+        {"vehicle_speed_mps", config.population.vehicle_speed_mps}}}};
   writeFileAtomically(out / "simulation.json", meta.dump(2) + "\n");
   return summary;
 }

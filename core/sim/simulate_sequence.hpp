@@ -21,6 +21,7 @@ struct SimulationConfig {
   LidarNoise noise;
   int threads = 0;  ///< 0: all cores
   OutputFormat format = OutputFormat::SemanticKitti;
+  PopulationConfig population;
 };
 
 struct SimulationSummary {

@@ -15,6 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kCarrierClearance_m = 1.0;
 constexpr double kCyclistCarrierClearance_m = 1.5;
 constexpr double kCarrierCheckStep_s = 0.1;
+constexpr double kHallHalfLength_m = 22.0, kHallHalfWidth_m = 13.0;
 
 /// Axis-aligned footprints of the static obstacles, for keeping paths clear of them.
 struct Footprints {
@@ -51,25 +52,65 @@ class TownBuilder {
 
     GaitConfig gait;
     gait.height = rng_.uniform(1.6, 1.8);
-    const double rx = rng_.uniform(13.0, 17.0), ry = rng_.uniform(8.0, 11.0),
-                 wobble = rng_.uniform(0.5, 1.5);
+    if (pop().sensor_height_m > 0.0) gait.height = pop().sensor_height_m;
+    const bool hall = config_.scenario == Scenario::Hall;
+    double rx = rng_.uniform(13.0, 17.0), ry = rng_.uniform(8.0, 11.0);
+    const double wobble = rng_.uniform(0.5, 1.5);
     const double start = rng_.uniform(0.0, 2.0 * kPi);
     const bool clockwise = rng_.chance(0.5);
+    if (hall) {
+      // Indoors the loop keeps to the middle of the hall.
+      rx *= kHallHalfLength_m / 29.0 * 1.3;
+      ry *= kHallHalfWidth_m / 29.0 * 1.3;
+      area_ = kHallHalfWidth_m - 1.0;
+    }
     world_.sensor_path = SensorPath::loop(Eigen::Vector2d::Zero(), rx, ry, wobble, start, clockwise,
                                           gait, world_.ground);
     walkway_ = world_.sensor_path.samples(0.5);
 
-    addBuildings();
-    addArcade();
-    addStreetFurniture();
-    addTrees();
-    addParkedCars();
+    if (hall) {
+      addHall();
+    } else {
+      addBuildings();
+      addArcade();
+      addStreetFurniture();
+      addTrees();
+      addParkedCars();
+    }
     world_.buildBvh();
     addActors();
   }
 
  private:
   double groundAt(double x, double y) const { return world_.ground.height(x, y); }
+  const PopulationConfig& pop() const { return config_.population; }
+
+  /// A hall like a station concourse: walls, a ceiling, two rows of pillars, benches, kiosks.
+  void addHall() {
+    const double L = kHallHalfLength_m, W = kHallHalfWidth_m;
+    const double height = rng_.uniform(4.5, 7.0);
+    for (const double sx : {-1.0, 1.0}) {
+      addBox(sx * (L + 0.2), 0.0, 0.4, 2.0 * W + 0.8, -0.5, height + 0.5, 0.0, 0.5);
+      addBox(0.0, sx * (W + 0.2), 2.0 * L + 0.8, 0.4, -0.5, height + 0.5, 0.0, 0.5);
+    }
+    world_.static_surfaces.push_back(
+        {Box{Eigen::Vector3d(0.0, 0.0, groundAt(0.0, 0.0) + height + 0.15),
+             Eigen::Vector3d(L + 0.4, W + 0.4, 0.15), 0.0},
+         0.35});
+    const double row = rng_.uniform(0.45, 0.6) * W;
+    for (double x = -L + 4.0; x < L - 2.0; x += rng_.uniform(6.0, 9.0))
+      for (const double y : {-row, row}) addBox(x, y, 0.6, 0.6, -0.2, height + 0.3, 0.0, 0.5);
+    for (int k = 0; k < 6; ++k) {
+      const auto p = freeSpot(area_ - 1.0, 1.2, 2.0);
+      if (!p) continue;
+      if (k % 2 == 0) {
+        addBox(p->x(), p->y(), 1.8, 0.45, 0.42, 0.05, 0.0, 0.4);  // a bench
+      } else {
+        addBox(p->x(), p->y(), rng_.uniform(1.5, 3.0), rng_.uniform(1.0, 2.0), -0.2,
+               rng_.uniform(1.0, 2.4), 0.0, rng_.uniform(0.3, 0.6));  // a kiosk or stand
+      }
+    }
+  }
 
   bool nearWalkway(const Eigen::Vector2d& p, double clearance) const {
     for (const auto& w : walkway_)
@@ -256,7 +297,7 @@ class TownBuilder {
         const double len = rng.uniform(leg_min, leg_max);
         next = here + len * Eigen::Vector2d(std::cos(a), std::sin(a));
         const double arrive = t + len / speed;
-        found = next.norm() < 29.0 && !footprints_.segmentBlocked(here, next, clearance) &&
+        found = inArea(next) && !footprints_.segmentBlocked(here, next, clearance) &&
                 !meetsCarrier(t, arrive + pause, carrier_clearance, [&](double u) {
                   return u < arrive
                              ? Eigen::Vector2d(here + (next - here) * ((u - t) * speed / len))
@@ -286,15 +327,24 @@ class TownBuilder {
   void addPedestrians(int walkers, int standing, double pause_probability, double group_fraction) {
     for (int k = 0; k < walkers;) {
       Random rng(config_.seed, 1000 + next_instance_);
-      const auto start = startSpot(27.0, 0.6, kCarrierClearance_m);
+      const auto start = startSpot(area_ - 2.0, 0.6, kCarrierClearance_m);
       if (!start) break;
-      const double speed = rng.uniform(0.9, 1.6);
-      const PathMotion leader =
+      const double speed = rng.uniform(pop().walker_speed_min_mps, pop().walker_speed_max_mps);
+      PathMotion leader =
           walkingPath(rng, speed, pause_probability, 0.5, kCarrierClearance_m, *start, 3.0, 14.0);
+      // Some stand a while before they walk off (their own random stream: the defaults keep
+      // every other draw as it was).
+      Random starter(config_.seed, 7000 + next_instance_);
+      if (pop().starter_fraction > 0.0 && starter.chance(pop().starter_fraction)) {
+        PathMotion later = leader.startingAfter(starter.uniform(1.0, 4.0));
+        if (!meetsCarrier(0.0, config_.duration_s, kCarrierClearance_m,
+                          [&](double u) { return later.positionAt(u); }))
+          leader = std::move(later);
+      }
       const int group = rng.chance(group_fraction) ? rng.uniform(2, 3) : 1;
       for (int m = 0; m < group && k < walkers; ++m, ++k) {
-        PedestrianBody body{rng.uniform(1.55, 1.92), rng.uniform(0.15, 0.6),
-                            rng.uniform(0.35, 0.5)};
+        PedestrianBody body{rng.uniform(pop().person_height_min_m, pop().person_height_max_m),
+                            rng.uniform(0.15, 0.6), rng.uniform(0.35, 0.5)};
         if (m == 0) {
           world_.actors.push_back(std::make_unique<Pedestrian>(nextInstance(), leader, body));
           continue;
@@ -329,9 +379,10 @@ class TownBuilder {
     }
     for (int k = 0; k < standing; ++k) {
       Random rng(config_.seed, 5000 + next_instance_);
-      const auto p = freeSpot(26.0, 0.6, 1.5);
+      const auto p = freeSpot(area_ - 3.0, 0.6, 1.5);
       if (!p) break;
-      PedestrianBody body{rng.uniform(1.55, 1.92), rng.uniform(0.15, 0.6), 0.0};
+      PedestrianBody body{rng.uniform(pop().person_height_min_m, pop().person_height_max_m),
+                          rng.uniform(0.15, 0.6), 0.0};
       const double heading = rng.uniform(0.0, 2.0 * kPi);
       const Eigen::Vector2d q = *p + 0.01 * Eigen::Vector2d(std::cos(heading), std::sin(heading));
       world_.actors.push_back(std::make_unique<Pedestrian>(
@@ -342,7 +393,7 @@ class TownBuilder {
   void addCyclists(int count) {
     for (int k = 0; k < count; ++k) {
       Random rng(config_.seed, 2000 + next_instance_);
-      const auto start = startSpot(24.0, 1.0, kCyclistCarrierClearance_m);
+      const auto start = startSpot(area_ - 5.0, 1.0, kCyclistCarrierClearance_m);
       if (!start) break;
       const PathMotion path = walkingPath(rng, rng.uniform(3.0, 5.5), 0.0, 1.0,
                                           kCyclistCarrierClearance_m, *start, 12.0, 30.0);
@@ -378,7 +429,7 @@ class TownBuilder {
   void addMovingShapes(int count) {
     for (int k = 0, attempts = 0; k < count && attempts < 20 * count; ++attempts) {
       Random rng(config_.seed, 4000 + next_instance_);
-      const auto p = freeSpot(24.0, 1.5, 1.0);
+      const auto p = freeSpot(area_ - 5.0, 1.5, 1.0);
       if (!p) break;
       const double size = rng.uniform(0.35, 1.3);
       Shape shape;
@@ -439,6 +490,11 @@ class TownBuilder {
       case Scenario::Static:
         addPedestrians(0, 6, 0.0, 0.0);  // people standing still are part of the static world
         break;
+      case Scenario::Hall:
+        addPedestrians(34, 3, 0.1, 0.5);
+        break;
+      case Scenario::Drive:
+        break;  // built by buildAvenue
     }
   }
 
@@ -448,6 +504,12 @@ class TownBuilder {
   Footprints footprints_;
   std::vector<Eigen::Vector2d> walkway_;
   double street_y_ = -27.0;
+  double area_ = 29.0;  ///< people walk within this distance of the centre (per axis in a hall)
+  bool inArea(const Eigen::Vector2d& p) const {
+    return config_.scenario == Scenario::Hall
+               ? std::abs(p.x()) < kHallHalfLength_m - 1.0 && std::abs(p.y()) < area_
+               : p.norm() < area_;
+  }
   std::uint16_t next_instance_ = 1;
 };
 
@@ -457,7 +519,9 @@ Scenario parseScenario(const std::string& name) {
   if (name == "crowd") return Scenario::Crowd;
   if (name == "mixed") return Scenario::Mixed;
   if (name == "static") return Scenario::Static;
-  fail("unknown scenario '" + name + "' (expected crowd, mixed or static)");
+  if (name == "hall") return Scenario::Hall;
+  if (name == "drive") return Scenario::Drive;
+  fail("unknown scenario '" + name + "' (expected crowd, mixed, static, hall or drive)");
 }
 
 std::string toString(Scenario scenario) {
@@ -468,11 +532,16 @@ std::string toString(Scenario scenario) {
       return "mixed";
     case Scenario::Static:
       return "static";
+    case Scenario::Hall:
+      return "hall";
+    case Scenario::Drive:
+      return "drive";
   }
   return "crowd";
 }
 
 std::unique_ptr<World> buildTown(const TownConfig& config) {
+  if (config.scenario == Scenario::Drive) return buildAvenue(config);
   auto world = std::make_unique<World>();
   TownBuilder(config, *world).build();
   return world;

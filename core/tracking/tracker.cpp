@@ -129,11 +129,12 @@ Tracker::Observation Tracker::observe(const Slot& slot, std::vector<std::int32_t
   return o;
 }
 
-void Tracker::record(std::uint32_t track, Slot& slot, Observation obs) {
-  for (const auto i : obs.points) {
-    slot.owner[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(track);
-    slot.available[static_cast<std::size_t>(i)] = 0;
-  }
+void Tracker::record(std::uint32_t track, Slot& slot, Observation obs, bool own) {
+  if (own)
+    for (const auto i : obs.points) {
+      slot.owner[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(track);
+      slot.available[static_cast<std::size_t>(i)] = 0;
+    }
   Track& t = tracks_[track];
   TrackStep step;
   step.scan = slot.view.scan;
@@ -319,6 +320,7 @@ void Tracker::associate(Slot& slot) {
   // One object per track; an object split in two (a walker's legs apart from the body) joins
   // the track whose moved points hold most of it.
   std::vector<std::int64_t> object_track(objects.size(), -1);
+  std::vector<std::pair<std::uint32_t, std::vector<std::int32_t>>> new_parts;
   std::vector<std::uint32_t> tracks_taken;
   std::vector<Eigen::Vector3f> shift_of_track;  // parallel to tracks_taken
   for (const auto& m : matches) {
@@ -340,18 +342,32 @@ void Tracker::associate(Slot& slot) {
       if (object_track[o] == static_cast<std::int64_t>(track))
         points.insert(points.end(), objects[o].points.begin(), objects[o].points.end());
     // Validated in part only (the rest of a walker failed the candidate ratio this scan): the
-    // track is followed into the scan as well and keeps what it finds.
+    // track is followed into the scan as well and keeps what it finds; what it adds is moving
+    // only where the track's own motion says so, as in any scan the evidence missed.
     const Observation* last = previous->of(track);
+    bool partly = false;
     if (last && 2 * points.size() < last->points.size()) {
       if (auto more = extend(*last, velocity(track, true) * static_cast<float>(dt),
-                             tracks_[track].steps.size() >= 2, reference(track, true), slot))
+                             tracks_[track].steps.size() >= 2, reference(track, true), slot)) {
         points.insert(points.end(), more->points.begin(), more->points.end());
+        partly = true;
+      }
     }
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
-    Observation obs = observe(slot, std::move(points), true);
+    // A part the track's last points do not explain (a group member walking beside the one
+    // tracked so far, validated for the first time) is looked for in the scans before, too.
+    if (last) {
+      std::vector<std::int32_t> unexplained = unexplainedPart(*last, shift_of_track[k], points);
+      if (unexplained.size() >=
+          std::max<std::size_t>(2 * static_cast<std::size_t>(config_.min_points),
+                                points.size() / 4))
+        new_parts.emplace_back(track, std::move(unexplained));
+    }
+    Observation obs = observe(slot, std::move(points), !partly);
     obs.moved_by = shift_of_track[k];
     record(track, slot, std::move(obs));
+    if (partly) ++tracks_[track].validated_scans;  // the evidence saw part of it
   }
   std::vector<std::uint32_t> born;
   for (std::size_t o = 0; o < objects.size(); ++o) {
@@ -371,6 +387,27 @@ void Tracker::associate(Slot& slot) {
     }
   }
   for (const auto id : born) extendBackward(id);
+  // Each such part begins a track of its own, back through the scans held; in this scan its
+  // points stay with the track they were validated with, whose evidence it shares.
+  for (auto& [track, part] : new_parts) {
+    const auto id = static_cast<std::uint32_t>(tracks_.size());
+    tracks_.push_back(Track{id, {}, 0});
+    record(id, slot, observe(slot, std::move(part), true), false);
+    tracks_[id].validated_scans = tracks_[track].validated_scans;
+    extendBackward(id);
+  }
+}
+
+std::vector<std::int32_t> Tracker::unexplainedPart(const Observation& last,
+                                                   const Eigen::Vector3f& shift,
+                                                   const std::vector<std::int32_t>& points) const {
+  const Slot& slot = *slots_.back();
+  const float near = std::max(config_.voxel_size_m, last.range * config_.beam_spacing_rad);
+  const PointHash moved(*last.world, last.points, shift, near);
+  std::vector<std::int32_t> out;
+  for (const auto i : points)
+    if (!moved.nearest((*slot.view.world)[static_cast<std::size_t>(i)])) out.push_back(i);
+  return out;
 }
 
 void Tracker::extendBackward(std::uint32_t track) {
@@ -451,6 +488,7 @@ std::optional<TrackedScan> Tracker::takeFinal() {
                                    [&](const TrackStep& x) { return x.scan == out.scan; });
     const bool moving = step != steps.end() && step->moving;
     for (const auto i : obs.points) {
+      if (slot.owner[static_cast<std::size_t>(i)] != static_cast<std::int32_t>(id)) continue;
       out.moving[static_cast<std::size_t>(i)] = moving ? 1 : 0;
       out.added[static_cast<std::size_t>(i)] = obs.validated ? 0 : 1;
     }

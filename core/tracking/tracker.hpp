@@ -109,6 +109,10 @@ class Tracker {
   void associate(Slot& slot);
   void extendForward(Slot& slot);
   void extendBackward(std::uint32_t track);
+  /// Points of `points` (this scan's observation of a track) not near its last one moved by
+  /// `shift`.
+  std::vector<std::int32_t> unexplainedPart(const Observation& last, const Eigen::Vector3f& shift,
+                                            const std::vector<std::int32_t>& points) const;
   /// Size and extent of the validated observation nearest the end a track is extended at.
   struct Reference {
     std::size_t points = 0;
@@ -123,7 +127,9 @@ class Tracker {
                     const std::vector<Eigen::Vector3f>& world) const;
   void settle(Slot& slot);
   Observation observe(const Slot& slot, std::vector<std::int32_t> points, bool validated) const;
-  void record(std::uint32_t track, Slot& slot, Observation obs);
+  /// Adds `obs` to `track` in `slot`; `own` gives its points to the track (a part that splits
+  /// off leaves them with the track it was validated with).
+  void record(std::uint32_t track, Slot& slot, Observation obs, bool own = true);
 
   TrackerConfig config_;
   std::deque<std::unique_ptr<Slot>> slots_;
