@@ -13,7 +13,7 @@ using namespace dynalabel;
 
 const InMemorySequence& crowdSequence() {
   static const auto sequence = [] {
-    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0});
+    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0, {}});
     const sim::LidarSimulator lidar(*world, SensorModel::os1_64(), sim::LidarNoise{}, 1);
     std::vector<Scan> scans;
     for (std::size_t i = 0; i < 30; ++i)

@@ -15,7 +15,7 @@ using namespace dynalabel;
 
 const Scan& crowdScan() {
   static const Scan scan = [] {
-    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0});
+    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0, {}});
     const sim::LidarSimulator lidar(*world, SensorModel::os1_64(), sim::LidarNoise{}, 1);
     return lidar.simulate(5, 0.6).scan;
   }();

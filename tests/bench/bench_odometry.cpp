@@ -19,7 +19,7 @@ struct CrowdSequence {
 
 const CrowdSequence& crowd() {
   static const CrowdSequence data = [] {
-    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0});
+    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0, {}});
     const sim::LidarSimulator lidar(*world, SensorModel::os1_64(), sim::LidarNoise{}, 1);
     CrowdSequence out;
     std::vector<Scan> scans;

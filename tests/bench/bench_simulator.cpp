@@ -10,7 +10,7 @@ using namespace dynalabel;
 
 void BM_SimulateScan(benchmark::State& state) {
   const auto scenario = static_cast<sim::Scenario>(state.range(0));
-  const auto world = sim::buildTown({scenario, 1, 30.0});
+  const auto world = sim::buildTown({scenario, 1, 30.0, {}});
   const sim::LidarSimulator lidar(*world, SensorModel::os1_64(), sim::LidarNoise{}, 1);
   std::size_t k = 0, points = 0;
   for (auto _ : state) {

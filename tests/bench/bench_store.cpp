@@ -19,7 +19,7 @@ using namespace dynalabel;
 /// Labels of one simulated OS1-64 crowd scan laid out like an organized Ouster cloud.
 const Labels& realisticLabels() {
   static const Labels labels = [] {
-    const auto world = sim::buildTown({sim::Scenario::Crowd, 3, 5.0});
+    const auto world = sim::buildTown({sim::Scenario::Crowd, 3, 5.0, {}});
     const sim::LidarSimulator lidar(*world, SensorModel::os1_64(), sim::LidarNoise{}, 3);
     const auto s = lidar.simulate(10, 1.1);
     Labels out(64 * 2048, label::make(label::kUnlabeled));

@@ -21,7 +21,7 @@ struct Simulated {
 
 Simulated make(Scenario scenario, std::uint64_t seed, double duration = 5.0) {
   Simulated s;
-  s.world = buildTown({scenario, seed, duration});
+  s.world = buildTown({scenario, seed, duration, {}});
   s.lidar = std::make_unique<LidarSimulator>(*s.world, SensorModel::os1_64(), LidarNoise{}, seed);
   return s;
 }
@@ -101,9 +101,12 @@ TEST(Simulator, StaticScenarioHasNoMovingPointsButStandingPeople) {
 TEST(Simulator, NobodyWalksThroughThePersonCarryingTheSensor) {
   // Centre distances kept from the carrier (town.cpp asks 1.0 m of people, 1.5 m of cyclists,
   // a metre beyond their size of shapes); the margin covers the 0.1 s between its checks.
-  for (Scenario scenario : {Scenario::Crowd, Scenario::Mixed})
+  PopulationConfig starters;
+  starters.starter_fraction = 0.5;
+  for (Scenario scenario : {Scenario::Crowd, Scenario::Mixed, Scenario::Hall})
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      const auto world = buildTown({scenario, seed, 15.0});
+      const auto world = buildTown(
+          {scenario, seed, 15.0, scenario == Scenario::Hall ? starters : PopulationConfig{}});
       for (const auto& actor : world->actors) {
         double closest = 1e9;
         for (double t = 0.0; t <= 15.0; t += 0.02) {
@@ -120,6 +123,56 @@ TEST(Simulator, NobodyWalksThroughThePersonCarryingTheSensor) {
             << toString(scenario) << " seed " << seed << " actor " << actor->instance();
       }
     }
+}
+
+TEST(Simulator, PopulationKnobsShapeWhoWalksAndHow) {
+  PopulationConfig slow;
+  slow.walker_speed_min_mps = 0.5;
+  slow.walker_speed_max_mps = 0.75;
+  slow.person_height_min_m = 1.95;
+  slow.person_height_max_m = 2.05;
+  slow.starter_fraction = 1.0;
+  slow.sensor_height_m = 2.3;
+  const auto world = buildTown({Scenario::Hall, 4, 12.0, slow});
+  std::size_t walkers = 0, standing_first = 0;
+  for (const auto& actor : world->actors) {
+    const auto* p = dynamic_cast<const Pedestrian*>(actor.get());
+    ASSERT_NE(p, nullptr);  // a hall holds people only
+    const Sphere b = p->boundsAt(0.0, world->ground);
+    EXPECT_GE(2.0 * b.radius, 1.9) << "person " << p->instance();  // encloses a 1.95-2.05 m body
+    if (p->path().speed() < 0.1) continue;  // standing still for the whole sequence
+    ++walkers;
+    EXPECT_GE(p->path().speed(), 0.5);
+    EXPECT_LE(p->path().speed(), 0.75);
+    standing_first += !p->movingAt(0.5) && p->movingAt(6.0);
+  }
+  EXPECT_GE(walkers, 25u);
+  EXPECT_GE(standing_first, walkers / 2);  // starters wait 1-4 s (unless that meets the carrier)
+  const Eigen::Vector3d sensor = world->sensor_path.poseAt(0.0).translation();
+  EXPECT_NEAR(sensor.z() - world->ground.height(sensor.x(), sensor.y()), 2.3, 0.1);
+}
+
+TEST(Simulator, TheHallHasACeilingAndTheDriveMovesAtVehicleSpeed) {
+  auto hall = make(Scenario::Hall, 3);
+  const SimulatedScan in_hall = hall.lidar->simulate(0, 0.1);
+  std::size_t above = 0;
+  for (std::size_t i = 0; i < in_hall.scan.size(); ++i)
+    above += in_hall.scan.xyz[i].z() > 2.0 && in_hall.scan.hasReturn(i);
+  EXPECT_GT(above, 5000u);  // the upper beams hit the ceiling
+  PopulationConfig fast;
+  fast.vehicle_speed_mps = 12.0;
+  const auto avenue = buildTown({Scenario::Drive, 2, 10.0, fast});
+  const Eigen::Vector3d a = avenue->sensor_path.poseAt(1.0).translation(),
+                        b = avenue->sensor_path.poseAt(2.0).translation();
+  EXPECT_NEAR((b - a).norm(), 12.0, 0.1);
+  EXPECT_NEAR(a.z() - avenue->ground.height(a.x(), a.y()), 1.73, 0.05);
+  std::size_t cars = 0, people = 0;
+  for (const auto& actor : avenue->actors) {
+    cars += actor->kind() == ActorKind::Car;
+    people += actor->kind() == ActorKind::Pedestrian;
+  }
+  EXPECT_GE(cars, 3u);
+  EXPECT_GE(people, 10u);
 }
 
 TEST(Simulator, IsDeterministicPerSeedAndScan) {
