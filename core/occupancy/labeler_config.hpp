@@ -37,24 +37,30 @@ struct LabelerConfig {
   /// scans (> 5 cm); "always"; "never" (use the given poses as they are).
   std::string refine_poses = "auto";
   int ground_ransac_iterations = 100;
+  // Rules added beyond the paper stay on by default only where they improve both real
+  // SemanticKITTI clips and a simulated configuration they were not tuned on (README).
   /// A voxel that turns occupied after being seen free for `candidate_window_scans` scans stays
   /// a candidate while it holds points in every scan: the side of an object sliding along itself
   /// fills the same voxels for longer than the window. Foliage that a ray passed once was free
-  /// for a scan, not for the window, and is not held.
-  bool hold_continuously_occupied = true;
-  /// A ceiling is at least door height above the ground; a lower "ceiling" is the heads and
-  /// shoulders of a crowd around the sensor.
-  double ceiling_min_height_m = 2.0;
-  /// ...and spans the view above the sensor: its RANSAC inliers cover at least this azimuth
-  /// range (the flat underside of one object lifted overhead covers a few degrees).
-  double ceiling_min_azimuth_deg = 90.0;
+  /// for a scan, not for the window, and is not held. Off: no change on the real clips, and
+  /// tracks follow such objects.
+  bool hold_continuously_occupied = false;
+  /// > 0: a ceiling is at least this far above the ground (2 m: door height); a lower "ceiling"
+  /// is the heads and shoulders of a crowd around the sensor. Off (0): no change on the real
+  /// clips, which have no ceiling.
+  double ceiling_min_height_m = 0.0;
+  /// > 0: ...and spans the view above the sensor: its RANSAC inliers cover at least this azimuth
+  /// range (90 deg; the flat underside of one object lifted overhead covers a few). Off (0).
+  double ceiling_min_azimuth_deg = 0.0;
   /// Ground and ceiling points join a cluster's border only where their voxel is a candidate:
   /// the feet of a walker stand in voxels that were free before, the ground around them not.
+  /// On: better on both real clips and the simulated hall crowds.
   bool surface_border_needs_candidate = true;
   /// Object tracks: validated clusters are associated from scan to scan, and a track is
   /// followed forwards and backwards into scans where the evidence missed it; there it is
   /// labelled moving when it travels `track_min_displacement_m` within
   /// `track_motion_window_scans` either side and was validated in `track_min_validated_scans`.
+  /// On: clip 07 0.30 -> 0.92, clip 04 0.83 -> 0.87, and better on every simulated sequence.
   bool tracks = true;
   int track_window_scans = 10;  ///< how far back a track is followed
   int track_motion_window_scans = 5;

@@ -70,9 +70,12 @@ TEST(Labeler, FindsABoxLiftedAlongItsOwnSides) {
   scene.addBox({9, 0, 1.8}, {0.3, 20, 3.6});
   scene.walk({0, 0}, {1, 0}, 0.0);
   const auto seq = scene.simulate(60);
+  // The rule alone (off by default; tracks, off here, follow such a box too).
   LabelerConfig window_only = quiet();
-  window_only.hold_continuously_occupied = false;
-  const auto held = labelAndScore(*seq, quiet(), 5);
+  window_only.tracks = false;
+  LabelerConfig with_hold = window_only;
+  with_hold.hold_continuously_occupied = true;
+  const auto held = labelAndScore(*seq, with_hold, 5);
   const auto window = labelAndScore(*seq, window_only, 5);
   std::cout << "lifted box recall " << held.recall() << " (window only " << window.recall()
             << "), false rate " << held.falseRate() << "\n";

@@ -112,10 +112,10 @@ TEST(GroundRemoval, AnOverheadSurfaceBelowDoorHeightIsNoCeiling) {
   test::SyntheticScene scene;
   scene.addBox({0, 0, 2.0}, {30.0, 30.0, 0.2});
   const Snapshot s = snapshot(scene);
-  GroundParams without_rule;
-  without_rule.ceiling_min_height_m = 0.0;
-  EXPECT_GT(ceilingPoints(s, without_rule), 1000) << "without the rule the slab is a ceiling";
-  EXPECT_EQ(ceilingPoints(s, GroundParams{}), 0);
+  GroundParams with_rule;  // off by default (README: rules beyond the paper)
+  with_rule.ceiling_min_height_m = 2.0;
+  EXPECT_GT(ceilingPoints(s, GroundParams{}), 1000) << "without the rule the slab is a ceiling";
+  EXPECT_EQ(ceilingPoints(s, with_rule), 0);
 }
 
 TEST(GroundRemoval, TheUndersideOfOneObjectOverheadIsNoCeiling) {
@@ -124,10 +124,10 @@ TEST(GroundRemoval, TheUndersideOfOneObjectOverheadIsNoCeiling) {
   test::SyntheticScene scene;
   scene.addBox({4, 0, 3.1}, {1.2, 1.2, 1.2});
   const Snapshot s = snapshot(scene);
-  GroundParams without_rule;
-  without_rule.ceiling_min_azimuth_deg = 0.0;
-  EXPECT_GT(ceilingPoints(s, without_rule), 50) << "without the rule its underside is a ceiling";
-  EXPECT_EQ(ceilingPoints(s, GroundParams{}), 0);
+  GroundParams with_rule;  // off by default (README: rules beyond the paper)
+  with_rule.ceiling_min_azimuth_deg = 90.0;
+  EXPECT_GT(ceilingPoints(s, GroundParams{}), 50) << "without the rule its underside is a ceiling";
+  EXPECT_EQ(ceilingPoints(s, with_rule), 0);
 }
 
 TEST(RangeImageClustering, SeparatesObjectsAtDifferentDepths) {
