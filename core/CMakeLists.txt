@@ -10,6 +10,7 @@ add_library(dynalabel_base STATIC
   geometry/pose.cpp
   geometry/trajectory.cpp
   geometry/deskew.cpp
+  geometry/cell_index.cpp
   scan/scan.cpp
   scan/sequence.cpp
   scan/sequence_with_trajectory.cpp

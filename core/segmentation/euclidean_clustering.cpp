@@ -1,9 +1,10 @@
 #include "core/segmentation/euclidean_clustering.hpp"
 
+#include "core/geometry/voxel_key.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
 
 namespace dynalabel::segmentation {
 namespace {
@@ -26,12 +27,6 @@ struct UnionFind {
   }
 };
 
-std::uint64_t cellKey(int x, int y, int z) {
-  constexpr std::uint64_t m = (1u << 21) - 1;
-  return ((static_cast<std::uint64_t>(x) & m) << 42) | ((static_cast<std::uint64_t>(y) & m) << 21) |
-         (static_cast<std::uint64_t>(z) & m);
-}
-
 }  // namespace
 
 std::vector<std::int32_t> euclideanClusters(const std::vector<Eigen::Vector3f>& points,
@@ -40,39 +35,67 @@ std::vector<std::int32_t> euclideanClusters(const std::vector<Eigen::Vector3f>& 
   const std::size_t n = members.size();
   std::vector<std::int32_t> cluster(n, -1);
   if (n == 0) return cluster;
-  // Grid with cells of the radius: neighbours are in the 27 surrounding cells.
-  const float inv = 1.0f / radius;
-  std::vector<Eigen::Vector3i> cell(n);
-  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> grid;
-  grid.reserve(n);
+  // Cells whose diagonal is the radius: the points of one cell are all neighbours, so cells,
+  // not points, are joined, each pair of cells at the first pair of points close enough.
+  const float inverse = std::sqrt(3.0f) / radius;
+  struct Member {
+    std::uint64_t key;
+    std::int32_t k;
+  };
+  std::vector<Member> sorted(n);
+  std::vector<Eigen::Vector3i> cell_of(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3f q = points[static_cast<std::size_t>(members[k])] * inv;
-    cell[k] =
-        Eigen::Vector3i(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
-                        static_cast<int>(std::floor(q.z())));
-    grid[cellKey(cell[k].x(), cell[k].y(), cell[k].z())].push_back(static_cast<std::int32_t>(k));
+    cell_of[k] = voxelOf(points[static_cast<std::size_t>(members[k])], inverse);
+    sorted[k] = {voxelKey(cell_of[k]), static_cast<std::int32_t>(k)};
   }
-  UnionFind uf(n);
+  std::sort(sorted.begin(), sorted.end(), [](const Member& a, const Member& b) {
+    return a.key != b.key ? a.key < b.key : a.k < b.k;
+  });
+  struct Cell {
+    std::uint64_t key;
+    std::size_t begin, end;
+  };
+  std::vector<Cell> cells;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && sorted[j].key == sorted[i].key) ++j;
+    cells.push_back({sorted[i].key, i, j});
+    i = j;
+  }
+  UnionFind uf(cells.size());
   const float r2 = radius * radius;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3f& p = points[static_cast<std::size_t>(members[k])];
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = grid.find(cellKey(cell[k].x() + dx, cell[k].y() + dy, cell[k].z() + dz));
-          if (it == grid.end()) continue;
-          for (std::int32_t j : it->second) {
-            if (static_cast<std::size_t>(j) <= k) continue;
-            if ((points[static_cast<std::size_t>(members[static_cast<std::size_t>(j)])] - p)
-                    .squaredNorm() <= r2)
-              uf.unite(static_cast<std::int32_t>(k), j);
-          }
+  const auto position = [&](std::size_t s) {
+    return points[static_cast<std::size_t>(members[static_cast<std::size_t>(sorted[s].k)])];
+  };
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const Eigen::Vector3i base = cell_of[static_cast<std::size_t>(sorted[cells[c].begin].k)];
+    for (int dx = -2; dx <= 2; ++dx)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dz = -2; dz <= 2; ++dz) {
+          const std::uint64_t key = voxelKey(base.x() + dx, base.y() + dy, base.z() + dz);
+          const auto it =
+              std::lower_bound(cells.begin(), cells.end(), key,
+                               [](const Cell& x, std::uint64_t k) { return x.key < k; });
+          if (it == cells.end() || it->key != key) continue;
+          const auto d = static_cast<std::size_t>(it - cells.begin());
+          if (d <= c ||
+              uf.find(static_cast<std::int32_t>(c)) == uf.find(static_cast<std::int32_t>(d)))
+            continue;
+          bool close = false;
+          for (std::size_t a = cells[c].begin; a < cells[c].end && !close; ++a)
+            for (std::size_t b = it->begin; b < it->end && !close; ++b)
+              close = (position(a) - position(b)).squaredNorm() <= r2;
+          if (close) uf.unite(static_cast<std::int32_t>(c), static_cast<std::int32_t>(d));
         }
   }
-  std::vector<std::int32_t> id_of_root(n, -1);
+  // Cluster ids in the order members first appear.
+  std::vector<std::int32_t> id_of_root(cells.size(), -1), cell_id(n);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    for (std::size_t s = cells[c].begin; s < cells[c].end; ++s)
+      cell_id[static_cast<std::size_t>(sorted[s].k)] = static_cast<std::int32_t>(c);
   std::int32_t next = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const std::int32_t root = uf.find(static_cast<std::int32_t>(k));
+    const std::int32_t root = uf.find(cell_id[k]);
     if (id_of_root[static_cast<std::size_t>(root)] < 0)
       id_of_root[static_cast<std::size_t>(root)] = next++;
     cluster[k] = id_of_root[static_cast<std::size_t>(root)];

@@ -8,37 +8,46 @@
 
 namespace dynalabel::tracking {
 
+namespace {
+
+std::vector<Eigen::Vector3f> shifted(const std::vector<Eigen::Vector3f>& world,
+                                     const std::vector<std::int32_t>& points,
+                                     const Eigen::Vector3f& shift) {
+  std::vector<Eigen::Vector3f> out;
+  out.reserve(points.size());
+  for (const auto i : points) out.push_back(world[static_cast<std::size_t>(i)] + shift);
+  return out;
+}
+
+}  // namespace
+
 PointHash::PointHash(const std::vector<Eigen::Vector3f>& world,
                      const std::vector<std::int32_t>& points, const Eigen::Vector3f& shift,
                      float radius)
-    : inverse_(1.0f / radius), radius2_(radius * radius) {
-  cells_.reserve(points.size());
-  for (const auto i : points) {
-    const Eigen::Vector3f p = world[static_cast<std::size_t>(i)] + shift;
-    cells_.push_back({voxelKey(p, inverse_), p});
+    : radius2_(radius * radius), index_(shifted(world, points, shift), radius) {
+  lo_ = Eigen::Vector3f::Constant(1e30f);
+  hi_ = Eigen::Vector3f::Constant(-1e30f);
+  for (const auto& p : index_.positions()) {
+    lo_ = lo_.cwiseMin(p);
+    hi_ = hi_.cwiseMax(p);
   }
-  std::sort(cells_.begin(), cells_.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  lo_.array() -= radius;
+  hi_.array() += radius;
 }
 
 std::optional<Eigen::Vector3f> PointHash::nearest(const Eigen::Vector3f& q) const {
-  const Eigen::Vector3i c = voxelOf(q, inverse_);
+  // Most questions are about points nowhere near: the box answers them.
+  if ((q.array() < lo_.array()).any() || (q.array() > hi_.array()).any()) return std::nullopt;
   float best = radius2_;
   std::optional<Eigen::Vector3f> found;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        const std::uint64_t k = voxelKey(c.x() + dx, c.y() + dy, c.z() + dz);
-        auto it = std::lower_bound(cells_.begin(), cells_.end(), k,
-                                   [](const auto& e, std::uint64_t key) { return e.first < key; });
-        for (; it != cells_.end() && it->first == k; ++it) {
-          const float d2 = (it->second - q).squaredNorm();
-          if (d2 <= best) {
-            best = d2;
-            found = it->second;
-          }
-        }
-      }
+  const auto& positions = index_.positions();
+  index_.forEachNear(q, [&](std::size_t k) {
+    const float d2 = (positions[k] - q).squaredNorm();
+    if (d2 <= best) {
+      best = d2;
+      found = positions[k];
+    }
+  });
   return found;
 }
 
@@ -80,14 +89,8 @@ Eigen::Vector3f bestShift(const std::vector<Eigen::Vector3f>& from_world,
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) grid[at(c + Eigen::Vector3i(dx, dy, dz))] = 1;
   }
-  // A few hundred points decide an overlap as well as all of them; taken in order of position,
-  // so the choice does not depend on the order of the points in the file.
-  std::vector<std::int32_t> sample(from);
-  std::sort(sample.begin(), sample.end(), [&](std::int32_t a, std::int32_t b) {
-    return lexicographic(from_world[static_cast<std::size_t>(a)],
-                         from_world[static_cast<std::size_t>(b)]);
-  });
-  const std::size_t stride = std::max<std::size_t>(1, sample.size() / 256);
+  const std::vector<std::int32_t>& sample = from;
+  const std::size_t stride = 1;
   const int steps = static_cast<int>(std::ceil(reach / cell));
   Eigen::Vector3f best = around;
   std::size_t best_hits = 0;
@@ -149,8 +152,26 @@ Eigen::Vector3f registerShift(const std::vector<Eigen::Vector3f>& from_world,
                               const std::vector<Eigen::Vector3f>& to_world,
                               const std::vector<std::int32_t>& to, const Eigen::Vector3f& predicted,
                               float reach, float near, std::size_t min_matches) {
-  const Eigen::Vector3f coarse = bestShift(from_world, from, to_world, to, predicted, reach, near);
-  return refineShift(from_world, from, to_world, to, coarse, {2.0f * near, near}, min_matches);
+  const std::vector<std::int32_t>& sample = from;
+  const Eigen::Vector3f coarse =
+      bestShift(from_world, sample, to_world, to, predicted, reach, near);
+  return refineShift(from_world, sample, to_world, to, coarse, {2.0f * near, near},
+                     std::min(min_matches, sample.size()));
+}
+
+std::vector<std::int32_t> sampleByPosition(const std::vector<Eigen::Vector3f>& world,
+                                           const std::vector<std::int32_t>& points,
+                                           std::size_t at_most) {
+  if (points.size() <= at_most) return points;
+  // In order of position, so the choice does not depend on the order of points in a file.
+  std::vector<std::int32_t> sorted(points);
+  std::sort(sorted.begin(), sorted.end(), [&](std::int32_t a, std::int32_t b) {
+    return lexicographic(world[static_cast<std::size_t>(a)], world[static_cast<std::size_t>(b)]);
+  });
+  std::vector<std::int32_t> out;
+  out.reserve(at_most);
+  for (std::size_t k = 0; k < at_most; ++k) out.push_back(sorted[k * sorted.size() / at_most]);
+  return out;
 }
 
 }  // namespace dynalabel::tracking

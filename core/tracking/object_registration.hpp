@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/cell_index.hpp"
+
 namespace dynalabel::tracking {
 
 /// Points on a grid of cells one radius wide, to find the nearest of them within that radius.
@@ -19,8 +21,9 @@ class PointHash {
   std::optional<Eigen::Vector3f> nearest(const Eigen::Vector3f& q) const;
 
  private:
-  float inverse_, radius2_;
-  std::vector<std::pair<std::uint64_t, Eigen::Vector3f>> cells_;
+  float radius2_;
+  CellIndex index_;
+  Eigen::Vector3f lo_, hi_;  ///< the points' box, widened by the radius
 };
 
 /// A total order of positions: tracks and samples follow it, not the order of points in a file.
@@ -28,7 +31,16 @@ bool lexicographic(const Eigen::Vector3f& a, const Eigen::Vector3f& b);
 
 bool inBox(const Eigen::Vector3f& p, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi);
 
-/// Where `from` (indices into `from_world`) went among `to` (into `to_world`): the best
+/// How many points a shift or an overlap is measured on.
+inline constexpr std::size_t kSamplePoints = 256;
+
+/// At most `at_most` of `points`, evenly spread over their order by position (lexicographic).
+std::vector<std::int32_t> sampleByPosition(const std::vector<Eigen::Vector3f>& world,
+                                           const std::vector<std::int32_t>& points,
+                                           std::size_t at_most);
+
+/// Where `from` (indices into `from_world`; a few hundred decide a shift as well as thousands,
+/// see sampleByPosition) went among `to` (into `to_world`): the best
 /// horizontal shift within `reach` of `predicted` on a grid of `near`, refined by ICP with
 /// correspondences within two and one `near`. `min_matches` ends the refinement early.
 Eigen::Vector3f registerShift(const std::vector<Eigen::Vector3f>& from_world,

@@ -44,6 +44,7 @@ Eigen::Vector3d medianVelocity(std::vector<TrackStep>::const_iterator first,
 struct Tracker::Observation {
   const std::vector<Eigen::Vector3f>* world = nullptr;
   std::vector<std::int32_t> points;
+  std::vector<std::int32_t> sample;  ///< of the points, for registration and overlaps
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero(), lo, hi;
   float range = 0.0f;  ///< mean distance from the sensor
   const std::vector<std::uint8_t>* slot_occupied_before = nullptr;
@@ -126,6 +127,7 @@ Tracker::Observation Tracker::observe(const Slot& slot, std::vector<std::int32_t
     o.range /= static_cast<float>(points.size());
   }
   o.points = std::move(points);
+  o.sample = sampleByPosition(*o.world, o.points, kSamplePoints);
   return o;
 }
 
@@ -215,7 +217,7 @@ std::optional<Tracker::Observation> Tracker::extend(const Observation& from,
   // Where the object went: the horizontal shift that lays most of its points onto what grew,
   // then a fine translation-only ICP.
   const Eigen::Vector3f moved =
-      registerShift(*from.world, from.points, *v.world, candidates, shift, reach, near,
+      registerShift(*from.world, from.sample, *v.world, candidates, shift, reach, near,
                     static_cast<std::size_t>(config_.min_points));
   // The same object a tenth of a second later has about the same shape: what grew beyond that
   // distance from where its points went leaked into its surroundings (a kerb, the bench a
@@ -300,15 +302,21 @@ void Tracker::associate(Slot& slot) {
           continue;
         const float near = std::max(0.5f * voxel, obs.range * config_.beam_spacing_rad);
         const Eigen::Vector3f shift =
-            registerShift(*obs.world, obs.points, world, object.points, predicted,
+            registerShift(*obs.world, obs.sample, world, object.points, predicted,
                           known ? 2.0f * voxel : kMaxStep_m, near, 1);
+        // Counted on a few hundred points of each, scaled to all of them.
         const PointHash target(world, object.points, Eigen::Vector3f::Zero(), voxel);
         const PointHash moved(*obs.world, obs.points, shift, voxel);
+        const auto& track_sample = obs.sample;
+        const auto& object_sample = object.sample;
         Match m{0, 0, o, id, shift};
-        for (const auto i : obs.points)
+        for (const auto i : track_sample)
           m.covered += target.nearest((*obs.world)[static_cast<std::size_t>(i)] + shift) ? 1 : 0;
-        for (const auto i : object.points)
+        for (const auto i : object_sample)
           m.object_inside += moved.nearest(world[static_cast<std::size_t>(i)]) ? 1 : 0;
+        m.covered = m.covered * obs.points.size() / std::max<std::size_t>(1, track_sample.size());
+        m.object_inside =
+            m.object_inside * object.points.size() / std::max<std::size_t>(1, object_sample.size());
         if (10 * m.covered >= 3 * std::min(obs.points.size(), object.points.size()))
           matches.push_back(m);
       }
