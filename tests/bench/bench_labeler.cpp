@@ -1,6 +1,7 @@
-// Labeler speed on one core: both passes over a simulated 64 x 2048 crowd sequence, per scan
-// (target <= 0.15 s). The baseline in the same run is reading and deskewing the scans alone,
-// so the ratio shows what the method itself costs.
+// Labeller speed on one core: both passes per 64 x 2048 scan (target <= 0.15 s), on a simulated
+// hand-held crowd (OS1-64, the paper's 30 m) and a car-mounted drive (HDL-64 at 10 m/s, 50 m,
+// the range chosen for car-mounted data). The baseline in the same run is reading and
+// deskewing the scans alone, so the ratio shows what the method itself costs.
 #include <benchmark/benchmark.h>
 
 #include "core/geometry/deskew.hpp"
@@ -11,20 +12,29 @@
 namespace {
 using namespace dynalabel;
 
-const InMemorySequence& crowdSequence() {
-  static const auto sequence = [] {
-    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0, {}});
-    const sim::LidarSimulator lidar(*world, SensorModel::os1_64(), sim::LidarNoise{}, 1);
-    std::vector<Scan> scans;
-    for (std::size_t i = 0; i < 30; ++i)
-      scans.push_back(lidar.simulate(i, 0.1 * static_cast<double>(i + 1)).scan);
-    return std::make_unique<InMemorySequence>(SensorModel::os1_64(), std::move(scans));
-  }();
-  return *sequence;
+std::unique_ptr<InMemorySequence> simulated(sim::Scenario scenario, const SensorModel& sensor) {
+  const auto world = sim::buildTown({scenario, 1, 10.0, {}});
+  const sim::LidarSimulator lidar(*world, sensor, sim::LidarNoise{}, 1);
+  std::vector<Scan> scans;
+  for (std::size_t i = 0; i < 30; ++i)
+    scans.push_back(lidar.simulate(i, 0.1 * static_cast<double>(i + 1)).scan);
+  return std::make_unique<InMemorySequence>(sensor, std::move(scans));
+}
+
+/// Argument 0: the crowd; 1: the drive.
+const InMemorySequence& sequence(std::int64_t which) {
+  static const auto crowd = simulated(sim::Scenario::Crowd, SensorModel::os1_64());
+  static const auto drive = simulated(sim::Scenario::Drive, SensorModel::hdl_64());
+  return which == 0 ? *crowd : *drive;
+}
+
+void perScan(benchmark::State& state, std::size_t scans) {
+  state.counters["s_per_scan"] = benchmark::Counter(
+      static_cast<double>(scans), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_ReadAndDeskew(benchmark::State& state) {
-  const auto& seq = crowdSequence();
+  const auto& seq = sequence(state.range(0));
   std::size_t scans = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < seq.size(); ++i) {
@@ -34,24 +44,31 @@ void BM_ReadAndDeskew(benchmark::State& state) {
     }
     scans += seq.size();
   }
-  state.counters["s_per_scan"] = benchmark::Counter(
-      static_cast<double>(scans), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  perScan(state, scans);
 }
-BENCHMARK(BM_ReadAndDeskew)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadAndDeskew)->ArgNames({"drive"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+/// Arguments: sequence, threads, tracks (1 on, as by default; 0 the paper's method alone).
 void BM_LabelBothPasses(benchmark::State& state) {
-  const auto& seq = crowdSequence();
+  const auto& seq = sequence(state.range(0));
   occupancy::LabelerConfig config;
-  config.threads = static_cast<int>(state.range(0));
+  config.threads = static_cast<int>(state.range(1));
+  config.tracks = state.range(2) != 0;
+  config.refine_poses = "never";  // exact simulated poses: the check would only add its cost
   std::size_t scans = 0;
   for (auto _ : state) {
     occupancy::Labeler labeler(seq, config);
     labeler.run({}, [](occupancy::LabeledScan&& s) { benchmark::DoNotOptimize(s.labels.data()); });
     scans += seq.size();
   }
-  state.counters["s_per_scan"] = benchmark::Counter(
-      static_cast<double>(scans), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  perScan(state, scans);
 }
-BENCHMARK(BM_LabelBothPasses)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LabelBothPasses)
+    ->ArgNames({"drive", "threads", "tracks"})
+    ->Args({0, 1, 1})
+    ->Args({1, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
