@@ -10,7 +10,7 @@ add_executable(dynalabel-cli
   cli/command_learning.cpp
   cli/command_odometry.cpp
 )
-target_link_libraries(dynalabel-cli PRIVATE dynalabel_core dynalabel_learning CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(dynalabel-cli PRIVATE dynalabel_core dynalabel_learning dynalabel_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dynalabel-cli PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")
 dynalabel_set_warnings(dynalabel-cli)
 install(TARGETS dynalabel-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

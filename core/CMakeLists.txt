@@ -1,7 +1,8 @@
 # dynalabel's core: no Qt, no UI. Split so heavy dependencies stay where they are needed:
 #   dynalabel_base     data model, geometry and every file format (what the fuzzers build)
-#   dynalabel_core     simulator, labeler, segmentation, evaluation, odometry, store, export, jobs
+#   dynalabel_core     simulator, labeler, segmentation, evaluation, odometry, store, jobs
 #   dynalabel_learning 3D-MiniNet on libtorch
+#   dynalabel_pipeline one function per user action over a project (CLI and GUI call these)
 
 add_library(dynalabel_base STATIC
   common/error.cpp
@@ -9,9 +10,11 @@ add_library(dynalabel_base STATIC
   common/text_parse.cpp
   geometry/pose.cpp
   geometry/trajectory.cpp
-  geometry/deskew.cpp
   geometry/cell_index.cpp
+  geometry/voxel_filter.cpp
   scan/scan.cpp
+  scan/deskew.cpp
+  scan/scan_in_world.cpp
   scan/sequence.cpp
   scan/sequence_with_trajectory.cpp
   scan/label_table.cpp
@@ -64,16 +67,17 @@ add_library(dynalabel_core STATIC
   occupancy/voxel_grid.cpp
   occupancy/prepared_scan.cpp
   occupancy/integrator.cpp
+  occupancy/dynamic_clusters.cpp
   occupancy/labeler.cpp
   segmentation/ground_removal.cpp
   segmentation/euclidean_clustering.cpp
   segmentation/range_image_clustering.cpp
-  segmentation/dynamic_clusters.cpp
   tracking/object_registration.cpp
   tracking/tracker.cpp
   tracking/track_json.cpp
   evaluation/segmentation_metrics.cpp
   evaluation/travelled_objects.cpp
+  evaluation/sequence_evaluation.cpp
   evaluation/trajectory_metrics.cpp
   odometry/loam_features.cpp
   odometry/feature_cloud_ops.cpp
@@ -83,12 +87,14 @@ add_library(dynalabel_core STATIC
   odometry/scan_to_map.cpp
   odometry/loam.cpp
   odometry/odometry_run.cpp
-  odometry/project_odometry.cpp
   store/sqlite.cpp
   store/schema.cpp
   store/label_codec.cpp
   store/project.cpp
-  export/dataset_export.cpp
+  store/project_label_sets.cpp
+  store/project_journal.cpp
+  store/project_reviews.cpp
+  store/project_runs.cpp
 )
 target_link_libraries(dynalabel_core
   PUBLIC dynalabel_base Threads::Threads
@@ -103,8 +109,21 @@ add_library(dynalabel_learning STATIC
   learning/model_file.cpp
   learning/trainer.cpp
   learning/predictor.cpp
-  learning/inference.cpp
 )
 target_link_libraries(dynalabel_learning PUBLIC dynalabel_core ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(dynalabel_learning PRIVATE <torch/torch.h>)
 dynalabel_set_warnings(dynalabel_learning)
+
+# The user actions: read from and write to the store around the methods above.
+add_library(dynalabel_pipeline STATIC
+  pipeline/import_sequence.cpp
+  pipeline/label_sequence.cpp
+  pipeline/evaluate_sets.cpp
+  pipeline/train_model.cpp
+  pipeline/infer_sequence.cpp
+  pipeline/odometry_in_project.cpp
+  pipeline/dataset_export.cpp
+)
+target_link_libraries(dynalabel_pipeline PUBLIC dynalabel_core dynalabel_learning
+  PRIVATE nlohmann_json::nlohmann_json)
+dynalabel_set_warnings(dynalabel_pipeline)

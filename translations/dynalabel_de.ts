@@ -16,16 +16,20 @@
         <translation>%1 Scans aus %2 Sequenzen exportiert</translation>
     </message>
     <message>
-        <source>model %1: validation IoU %2 after %3 epochs</source>
-        <translation>Modell %1: Validierungs-IoU %2 nach %3 Epochen</translation>
-    </message>
-    <message>
         <source>label set %1: 3D-MiniNet, %2 s per scan</source>
         <translation>Markierungssatz %1: 3D-MiniNet, %2 s pro Scan</translation>
     </message>
     <message>
         <source>LOAM: %1 ms per scan, %2 of the features dynamic</source>
         <translation>LOAM: %1 ms pro Scan, %2 der Merkmale dynamisch</translation>
+    </message>
+    <message>
+        <source>model %1: %2 epochs, no validation set</source>
+        <translation>Modell %1: %2 Epochen, keine Validierungsmenge</translation>
+    </message>
+    <message>
+        <source>model %1: validation IoU %2 (eval&apos;s protocol, %3-%4 m) after %5 epochs</source>
+        <translation>Modell %1: Validierungs-IoU %2 (Protokoll von eval, %3–%4 m) nach %5 Epochen</translation>
     </message>
 </context>
 <context>
@@ -574,6 +578,13 @@
     <message>
         <source>rectangle</source>
         <translation>Rechteck</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::ProjectSession</name>
+    <message>
+        <source>Scan %1 is shown as recorded, not deskewed: %2</source>
+        <translation>Scan %1 wird wie aufgezeichnet gezeigt, nicht entzerrt: %2</translation>
     </message>
 </context>
 <context>

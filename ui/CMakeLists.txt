@@ -33,7 +33,7 @@ add_library(dynalabel_ui STATIC
 )
 target_include_directories(dynalabel_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(dynalabel_ui
-  PUBLIC dynalabel_core dynalabel_learning Qt6::Widgets Qt6::Concurrent Qt6::Charts VTK::CommonCore
+  PUBLIC dynalabel_core dynalabel_learning dynalabel_pipeline Qt6::Widgets Qt6::Concurrent Qt6::Charts VTK::CommonCore
   PRIVATE ${DYNALABEL_VTK_TARGETS} nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS dynalabel_ui MODULES ${DYNALABEL_VTK_TARGETS})
 dynalabel_set_warnings(dynalabel_ui)

@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QStandardPaths>
 
+#include "core/pipeline/import_sequence.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/sim/simulate_sequence.hpp"
 #include "core/store/project.hpp"
@@ -25,15 +26,9 @@ QString createDemoProject(const QString& folder, const jobs::JobContext& context
   const QString project_path = QDir(folder).filePath("demo.dlproj");
   store::Project project(project_path.toStdString(), store::Project::Mode::CreateOrOpen);
   const auto sequence = openSequence(summary.sequence_path);
-  const auto id = project.addSequence(*sequence, "simulated town");
-  const auto truth =
-      project.createLabelSet(id, store::LabelSetKind::GroundTruth, "simulator ground truth",
-                             "simulator", "{\"scenario\":\"crowd\",\"seed\":1}");
-  for (std::size_t i = 0; i < sequence->size(); ++i) {
-    context.throwIfCancelled();
-    project.storeLabels(truth, i, *sequence->readLabels(i));
-    context.report("import", i + 1, sequence->size());
-  }
+  pipeline::ImportedLabels truth{store::LabelSetKind::GroundTruth, "simulator ground truth",
+                                 "simulator", "{\"scenario\":\"crowd\",\"seed\":1}"};
+  pipeline::importSequence(project, *sequence, "simulated town", truth, context);
   return project_path;
 }
 

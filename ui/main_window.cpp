@@ -69,6 +69,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   connect(range_view_, &RangeImageView::hovered, hover_, &QLabel::setText);
   connect(session_, &ProjectSession::errorOccurred, this, &MainWindow::showError);
+  connect(session_, &ProjectSession::scanWarning, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 10000); });
   connect(session_, &ProjectSession::projectChanged, this, &MainWindow::updateTitle);
   connect(session_, &ProjectSession::sequenceChanged, this, &MainWindow::updateTitle);
   connect(runner_, &JobRunner::finished, this,

@@ -1,14 +1,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <optional>
-#include <set>
 
 #include "app/cli/cli_common.hpp"
 #include "core/common/error.hpp"
 #include "core/evaluation/segmentation_metrics.hpp"
-#include "core/evaluation/travelled_objects.hpp"
+#include "core/evaluation/sequence_evaluation.hpp"
 #include "core/io/label_folder.hpp"
+#include "core/pipeline/evaluate_sets.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -44,53 +43,22 @@ void addEvalCommand(CLI::App& app) {
                   "sequence: a short clip shows no motion of a slow one")
       ->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
-  // The objects that travel far enough, when the protocol asks for it.
-  auto travelledObjects =
-      [opt](const Sequence& sequence,
-            const evaluation::TruthLookup& truth) -> std::optional<std::set<Label>> {
-    if (opt->eval.min_travel_m <= 0.0) return std::nullopt;
-    return evaluation::objectsThatTravel(sequence, truth, opt->eval.min_travel_m);
-  };
-  cmd->callback([opt, travelledObjects] {
-    std::vector<evaluation::ScanMetrics> scans;
-    std::unique_ptr<store::Project> project;
+  cmd->callback([opt] {
+    evaluation::SequenceMetrics metrics;
     if (!opt->project.empty()) {
       if (opt->pred_set < 0 || opt->gt_set < 0) fail("--project needs --pred-set and --gt-set");
-      project = std::make_unique<store::Project>(opt->project, store::Project::Mode::Open);
-      const auto pred_set = project->labelSet(opt->pred_set),
-                 gt_set = project->labelSet(opt->gt_set);
-      if (pred_set.sequence_id != gt_set.sequence_id)
-        fail("the two label sets belong to different sequences");
-      const auto sequence = openSequence(project->sequence(pred_set.sequence_id).path);
-      const auto travelled = travelledObjects(
-          *sequence, [&](std::size_t i) { return project->loadLabels(gt_set.id, i); });
-      for (std::size_t i = 0; i < sequence->size(); ++i) {
-        const auto truth = project->loadLabels(gt_set.id, i);
-        const auto pred = project->loadLabels(pred_set.id, i);
-        if (!truth || !pred) continue;
-        scans.push_back(evaluation::evaluateScan(sequence->readScan(i), *pred, *truth, opt->eval, i,
-                                                 travelled ? &*travelled : nullptr));
-      }
+      store::Project project(opt->project, store::Project::Mode::Open);
+      metrics = pipeline::evaluateSets(project, opt->pred_set, opt->gt_set, opt->eval);
     } else {
       if (opt->pred.empty() || opt->gt.empty())
         fail("give --pred and --gt, or --project with --pred-set and --gt-set");
       const auto sequence = openSequence(opt->gt);
       const io::LabelFolder pred(opt->pred);
-      const auto travelled =
-          travelledObjects(*sequence, [&](std::size_t i) { return sequence->readLabels(i); });
-      for (std::size_t i = 0; i < sequence->size(); ++i) {
-        if (!sequence->hasLabels(i)) continue;
-        const Scan scan = sequence->readScan(i);
-        const auto truth = sequence->readLabels(i);
-        scans.push_back(evaluation::evaluateScan(scan, pred.read(i, scan.size()), *truth, opt->eval,
-                                                 i, travelled ? &*travelled : nullptr));
-      }
+      // Every scan with ground truth needs a prediction: a missing file is an error.
+      metrics = evaluation::evaluateSequence(
+          *sequence, [&](std::size_t i, std::size_t points) { return pred.read(i, points); },
+          [&](std::size_t i) { return sequence->readLabels(i); }, opt->eval);
     }
-    if (scans.empty()) fail("no scan has both predicted and ground-truth labels");
-    const auto metrics = evaluation::summarize(std::move(scans));
-    if (project)
-      project->storeMetrics(opt->pred_set, opt->gt_set, metrics,
-                            evaluation::toJson(metrics, opt->eval, false)["protocol"].dump());
     if (opt->json) {
       printJson(evaluation::toJson(metrics, opt->eval));
       return;

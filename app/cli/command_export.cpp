@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "app/cli/cli_common.hpp"
-#include "core/export/dataset_export.hpp"
+#include "core/pipeline/dataset_export.hpp"
 #include "core/store/project.hpp"
 
 namespace dynalabel::cli {
@@ -30,19 +30,19 @@ void addExportCommand(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
     store::Project project(opt->project, store::Project::Mode::Open);
-    exporter::ExportOptions o;
+    pipeline::ExportOptions o;
     o.out_dir = opt->out;
-    o.format = exporter::parseFormat(opt->format);
+    o.format = pipeline::parseFormat(opt->format);
     if (opt->set >= 0) o.label_set = opt->set;
     o.only_accepted = opt->only_accepted;
-    o.split = exporter::parseSplit(opt->split);
+    o.split = pipeline::parseSplit(opt->split);
     o.min_range_m = opt->min_range;
     if (opt->max_range > 0) o.max_range_m = opt->max_range;
     o.force = opt->force;
-    exporter::ExportSummary summary;
+    pipeline::ExportSummary summary;
     {
       ProgressPrinter progress(opt->json);
-      summary = exporter::exportDataset(project, o, progress.context());
+      summary = pipeline::exportDataset(project, o, progress.context());
     }
     if (opt->json)
       printJson({{"sequences", summary.sequences},

@@ -1,8 +1,10 @@
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/cli/cli_common.hpp"
 #include "core/common/error.hpp"
+#include "core/pipeline/import_sequence.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -28,35 +30,26 @@ void addImportCommand(CLI::App& app) {
   cmd->callback([opt] {
     const auto sequence = openSequence(opt->path);
     store::Project project(opt->project, store::Project::Mode::CreateOrOpen);
-    const bool known = project.findSequence(sequence->info().path).has_value();
-    const std::int64_t id = project.addSequence(*sequence, opt->location);
+    std::optional<pipeline::ImportedLabels> labels;
+    if (!opt->labels_as.empty()) {
+      labels.emplace();
+      labels->kind = store::parseLabelSetKind(opt->labels_as);
+    }
+    pipeline::ImportOutcome outcome;
+    {
+      ProgressPrinter progress(opt->json);
+      outcome =
+          pipeline::importSequence(project, *sequence, opt->location, labels, progress.context());
+    }
+    const std::int64_t id = outcome.sequence_id;
+    const bool known = outcome.already_registered;
     nlohmann::json result = {{"project", project.path()},
                              {"sequence_id", id},
                              {"scans", sequence->size()},
                              {"already_registered", known}};
-    if (!opt->labels_as.empty()) {
-      const auto kind = store::parseLabelSetKind(opt->labels_as);
-      if (kind != store::LabelSetKind::GroundTruth && kind != store::LabelSetKind::Auto)
-        fail("--labels-as must be ground_truth or auto");
-      if (sequence->info().labelled_scans == 0)
-        fail(opt->path + ": the sequence has no labels to import");
-      const nlohmann::json params = {{"imported_from", sequence->info().path},
-                                     {"format", sequence->info().format}};
-      const auto set =
-          project.createLabelSet(id, kind, "imported " + opt->labels_as, "import", params.dump());
-      ProgressPrinter progress(opt->json);
-      const auto context = progress.context();
-      std::size_t stored = 0;
-      for (std::size_t i = 0; i < sequence->size(); ++i) {
-        context.throwIfCancelled();
-        if (auto labels = sequence->readLabels(i)) {
-          project.storeLabels(set, i, *labels);
-          ++stored;
-        }
-        context.report("import labels", i + 1, sequence->size());
-      }
-      result["label_set_id"] = set;
-      result["labelled_scans"] = stored;
+    if (labels) {
+      result["label_set_id"] = outcome.label_set_id;
+      result["labelled_scans"] = outcome.labelled_scans;
     }
     if (opt->json)
       printJson(result);

@@ -9,6 +9,7 @@
 #include "core/io/label_folder.hpp"
 #include "core/io/semantic_kitti.hpp"
 #include "core/occupancy/labeler.hpp"
+#include "core/pipeline/label_sequence.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 #include "core/tracking/track_json.hpp"
@@ -55,78 +56,38 @@ void addLabelCommand(CLI::App& app) {
     config.validate("--refine-poses");
     if (opt->out.empty() && opt->project.empty()) fail("give --out, --project or both");
     const auto sequence = openSequence(opt->path);
-    occupancy::Labeler labeler(*sequence, config);
     std::optional<io::LabelFolder> out;
     if (!opt->out.empty()) out.emplace(std::filesystem::path(opt->out) / "labels");
+    const std::filesystem::path flags_dir = std::filesystem::path(opt->out) / "flags";
+    if (opt->flags && out) std::filesystem::create_directories(flags_dir);
     std::unique_ptr<store::Project> project;
-    std::int64_t set = 0, job = 0;
+    pipeline::LabelTarget target;
+    target.author = "dynalabel-cli";
     if (!opt->project.empty()) {
       project = std::make_unique<store::Project>(opt->project, store::Project::Mode::CreateOrOpen);
-      const auto sequence_id = project->addSequence(*sequence, opt->location);
-      nlohmann::json params = {{"labeler", labeler.config().toJson()}, {"complete", false}};
-      set = project->createLabelSet(sequence_id, store::LabelSetKind::Auto, "auto", "dynalabel-cli",
-                                    params.dump());
-      job = project->createJob(
-          "label", nlohmann::json({{"sequence_id", sequence_id}, {"label_set_id", set}}).dump());
-      project->updateJob(job, "running", 0.0, "");
+      target.project = project.get();
+      target.sequence_id = project->addSequence(*sequence, opt->location);
     }
-    occupancy::LabelerStats stats;
-    try {
+    pipeline::LabelOutcome outcome;
+    {
       ProgressPrinter progress(opt->json);
-      const std::filesystem::path flags_dir = std::filesystem::path(opt->out) / "flags";
-      if (opt->flags && out) std::filesystem::create_directories(flags_dir);
-      stats = labeler.run(progress.context(), [&](occupancy::LabeledScan&& s) {
-        if (out) out->write(s.index, s.labels);
-        if (opt->flags && out)
-          writeFileAtomically(flags_dir / (io::SemanticKittiWriter::scanName(s.index) + ".bin"),
-                              s.flags.data(), s.flags.size());
-        if (project) {
-          project->storeLabels(set, s.index, s.labels);
-          project->storeFlags(set, s.index, s.flags);
-        }
-      });
-    } catch (const std::exception& e) {
-      // What was labelled so far stays in the project; the job says how it ended.
-      if (project)
-        project->updateJob(job, dynamic_cast<const Cancelled*>(&e) ? "cancelled" : "failed", 0.0,
-                           "", e.what());
-      throw;
+      outcome = pipeline::labelSequence(
+          *sequence, config, target, progress.context(), [&](const occupancy::LabeledScan& s) {
+            if (!out) return;
+            out->write(s.index, s.labels);
+            if (opt->flags)
+              writeFileAtomically(flags_dir / (io::SemanticKittiWriter::scanName(s.index) + ".bin"),
+                                  s.flags.data(), s.flags.size());
+          });
     }
-    const nlohmann::json result = {{"sequence", sequence->info().path},
-                                   {"scans", stats.scans},
-                                   {"labels", out ? out->path().string() : std::string()},
-                                   {"label_set_id", set},
-                                   {"seconds_per_scan", stats.seconds_per_scan},
-                                   {"free_space_seconds", stats.free_space_seconds},
-                                   {"occupancy_seconds", stats.occupancy_seconds},
-                                   {"dynamic_points", stats.dynamic_points},
-                                   {"dynamic_objects", stats.dynamic_objects},
-                                   {"tracks", stats.tracks.size()},
-                                   {"tracked_points", stats.tracked_points},
-                                   {"voxel_blocks", stats.voxel_blocks},
-                                   {"grid_megabytes", static_cast<double>(stats.grid_bytes) / 1e6},
-                                   {"free_voxels", stats.free_voxels},
-                                   {"occupied_voxels", stats.occupied_voxels},
-                                   {"poses_refined", stats.poses_refined},
-                                   {"pose_median_correction_m", stats.pose_median_correction_m},
-                                   {"pose_check_seconds", stats.pose_check_seconds},
-                                   {"sequence_notes", sequence->info().notes},
-                                   {"max_range_reason", stats.max_range_reason},
-                                   {"labeler", labeler.config().toJson()}};
+    const occupancy::LabelerStats& stats = outcome.stats;
+    nlohmann::json result = pipeline::labelReport(*sequence, outcome);
+    result["labels"] = out ? out->path().string() : std::string();
     if (out) {
       writeFileAtomically(std::filesystem::path(opt->out) / "labeler.json", result.dump(2) + "\n");
-      if (labeler.config().tracks)
+      if (outcome.config.tracks)
         writeFileAtomically(std::filesystem::path(opt->out) / "tracks.json",
                             tracking::toJson(stats.tracks, stats.grid_offset).dump() + "\n");
-    }
-    if (project) {
-      project->updateLabelSetParams(set,
-                                    nlohmann::json({{"labeler", labeler.config().toJson()},
-                                                    {"complete", true},
-                                                    {"seconds_per_scan", stats.seconds_per_scan},
-                                                    {"poses_refined", stats.poses_refined}})
-                                        .dump());
-      project->updateJob(job, "done", 1.0, "", "", result.dump());
     }
     if (opt->json) {
       printJson(result);

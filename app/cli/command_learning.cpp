@@ -4,8 +4,8 @@
 
 #include "app/cli/cli_common.hpp"
 #include "core/common/error.hpp"
-#include "core/learning/inference.hpp"
-#include "core/learning/trainer.hpp"
+#include "core/pipeline/infer_sequence.hpp"
+#include "core/pipeline/train_model.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -73,10 +73,11 @@ void addTrainCommand(CLI::App& app) {
     learning::TrainReport report;
     {
       ProgressPrinter progress(opt->json);
-      report = learning::trainModel(project, parseIds(opt->train_sets, "--train-sets"),
-                                    opt->val_sets.empty() ? std::vector<std::int64_t>{}
-                                                          : parseIds(opt->val_sets, "--val-sets"),
-                                    opt->config, opt->out, progress.context());
+      report =
+          pipeline::trainFromProject(project, parseIds(opt->train_sets, "--train-sets"),
+                                     opt->val_sets.empty() ? std::vector<std::int64_t>{}
+                                                           : parseIds(opt->val_sets, "--val-sets"),
+                                     opt->config, opt->out, progress.context());
     }
     const nlohmann::json result = {{"model", opt->out},
                                    {"variant", opt->variant},
@@ -117,10 +118,10 @@ void addInferCommand(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
     store::Project project(opt->project, store::Project::Mode::Open);
-    learning::InferenceReport report;
+    pipeline::InferenceReport report;
     {
       ProgressPrinter progress(opt->json);
-      report = learning::inferSequence(project, opt->sequence, opt->model, opt->predictor,
+      report = pipeline::inferSequence(project, opt->sequence, opt->model, opt->predictor,
                                        "dynalabel-cli", progress.context());
     }
     const nlohmann::json result = {{"label_set_id", report.label_set_id},

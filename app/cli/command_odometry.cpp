@@ -9,7 +9,7 @@
 #include "core/evaluation/trajectory_metrics.hpp"
 #include "core/io/label_folder.hpp"
 #include "core/io/trajectory_io.hpp"
-#include "core/odometry/project_odometry.hpp"
+#include "core/pipeline/odometry_in_project.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -115,7 +115,7 @@ void addOdometryCommand(CLI::App& app) {
     } else if (opt->gt_labels) {
       labels = [&](std::size_t i) { return sequence->readLabels(i); };
     } else if (set) {
-      labels = odometry::labelSetLookup(*project, set->id);
+      labels = pipeline::labelSetLookup(*project, set->id);
     }
     odometry::OdometryOptions options;
     options.loam.mapping_period = opt->mapping_period;
@@ -138,7 +138,7 @@ void addOdometryCommand(CLI::App& app) {
       result["against_sequence_poses"] = evaluation::toJson(errors);
     }
     if (project && record)
-      result["trajectory_id"] = odometry::storeOdometryRun(*project, record->id, run, set);
+      result["trajectory_id"] = pipeline::storeOdometryRun(*project, record->id, run, set);
     if (run.scans_without_labels)
       std::cerr << "warning: " << run.scans_without_labels
                 << " scans have no labels and were treated as static\n";

@@ -21,6 +21,21 @@ Summary summaryOf(const std::vector<double>& values) {
 
 }  // namespace
 
+PointTruth pointTruth(const Scan& scan, std::size_t i, const Labels& truth,
+                      const EvalOptions& options, const std::set<Label>* travelled) {
+  const std::uint16_t gt_class = label::classOf(truth[i]);
+  if (gt_class == label::kUnlabeled || gt_class == label::kOutlier) return PointTruth::LeftOut;
+  const float r2 = scan.xyz[i].squaredNorm();
+  if (r2 < static_cast<float>(options.min_range_m * options.min_range_m) ||
+      r2 > static_cast<float>(options.max_range_m * options.max_range_m))
+    return PointTruth::LeftOut;
+  const bool gt =
+      label::isMovingClass(gt_class) || (options.persons_dynamic && gt_class == label::kPerson);
+  if (gt && travelled && label::isMovingClass(gt_class) && !travelled->count(truth[i]))
+    return PointTruth::SlowMoving;
+  return gt ? PointTruth::Moving : PointTruth::Static;
+}
+
 ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels& truth,
                          const EvalOptions& options, std::size_t index,
                          const std::set<Label>* travelled) {
@@ -30,19 +45,14 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
          std::to_string(scan.size()) + " points");
   ScanMetrics m;
   m.scan = index;
-  const float lo2 = static_cast<float>(options.min_range_m * options.min_range_m);
-  const float hi2 = static_cast<float>(options.max_range_m * options.max_range_m);
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    const std::uint16_t gt_class = label::classOf(truth[i]);
-    if (gt_class == label::kUnlabeled || gt_class == label::kOutlier) continue;
-    const float r2 = scan.xyz[i].squaredNorm();
-    if (r2 < lo2 || r2 > hi2) continue;
-    const bool gt =
-        label::isMovingClass(gt_class) || (options.persons_dynamic && gt_class == label::kPerson);
-    if (gt && travelled && label::isMovingClass(gt_class) && !travelled->count(truth[i])) {
+    const PointTruth t = pointTruth(scan, i, truth, options, travelled);
+    if (t == PointTruth::LeftOut) continue;
+    if (t == PointTruth::SlowMoving) {
       ++m.slow_moving;
       continue;
     }
+    const bool gt = t == PointTruth::Moving;
     if (label::classOf(predicted[i]) == label::kUnlabeled) {
       ++m.unlabeled_predictions;
       m.unlabeled_moving += gt ? 1 : 0;

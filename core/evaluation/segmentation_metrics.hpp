@@ -59,6 +59,13 @@ struct SequenceMetrics {
   std::size_t unlabeled_predictions = 0, unlabeled_moving = 0, slow_moving = 0;  ///< left out
 };
 
+/// How the protocol counts point i's ground truth: left out (unlabeled or outlier class, outside
+/// the range interval), left out as an object that travels too little (`travelled` given and
+/// the object not in it), or static or moving.
+enum class PointTruth : std::uint8_t { LeftOut, SlowMoving, Static, Moving };
+PointTruth pointTruth(const Scan& scan, std::size_t i, const Labels& truth,
+                      const EvalOptions& options, const std::set<Label>* travelled = nullptr);
+
 /// Compares predicted with ground-truth labels of one scan. Points whose ground truth is
 /// unlabeled (class 0) or an outlier (1), whose prediction is unlabeled (0), or outside the range
 /// interval are left out; unlabeled predictions are counted. Throws Error on a size mismatch.

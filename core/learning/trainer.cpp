@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <optional>
 #include <random>
 
@@ -12,10 +11,9 @@
 
 #include "core/common/error.hpp"
 #include "core/common/parallel.hpp"
+#include "core/evaluation/segmentation_metrics.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
-#include "core/scan/sequence.hpp"
-#include "core/store/project.hpp"
 
 namespace dynalabel::learning {
 namespace F = torch::nn::functional;
@@ -25,53 +23,42 @@ namespace {
 /// Kept compact in memory: half-precision channels, int8 targets (-1 ignored).
 struct Sample {
   torch::Tensor image, mask, target;  ///< [5,H,W] half, [1,H,W] half, [H,W] int8
+  /// Validation only: the points eval's protocol scores, as their pixels and whether they move.
+  std::vector<std::int32_t> scored_pixels;
+  std::vector<std::uint8_t> scored_moving;
   torch::Tensor floatImage() const { return image.to(torch::kFloat); }
   torch::Tensor floatMask() const { return mask.to(torch::kFloat); }
-  torch::Tensor longTarget() const {
-    torch::Tensor t = target.to(torch::kLong);
-    return t.masked_fill_(t < 0, kIgnore);
-  }
 };
 
-struct SampleRef {
-  std::int64_t set;
-  std::size_t scan;
-};
+/// The points of `scan` that eval would score: those with a pixel (the network labels no other
+/// point) whose ground truth counts inside the range window.
+void keepScoredPoints(const LabelledScan& s, int rows, int cols,
+                      const evaluation::EvalOptions& eval, Sample& out) {
+  for (std::size_t i = 0; i < s.scan.size(); ++i) {
+    if (!s.scan.hasReturn(i) || s.scan.ring[i] >= rows || s.scan.column[i] >= cols) continue;
+    const auto truth = evaluation::pointTruth(s.scan, i, s.labels, eval);
+    if (truth != evaluation::PointTruth::Static && truth != evaluation::PointTruth::Moving)
+      continue;
+    out.scored_pixels.push_back(s.scan.ring[i] * cols + s.scan.column[i]);
+    out.scored_moving.push_back(truth == evaluation::PointTruth::Moving ? 1 : 0);
+  }
+}
 
-/// Loads the labelled scans of the given sets (raw channels; normalized later).
-std::vector<Sample> loadSamples(store::Project& project, const std::vector<std::int64_t>& sets,
-                                std::size_t limit, const jobs::JobContext& context,
-                                const std::string& stage, int& rows, int& cols) {
-  std::vector<std::pair<std::string, SampleRef>> refs;
-  for (auto set : sets) {
-    const auto record = project.labelSet(set);
-    const auto sequence = project.sequence(record.sequence_id);
-    for (std::size_t i = 0; i < sequence.scans; ++i) refs.push_back({sequence.path, {set, i}});
-  }
-  if (limit > 0 && refs.size() > limit) {
-    // Evenly spread over the sets, not the first scans of the first one.
-    std::vector<std::pair<std::string, SampleRef>> picked;
-    for (std::size_t k = 0; k < limit; ++k) picked.push_back(refs[k * refs.size() / limit]);
-    refs = picked;
-  }
-  std::map<std::string, std::unique_ptr<Sequence>> open;
+/// Builds the network inputs of a source's scans (raw channels; normalized later).
+std::vector<Sample> loadSamples(const ScanSource& source, bool validation,
+                                const evaluation::EvalOptions& eval,
+                                const jobs::JobContext& context, const std::string& stage) {
   std::vector<Sample> out;
-  for (std::size_t k = 0; k < refs.size(); ++k) {
+  for (std::size_t k = 0; k < source.size; ++k) {
     context.throwIfCancelled();
-    const auto& [path, ref] = refs[k];
-    auto& seq = open[path];
-    if (!seq) seq = openSequence(path);
-    rows = seq->sensor().rings;
-    cols = seq->sensor().columns;
-    const auto labels = project.loadLabels(ref.set, ref.scan);
-    if (!labels) continue;
-    const Scan scan = seq->readScan(ref.scan);
-    if (labels->size() != scan.size()) continue;
-    NetworkInput in = makeInput(scan, rows, cols, nullptr);
-    torch::Tensor target = makeTarget(*labels, in.pixels);
+    const auto s = source.read(k);
+    if (!s || s->labels.size() != s->scan.size()) continue;
+    NetworkInput in = makeInput(s->scan, source.rows, source.columns, nullptr);
+    torch::Tensor target = makeTarget(s->labels, in.pixels);
     target.masked_fill_(target == kIgnore, -1);
-    out.push_back({in.image, in.mask, target.to(torch::kChar)});
-    context.report(stage, k + 1, refs.size());
+    out.push_back({in.image, in.mask, target.to(torch::kChar), {}, {}});
+    if (validation) keepScoredPoints(*s, source.rows, source.columns, eval, out.back());
+    context.report(stage, k + 1, source.size);
   }
   return out;
 }
@@ -84,26 +71,29 @@ void normalize(std::vector<Sample>& samples, const Normalization& n) {
   }
 }
 
-struct Counts {
-  double tp = 0, fp = 0, fn = 0;
-  double iou() const { return tp + fp + fn > 0 ? tp / (tp + fp + fn) : 1.0; }
-};
-
-Counts evaluate(MiniNet3D& net, const std::vector<Sample>& samples,
-                const std::array<float, 2>& class_weights) {
+/// Pooled confusion of the moving class over the validation scans' scored points.
+evaluation::Confusion validate(MiniNet3D& net, const std::vector<Sample>& samples,
+                               const std::array<float, 2>& class_weights) {
   torch::NoGradGuard no_grad;
   net->eval();
-  Counts c;
+  evaluation::Confusion c;
   for (const auto& s : samples) {
     const torch::Tensor logits =
         net->forward(s.floatImage().unsqueeze(0), s.floatMask().unsqueeze(0));
-    const torch::Tensor pred = calibratedLogits(logits, class_weights).argmax(1).squeeze(0);
-    const torch::Tensor target = s.longTarget();
-    const torch::Tensor valid = target != kIgnore;
-    const torch::Tensor p = (pred == 1) & valid, t = (target == 1) & valid;
-    c.tp += (p & t).sum().item<double>();
-    c.fp += (p & ~t).sum().item<double>();
-    c.fn += (~p & t).sum().item<double>();
+    const torch::Tensor pred =
+        calibratedLogits(logits, class_weights).argmax(1).squeeze(0).flatten().to(torch::kByte);
+    const auto moving = pred.accessor<std::uint8_t, 1>();
+    for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
+      const bool p = moving[s.scored_pixels[k]] != 0, t = s.scored_moving[k] != 0;
+      if (p && t)
+        ++c.tp;
+      else if (p)
+        ++c.fp;
+      else if (t)
+        ++c.fn;
+      else
+        ++c.tn;
+    }
   }
   net->train();
   return c;
@@ -124,7 +114,9 @@ nlohmann::json TrainConfig::toJson() const {
           {"max_train_scans", max_train_scans},
           {"class_weighting", class_weighting},
           {"final_learning_rate_fraction", final_learning_rate_fraction},
-          {"init_from", init_from}};
+          {"init_from", init_from},
+          {"val_min_range_m", val_min_range_m},
+          {"val_max_range_m", val_max_range_m}};
 }
 
 double learningRateAt(const TrainConfig& config, int epoch) {
@@ -174,10 +166,13 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
   return out;
 }
 
-TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>& train_sets,
-                       const std::vector<std::int64_t>& val_sets, const TrainConfig& config,
-                       const std::string& out_model, const jobs::JobContext& context) {
-  if (train_sets.empty()) fail("choose at least one label set to train on");
+TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_source,
+                       const TrainConfig& config, const std::string& out_model,
+                       const nlohmann::json& provenance, const jobs::JobContext& context) {
+  if (train_source.size == 0) fail("no scans to train on");
+  if (val_source.size > 0 &&
+      (val_source.rows != train_source.rows || val_source.columns != train_source.columns))
+    fail("the validation scans have another range image size than the training scans");
   if (config.epochs < 1 || config.batch < 1 || config.crop_columns < 16 ||
       config.crop_columns % 16 != 0)
     fail("epochs and batch must be positive, crop columns a positive multiple of 16");
@@ -198,11 +193,14 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
   torch::manual_seed(config.seed);
   const auto start = std::chrono::steady_clock::now();
   TrainReport report;
-  int rows = 64, cols = 2048;
-  std::vector<Sample> train = loadSamples(project, train_sets, config.max_train_scans, context,
-                                          "load training scans", rows, cols);
+  const int rows = train_source.rows, cols = train_source.columns;
+  evaluation::EvalOptions protocol;
+  protocol.min_range_m = config.val_min_range_m;
+  protocol.max_range_m = config.val_max_range_m;
+  std::vector<Sample> train =
+      loadSamples(train_source, false, protocol, context, "load training scans");
   std::vector<Sample> val =
-      loadSamples(project, val_sets, 0, context, "load validation scans", rows, cols);
+      loadSamples(val_source, true, protocol, context, "load validation scans");
   if (train.empty()) fail("the training sets have no labelled scans");
   if (config.crop_columns > cols)
     fail("crop wider than the scans (" + std::to_string(cols) + " columns)");
@@ -253,12 +251,9 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
   }
   // A trivial predictor for comparison: everything moving.
   {
-    Counts all;
-    for (const auto& s : val) {
-      const torch::Tensor t = s.longTarget();
-      all.tp += (t == 1).sum().item<double>();
-      all.fp += (t == 0).sum().item<double>();
-    }
+    evaluation::Confusion all;
+    for (const auto& s : val)
+      for (const std::uint8_t moving : s.scored_moving) ++(moving ? all.tp : all.fp);
     report.trivial_val_iou = val.empty() ? 0.0 : all.iou();
   }
 
@@ -328,10 +323,10 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
     e.epoch = epoch;
     e.train_loss = loss_sum / static_cast<double>(steps);
     if (!val.empty()) {
-      const Counts c = evaluate(net, val, weights);
+      const evaluation::Confusion c = validate(net, val, weights);
       e.val_iou = c.iou();
-      e.val_precision = c.tp + c.fp > 0 ? c.tp / (c.tp + c.fp) : 1.0;
-      e.val_recall = c.tp + c.fn > 0 ? c.tp / (c.tp + c.fn) : 1.0;
+      e.val_precision = c.precision();
+      e.val_recall = c.recall();
     }
     e.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
@@ -358,17 +353,16 @@ TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>&
   info.columns = cols;
   info.normalization = norm;
   info.class_weights = weights;
-  info.training = {{"config", config.toJson()},
-                   {"train_sets", train_sets},
-                   {"val_sets", val_sets},
-                   {"train_scans", train.size()},
-                   {"val_scans", val.size()},
-                   {"epochs", epochsToJson(report.epochs)},
-                   {"parameters", report.parameters},
-                   {"seconds", report.seconds},
-                   {"trivial_val_iou", report.trivial_val_iou}};
+  info.training = provenance.is_object() ? provenance : nlohmann::json::object();
+  info.training.update({{"config", config.toJson()},
+                        {"train_scans", train.size()},
+                        {"val_scans", val.size()},
+                        {"epochs", epochsToJson(report.epochs)},
+                        {"parameters", report.parameters},
+                        {"seconds", report.seconds},
+                        {"trivial_val_iou", report.trivial_val_iou}});
   saveModel(out_model, net, info);
-  project.registerModel(out_model, toString(config.variant), info.training.dump());
+  report.model_training = info.training.dump();
   return report;
 }
 

@@ -1,9 +1,12 @@
 #pragma once
-// Training 3D-MiniNet on label sets of a project, as in the paper: cross entropy with label
-// smoothing, horizontal flips with p = 0.5, Adam at 3e-4, batch 3; crops of 64 x 512 pixels.
-// Validation IoU of the moving class on held-out sets after each epoch; a checkpoint after each
-// epoch makes an interrupted run resumable. The learning rate falls along a cosine to a fraction
-// of its start by the last epoch, so the last epoch's weights are not one noisy step of many.
+// Training 3D-MiniNet on labelled scans, as in the paper: cross entropy with label smoothing,
+// horizontal flips with p = 0.5, Adam at 3e-4, batch 3; crops of 64 x 512 pixels. After each
+// epoch the moving class is validated on held-out scans by eval's protocol (the points of a
+// range window, pooled IoU); a checkpoint after each epoch makes an interrupted run resumable. The
+// learning rate falls along a cosine to a fraction of its start by the last epoch, so the last
+// epoch's weights are not one noisy step of many.
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,10 +14,8 @@
 
 #include "core/jobs/job.hpp"
 #include "core/learning/variant.hpp"
-
-namespace dynalabel::store {
-class Project;
-}
+#include "core/scan/labels.hpp"
+#include "core/scan/scan.hpp"
 
 namespace dynalabel::learning {
 
@@ -40,13 +41,15 @@ struct TrainConfig {
   /// A model file whose weights and input normalization start the training (fine-tuning, e.g.
   /// on a new location's labels); empty: random initial weights. Its variant must match.
   std::string init_from;
+  /// Validation counts the points of this range window, as `eval` does (DOALS: 0.5-20 m).
+  double val_min_range_m = 0.5, val_max_range_m = 20.0;
   nlohmann::json toJson() const;
 };
 
 struct EpochReport {
   int epoch = 0;
   double train_loss = 0.0;
-  double val_iou = 0.0;  ///< pooled over the validation pixels
+  double val_iou = 0.0;  ///< pooled over the validation points in the range window
   double val_precision = 0.0, val_recall = 0.0;
   double seconds = 0.0;
 };
@@ -58,6 +61,21 @@ struct TrainReport {
   double seconds = 0.0;
   int resumed_from_epoch = 0;
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
+  std::string model_training;    ///< what the model file records of its training (JSON)
+};
+
+/// A scan and its labels to learn from or validate on.
+struct LabelledScan {
+  Scan scan;
+  Labels labels;
+};
+
+/// Scans read one at a time while their network inputs are built (only those stay in memory).
+struct ScanSource {
+  std::size_t size = 0;
+  int rows = 64, columns = 2048;  ///< the range image of the sensor
+  /// Scan k of `size`; nullopt skips it (no labels).
+  std::function<std::optional<LabelledScan>(std::size_t k)> read;
 };
 
 /// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds.
@@ -67,10 +85,10 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
 /// `learning_rate * final_learning_rate_fraction` at the last epoch.
 double learningRateAt(const TrainConfig& config, int epoch);
 
-/// Trains on `train_sets` (label set ids of the project), validates on `val_sets`, writes the
-/// model to `out_model` and registers it in the project.
-TrainReport trainModel(store::Project& project, const std::vector<std::int64_t>& train_sets,
-                       const std::vector<std::int64_t>& val_sets, const TrainConfig& config,
-                       const std::string& out_model, const jobs::JobContext& context = {});
+/// Trains on `train`, validates on `val` (may be empty) and writes the model to `out_model`;
+/// `provenance` (where the scans came from) is recorded in the model file beside the settings.
+TrainReport trainModel(const ScanSource& train, const ScanSource& val, const TrainConfig& config,
+                       const std::string& out_model, const nlohmann::json& provenance,
+                       const jobs::JobContext& context = {});
 
 }  // namespace dynalabel::learning

@@ -7,12 +7,12 @@
 #include "core/common/error.hpp"
 #include "core/common/ordered_prefetcher.hpp"
 #include "core/common/parallel.hpp"
+#include "core/occupancy/dynamic_clusters.hpp"
 #include "core/occupancy/integrator.hpp"
 #include "core/occupancy/prepared_scan.hpp"
 #include "core/occupancy/range_choice.hpp"
 #include "core/registration/trajectory_refinement.hpp"
 #include "core/scan/sequence_with_trajectory.hpp"
-#include "core/segmentation/dynamic_clusters.hpp"
 #include "core/segmentation/ground_removal.hpp"
 #include "core/tracking/tracker.hpp"
 
@@ -27,7 +27,7 @@ struct OccupancyInput {
 /// A scan integrated in the occupancy pass, waiting for its tracks to settle.
 struct HeldScan {
   PreparedScan scan;
-  segmentation::DynamicSegmentation seg;
+  DynamicSegmentation seg;
   std::vector<std::uint8_t> occupied_before;
 };
 
@@ -164,7 +164,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
   const auto occupancy_start = std::chrono::steady_clock::now();
   OrderedPrefetcher<OccupancyInput> prepared(n, workers, lookahead, [&](std::size_t i) {
     OccupancyInput in{prepareScan(sequence, i, config_, offset), {}};
-    const segmentation::GroundParams gp(config_, i);
+    const segmentation::GroundParams gp = config_.groundParams(i);
     in.surface = segmentation::detectGroundAndCeiling(in.scan.points, in.scan.in_range,
                                                       in.scan.image, in.scan.origin, gp);
     return in;
@@ -197,7 +197,7 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
     if (tracker) occupied_before = integrator.occupiedBefore(p);
     integrator.integrate(p, Pass::Occupancy, stamp_base + scan, scan);
     const auto candidates = integrator.candidatePoints(p, scan);
-    auto seg = segmentation::segmentDynamicObjects(p, candidates, in.surface, config_);
+    auto seg = segmentDynamicObjects(p, candidates, in.surface, config_);
     std::vector<std::uint8_t> dynamic(p.points.size(), 0);
     for (std::size_t k = 0; k < p.points.size(); ++k) dynamic[k] = seg.object[k] >= 0;
     integrator.markDynamic(p, dynamic, scan);

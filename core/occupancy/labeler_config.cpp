@@ -178,4 +178,16 @@ void LabelerConfig::validate(const std::string& source) const {
           "refine_poses must be auto, always or never");
 }
 
+segmentation::GroundParams LabelerConfig::groundParams(std::uint64_t scan_seed) const {
+  segmentation::GroundParams p;
+  p.candidate_max_angle_deg = ground_candidate_max_angle_deg;
+  p.ransac_threshold_m = ground_ransac_threshold_m;
+  p.ransac_iterations = ground_ransac_iterations;
+  p.max_slope_deg = ground_max_slope_deg;
+  p.ceiling_min_height_m = ceiling_min_height_m;
+  p.ceiling_min_azimuth_deg = ceiling_min_azimuth_deg;
+  p.seed = scan_seed;
+  return p;
+}
+
 }  // namespace dynalabel::occupancy

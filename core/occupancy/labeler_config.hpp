@@ -5,6 +5,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/segmentation/ground_removal.hpp"
+
 namespace dynalabel::occupancy {
 
 struct LabelerConfig {
@@ -83,6 +85,8 @@ struct LabelerConfig {
   static LabelerConfig fromJson(const nlohmann::json& j, const std::string& source);
   /// Throws Error when a value is out of its meaningful range.
   void validate(const std::string& source) const;
+  /// The ground and ceiling part, with the RANSAC seed of one scan.
+  segmentation::GroundParams groundParams(std::uint64_t scan_seed) const;
 };
 
 }  // namespace dynalabel::occupancy

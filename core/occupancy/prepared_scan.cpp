@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
-#include "core/geometry/deskew.hpp"
+#include "core/geometry/voxel_key.hpp"
+#include "core/scan/scan_in_world.hpp"
 
 namespace dynalabel::occupancy {
 namespace {
@@ -16,13 +17,7 @@ std::vector<std::int32_t> closestPerVoxel(const std::vector<VoxelIndex>& voxel,
   std::size_t capacity = 1;
   while (capacity < 2 * voxel.size() + 16) capacity <<= 1;
   std::vector<std::int32_t> slot(capacity, -1);
-  auto hash = [](const VoxelIndex& v) {
-    std::uint64_t h = static_cast<std::uint32_t>(v.x()) * 73856093ULL ^
-                      static_cast<std::uint32_t>(v.y()) * 19349663ULL ^
-                      static_cast<std::uint32_t>(v.z()) * 83492791ULL;
-    h ^= h >> 29;
-    return static_cast<std::size_t>(h * 0x9E3779B97F4A7C15ULL >> 17);
-  };
+  auto hash = [](const VoxelIndex& v) { return static_cast<std::size_t>(mixKey(voxelKey(v))); };
   const std::size_t mask = capacity - 1;
   for (std::size_t i = 0; i < voxel.size(); ++i) {
     if (!use[i]) continue;
@@ -53,25 +48,13 @@ PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const Labe
     fail("the labeller's maximum range is not set (0 means: choose it, see chooseMaxRange)");
   PreparedScan p;
   p.index = index;
-  p.scan = sequence.readScan(index);
-  Scan& scan = p.scan;
-  if (config.deskew) {
-    try {
-      deskew(scan, sequence.trajectory());
-    } catch (const Error& e) {
-      fail("scan " + std::to_string(index) + ": " + e.what());
-    }
-  }
+  ScanInWorld in_world = readScanInWorld(sequence, index, grid_offset, config.deskew);
+  p.scan = std::move(in_world.scan);
+  p.image = std::move(in_world.image);
+  p.origin = in_world.origin;
+  p.points = std::move(in_world.points);
+  const Scan& scan = p.scan;
   const std::size_t n = scan.size();
-  const SensorModel& sensor = sequence.sensor();
-  p.image = RangeImage::fromScan(scan, sensor.rings, sensor.columns);
-
-  Pose to_grid = scan.pose;
-  to_grid.translation() -= grid_offset;
-  const Eigen::Matrix3f rotation = to_grid.linear().cast<float>();
-  const Eigen::Vector3f translation = to_grid.translation().cast<float>();
-  p.origin = translation;
-  p.points.resize(n);
   p.range.resize(n);
   p.in_range.assign(n, 0);
   p.voxel.assign(n, VoxelIndex::Zero());
@@ -82,13 +65,9 @@ PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const Labe
   for (std::size_t i = 0; i < n; ++i) {
     const float r = scan.hasReturn(i) ? scan.range(i) : 0.0f;
     p.range[i] = r;
-    p.points[i] = rotation * scan.xyz[i] + translation;
     if (r >= min_r && r <= max_r) {
       p.in_range[i] = 1;
-      const Eigen::Vector3f q = p.points[i] * inv_voxel;
-      p.voxel[i] =
-          VoxelIndex(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
-                     static_cast<int>(std::floor(q.z())));
+      p.voxel[i] = voxelOf(p.points[i], inv_voxel);
     } else if (r > max_r) {
       beyond[i] = 1;
     }
@@ -107,10 +86,7 @@ PreparedScan prepareScan(const Sequence& sequence, std::size_t index, const Labe
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (!beyond[i]) continue;
-    const Eigen::Vector3f q = clearingEnd(i) * inv_voxel;
-    cut_voxel[i] =
-        VoxelIndex(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
-                   static_cast<int>(std::floor(q.z())));
+    cut_voxel[i] = voxelOf(clearingEnd(i), inv_voxel);
   }
   for (std::int32_t i : closestPerVoxel(cut_voxel, cut_range, beyond))
     p.clearing_ends.push_back(clearingEnd(static_cast<std::size_t>(i)));

@@ -5,10 +5,7 @@
 namespace dynalabel::occupancy {
 namespace {
 std::size_t hashKey(std::uint64_t key) {
-  key ^= key >> 33;
-  key *= 0xff51afd7ed558ccdULL;
-  key ^= key >> 33;
-  return static_cast<std::size_t>(key);
+  return static_cast<std::size_t>(mixKey(key));
 }
 }  // namespace
 

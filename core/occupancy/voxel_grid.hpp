@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/voxel_key.hpp"
+
 namespace dynalabel::occupancy {
 
 enum class VoxelState : std::uint8_t { Unobserved = 0, Free = 1, Occupied = 2 };
@@ -61,9 +63,7 @@ class VoxelGrid {
   VoxelGrid& operator=(const VoxelGrid&) = delete;
 
   double voxelSize() const { return voxel_size_; }
-  VoxelIndex indexOf(const Eigen::Vector3f& p) const {
-    return {floorDiv(p.x()), floorDiv(p.y()), floorDiv(p.z())};
-  }
+  VoxelIndex indexOf(const Eigen::Vector3f& p) const { return voxelOf(p, inv_voxel_size_); }
 
   /// The voxel, allocating its block when needed. Inline: the integrator's innermost call.
   Voxel& at(const VoxelIndex& v) {
@@ -86,13 +86,7 @@ class VoxelGrid {
   struct Block {
     Voxel voxels[kBlockVoxels];
   };
-  int floorDiv(float x) const { return static_cast<int>(std::floor(x * inv_voxel_size_)); }
-  static std::uint64_t blockKey(int bx, int by, int bz) {
-    constexpr std::uint64_t kMask = (1u << 21) - 1;
-    return ((static_cast<std::uint64_t>(bx) & kMask) << 42) |
-           ((static_cast<std::uint64_t>(by) & kMask) << 21) |
-           (static_cast<std::uint64_t>(bz) & kMask);
-  }
+  static std::uint64_t blockKey(int bx, int by, int bz) { return voxelKey(bx, by, bz); }
   static std::size_t voxelOffset(const VoxelIndex& v) {
     constexpr int m = kBlockSide - 1;
     return static_cast<std::size_t>(((v.x() & m) << (2 * kBlockBits)) |

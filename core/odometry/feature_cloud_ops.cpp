@@ -23,15 +23,4 @@ std::vector<Eigen::Vector3f> undistort(const FeatureCloud& cloud, const Pose& sw
   return out;
 }
 
-std::vector<std::uint32_t> voxelFilterIndices(const std::vector<Eigen::Vector3f>& points,
-                                              float voxel_m) {
-  std::unordered_set<std::uint64_t> seen;
-  seen.reserve(points.size());
-  std::vector<std::uint32_t> kept;
-  const float inv = 1.0f / voxel_m;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (seen.insert(voxelKey(points[i], inv)).second) kept.push_back(static_cast<std::uint32_t>(i));
-  return kept;
-}
-
 }  // namespace dynalabel::odometry

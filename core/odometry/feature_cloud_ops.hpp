@@ -16,8 +16,4 @@ namespace dynalabel::odometry {
 std::vector<Eigen::Vector3f> undistort(const FeatureCloud& cloud, const Pose& sweep_motion,
                                        double period_s);
 
-/// Keeps the first point in each voxel of side `voxel_m`; returns the kept indices.
-std::vector<std::uint32_t> voxelFilterIndices(const std::vector<Eigen::Vector3f>& points,
-                                              float voxel_m);
-
 }  // namespace dynalabel::odometry

@@ -1,17 +1,12 @@
 #include "core/odometry/loam.hpp"
 
+#include "core/geometry/voxel_filter.hpp"
 #include "core/odometry/feature_cloud_ops.hpp"
 
 namespace dynalabel::odometry {
 namespace {
 
 constexpr int kFirstStepRounds = 4;
-
-std::vector<Eigen::Vector3f> thinned(const std::vector<Eigen::Vector3f>& points, float voxel) {
-  std::vector<Eigen::Vector3f> out;
-  for (const auto i : voxelFilterIndices(points, voxel)) out.push_back(points[i]);
-  return out;
-}
 
 std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& points,
                                          const Pose& pose) {
@@ -118,15 +113,15 @@ ScanToScanResult Loam::matchFirstStep(const ScanFeatures& features, double perio
 void Loam::addToMap(const std::vector<Eigen::Vector3f>& edges,
                     const std::vector<Eigen::Vector3f>& planes, const Pose& pose) {
   const auto& cfg = config_.scan_to_map;
-  map_.addEdges(transformed(thinned(edges, cfg.edge_voxel_m), pose));
-  map_.addPlanes(transformed(thinned(planes, cfg.plane_voxel_m), pose));
+  map_.addEdges(transformed(voxelDownsample(edges, cfg.edge_voxel_m), pose));
+  map_.addPlanes(transformed(voxelDownsample(planes, cfg.plane_voxel_m), pose));
 }
 
 void Loam::mapScan(const std::vector<Eigen::Vector3f>& edges,
                    const std::vector<Eigen::Vector3f>& planes, LoamStep& step) {
   const auto& cfg = config_.scan_to_map;
-  const auto map_edges = thinned(edges, cfg.edge_voxel_m);
-  const auto map_planes = thinned(planes, cfg.plane_voxel_m);
+  const auto map_edges = voxelDownsample(edges, cfg.edge_voxel_m);
+  const auto map_planes = voxelDownsample(planes, cfg.plane_voxel_m);
   if (map_.edgeCount() + map_.planeCount() > 0) {
     map_.prepareLocal(step.pose.translation().cast<float>(), cfg.local_radius_m);
     const ScanToMapResult r = matchScanToMap(map_edges, map_planes, map_, step.pose, cfg);

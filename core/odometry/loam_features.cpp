@@ -1,6 +1,6 @@
 #include "core/odometry/loam_features.hpp"
 
-#include "core/geometry/voxel_key.hpp"
+#include "core/geometry/voxel_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -230,8 +230,7 @@ ScanFeatures extractFeatures(const Scan& scan, const FeatureConfig& config,
   }
   RingExtractor extractor(scan, config, dynamic, out);
   std::vector<std::uint32_t> less_flat;  // ring positions of this ring's planar candidates
-  std::unordered_set<std::uint64_t> voxels;
-  const float inv_voxel = 1.0f / config.less_flat_voxel_m;
+  VoxelFilter less_flat_filter(static_cast<float>(config.less_flat_voxel_m));
   for (Ring& ring : rings) {
     std::stable_sort(ring.index.begin(), ring.index.end(), [&](std::uint32_t a, std::uint32_t b) {
       return scan.column[a] < scan.column[b];
@@ -248,7 +247,7 @@ ScanFeatures extractFeatures(const Scan& scan, const FeatureConfig& config,
         }
         continue;
       }
-      if (voxels.insert(voxelKey(scan.xyz[p], inv_voxel)).second)
+      if (less_flat_filter.admit(scan.xyz[p]))
         out.less_flat.add(scan.xyz[p], scan.time[p], scan.ring[p]);
     }
   }

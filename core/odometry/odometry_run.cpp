@@ -8,7 +8,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/ordered_prefetcher.hpp"
-#include "core/geometry/deskew.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/scan/sweep_coverage.hpp"
 
 namespace dynalabel::odometry {

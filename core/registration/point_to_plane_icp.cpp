@@ -113,15 +113,4 @@ IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const Pl
   return result;
 }
 
-std::vector<Eigen::Vector3f> voxelDownsample(const std::vector<Eigen::Vector3f>& points,
-                                             float voxel) {
-  std::unordered_set<std::uint64_t> seen;
-  seen.reserve(points.size());
-  std::vector<Eigen::Vector3f> out;
-  const float inv = 1.0f / voxel;
-  for (const auto& p : points)
-    if (seen.insert(voxelKey(p, inv)).second) out.push_back(p);
-  return out;
-}
-
 }  // namespace dynalabel::registration

@@ -52,8 +52,4 @@ struct IcpResult {
 IcpResult alignPointToPlane(const std::vector<Eigen::Vector3f>& source, const PlanarTarget& target,
                             const Pose& initial, const IcpOptions& options = {});
 
-/// Keeps one point per voxel of side `voxel` (the first seen), for fast registration.
-std::vector<Eigen::Vector3f> voxelDownsample(const std::vector<Eigen::Vector3f>& points,
-                                             float voxel);
-
 }  // namespace dynalabel::registration

@@ -10,8 +10,9 @@
 
 #include "core/common/error.hpp"
 #include "core/common/parallel.hpp"
-#include "core/geometry/deskew.hpp"
+#include "core/geometry/voxel_filter.hpp"
 #include "core/registration/point_to_plane_icp.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/scan/sequence_with_trajectory.hpp"
 
 namespace dynalabel::registration {

@@ -7,32 +7,22 @@
 
 #include <Eigen/Core>
 
-#include "core/occupancy/labeler_config.hpp"
 #include "core/scan/range_image.hpp"
 
 namespace dynalabel::segmentation {
 
 enum class Surface : std::uint8_t { None = 0, Ground = 1, Ceiling = 2 };
 
-/// The ground and ceiling part of the labeler's config (defaults and meaning are its own).
+/// Ground and ceiling parameters; the defaults are the paper's (the labeller's config carries
+/// the same ones, see LabelerConfig::groundParams).
 struct GroundParams {
-  double candidate_max_angle_deg;
-  double ransac_threshold_m;
-  int ransac_iterations;
-  double max_slope_deg;
-  double ceiling_min_height_m;     ///< above the ground plane, measured under the sensor
-  double ceiling_min_azimuth_deg;  ///< azimuth range the ceiling's RANSAC inliers span
-  std::uint64_t seed;              ///< RANSAC randomness, fixed per scan for determinism
-
-  GroundParams() : GroundParams(occupancy::LabelerConfig{}, 0) {}
-  GroundParams(const occupancy::LabelerConfig& config, std::uint64_t scan_seed)
-      : candidate_max_angle_deg(config.ground_candidate_max_angle_deg),
-        ransac_threshold_m(config.ground_ransac_threshold_m),
-        ransac_iterations(config.ground_ransac_iterations),
-        max_slope_deg(config.ground_max_slope_deg),
-        ceiling_min_height_m(config.ceiling_min_height_m),
-        ceiling_min_azimuth_deg(config.ceiling_min_azimuth_deg),
-        seed(scan_seed) {}
+  double candidate_max_angle_deg = 30.0;
+  double ransac_threshold_m = 0.25;
+  int ransac_iterations = 100;
+  double max_slope_deg = 10.0;
+  double ceiling_min_height_m = 0.0;     ///< above the ground plane, measured under the sensor
+  double ceiling_min_azimuth_deg = 0.0;  ///< azimuth range the ceiling's RANSAC inliers span
+  std::uint64_t seed = 0;                ///< RANSAC randomness, fixed per scan for determinism
 };
 
 /// `points` in a gravity-aligned frame (z up), `origin` the sensor position in it; only points

@@ -2,7 +2,10 @@
 // The project file (*.dlproj, SQLite): sequences by reference, every label set and its labels,
 // the journal of manual edits (undo/redo across restarts), reviews, metrics, trajectories and
 // jobs. One Project per thread; WAL mode lets a background job and the UI write concurrently.
-// Every user action is one transaction: a committed edit survives a crash.
+// Every user action is one transaction: a committed edit survives a crash. The implementation
+// is split by concept: project.cpp (file, sequences), project_label_sets.cpp (sets, labels,
+// flags), project_journal.cpp (edits, undo, redo), project_reviews.cpp (reviews, metrics),
+// project_runs.cpp (trajectories, jobs, models).
 #include <cstdint>
 #include <optional>
 #include <string>

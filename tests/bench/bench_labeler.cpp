@@ -4,8 +4,8 @@
 // deskewing the scans alone, so the ratio shows what the method itself costs.
 #include <benchmark/benchmark.h>
 
-#include "core/geometry/deskew.hpp"
 #include "core/occupancy/labeler.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/sim/lidar_simulator.hpp"
 #include "core/sim/world.hpp"
 

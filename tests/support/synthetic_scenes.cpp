@@ -1,7 +1,7 @@
 #include "tests/support/synthetic_scenes.hpp"
 
 #include "core/occupancy/labeler.hpp"
-#include "core/segmentation/dynamic_clusters.hpp"
+#include "core/segmentation/point_flags.hpp"
 
 namespace dynalabel::test {
 

@@ -8,3 +8,9 @@ set_tests_properties(gui PROPERTIES LABELS ui TIMEOUT 900
 add_test(NAME german_translation_complete
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/translation_complete.sh ${PROJECT_SOURCE_DIR}/translations/dynalabel_de.ts)
 set_tests_properties(german_translation_complete PROPERTIES LABELS ui)
+
+# One action through the CLI and through the GUI's job: the same stored results.
+add_executable(test_shared_actions test_shared_actions.cpp)
+target_link_libraries(test_shared_actions PRIVATE dynalabel_ui dynalabel_test_support GTest::gtest_main)
+dynalabel_set_warnings(test_shared_actions)
+gtest_discover_tests(test_shared_actions DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)

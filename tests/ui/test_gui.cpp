@@ -15,6 +15,7 @@
 #include <QtTest>
 
 #include "core/scan/label_table.hpp"
+#include "core/scan/sequence.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/dialogs/train_dialog.hpp"
 #include "ui/jobs/job_runner.hpp"
@@ -22,6 +23,7 @@
 #include "ui/panels/review_dock.hpp"
 #include "ui/panels/trajectory_dock.hpp"
 #include "ui/session/project_session.hpp"
+#include "ui/session/scan_cache.hpp"
 #include "ui/translations.hpp"
 #include "ui/views/point_cloud_view.hpp"
 
@@ -364,6 +366,30 @@ class GuiTest : public QObject {
     QCOMPARE(installTranslation(*qApp, "en"), QString("en"));
     MainWindow english;
     QCOMPARE(english.menuBar()->actions().first()->text(), QString("&File"));
+  }
+
+  void aScanThePosesDoNotCoverIsShownAndSaidSo() {
+    // Three scans 0.1 s apart; the middle one claims points 2 s into its sweep, far past the
+    // poses (even extended by a sweep): it cannot be deskewed.
+    std::vector<Scan> scans(3);
+    for (std::size_t k = 0; k < scans.size(); ++k) {
+      Scan& s = scans[k];
+      s.stamp_ns = static_cast<std::int64_t>(k) * 100'000'000;
+      s.pose = Pose::Identity();
+      s.pose.translation().x() = 0.1 * static_cast<double>(k);
+      s.resize(2);
+      s.xyz = {{5.0f, 0.0f, 0.0f}, {0.0f, 5.0f, 0.0f}};
+      s.time = {0.0f, k == 1 ? 2.0f : 0.05f};
+      s.ring = {10, 10};
+      s.column = {0, 512};
+    }
+    auto sequence = std::make_shared<InMemorySequence>(SensorModel::os1_64(), scans);
+    ScanCache cache(sequence);
+    QVERIFY(cache.get(0)->deskew_problem.empty());
+    const auto shown = cache.get(1);
+    QCOMPARE(shown->scan.size(), std::size_t{2});  // shown, as recorded
+    QVERIFY2(QString::fromStdString(shown->deskew_problem).contains("scan 1"),
+             shown->deskew_problem.c_str());
   }
 
   void cleanupTestCase() {

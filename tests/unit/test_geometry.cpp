@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.hpp"
-#include "core/geometry/deskew.hpp"
 #include "core/geometry/pose.hpp"
 #include "core/geometry/trajectory.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/scan/scan.hpp"
 
 namespace dynalabel {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <nanoflann.hpp>
 
-#include "core/geometry/deskew.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/scan/range_image.hpp"
 #include "core/scan/sequence.hpp"
 #include "tests/support/test_support.hpp"

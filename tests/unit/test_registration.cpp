@@ -1,6 +1,7 @@
 // Point-to-plane ICP and the pose refinement that makes recorded poses consistent with scans.
 #include <gtest/gtest.h>
 
+#include "core/geometry/voxel_filter.hpp"
 #include "core/registration/point_to_plane_icp.hpp"
 #include "core/registration/trajectory_refinement.hpp"
 #include "core/scan/sequence.hpp"

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/occupancy/dynamic_clusters.hpp"
 #include "core/occupancy/prepared_scan.hpp"
 #include "core/scan/range_image.hpp"
-#include "core/segmentation/dynamic_clusters.hpp"
 #include "core/segmentation/euclidean_clustering.hpp"
 #include "core/segmentation/ground_removal.hpp"
 #include "core/segmentation/range_image_clustering.hpp"
@@ -188,7 +188,7 @@ TEST(ClusterValidation, NeedsMostPointsToBeCandidatesAndAMinimumSize) {
   }
   occupancy::LabelerConfig config;
   config.min_cluster_points = 5;
-  const auto seg = segmentDynamicObjects(p, candidates, surface, config);
+  const auto seg = occupancy::segmentDynamicObjects(p, candidates, surface, config);
   std::size_t front_dynamic = 0, back_dynamic = 0, tiny_dynamic = 0;
   for (std::size_t i = 0; i < p.points.size(); ++i) {
     if (seg.object[i] < 0) continue;
@@ -230,7 +230,7 @@ TEST(ClusterValidation, GroundJoinsAClusterOnlyWhereItsVoxelIsACandidate) {
   auto groundInObject = [&](bool needs_candidate, bool candidate) {
     occupancy::LabelerConfig config;
     config.surface_border_needs_candidate = needs_candidate;
-    const auto seg = segmentDynamicObjects(p, candidates, surface, config);
+    const auto seg = occupancy::segmentDynamicObjects(p, candidates, surface, config);
     std::size_t n = 0;
     for (std::size_t i = 0; i < p.points.size(); ++i)
       n += surface[i] == Surface::Ground && seg.object[i] >= 0 && candidates[i] == candidate;
@@ -239,6 +239,21 @@ TEST(ClusterValidation, GroundJoinsAClusterOnlyWhereItsVoxelIsACandidate) {
   EXPECT_GT(groundInObject(true, true), 0u) << "the feet join";
   EXPECT_EQ(groundInObject(true, false), 0u) << "plain ground does not";
   EXPECT_GT(groundInObject(false, false), 0u) << "the paper's rule lets any border ground join";
+}
+
+TEST(GroundParams, TheLabelersDefaultsAreThePapersGroundParameters) {
+  const GroundParams paper;
+  occupancy::LabelerConfig config;
+  const GroundParams from_config = config.groundParams(7);
+  EXPECT_EQ(from_config.candidate_max_angle_deg, paper.candidate_max_angle_deg);
+  EXPECT_EQ(from_config.ransac_threshold_m, paper.ransac_threshold_m);
+  EXPECT_EQ(from_config.ransac_iterations, paper.ransac_iterations);
+  EXPECT_EQ(from_config.max_slope_deg, paper.max_slope_deg);
+  EXPECT_EQ(from_config.ceiling_min_height_m, paper.ceiling_min_height_m);
+  EXPECT_EQ(from_config.ceiling_min_azimuth_deg, paper.ceiling_min_azimuth_deg);
+  EXPECT_EQ(from_config.seed, 7u);
+  config.ground_max_slope_deg = 12.0;
+  EXPECT_EQ(config.groundParams(0).max_slope_deg, 12.0) << "the config's value is passed on";
 }
 
 }  // namespace

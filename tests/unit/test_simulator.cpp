@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/geometry/deskew.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/sim/lidar_simulator.hpp"
 #include "core/sim/primitives.hpp"

@@ -67,13 +67,13 @@ ExportDialog::ExportDialog(ProjectSession& session, QWidget* parent) : QDialog(p
   form->addRow(buttons);
 }
 
-exporter::ExportOptions ExportDialog::options() const {
-  exporter::ExportOptions o;
+pipeline::ExportOptions ExportDialog::options() const {
+  pipeline::ExportOptions o;
   o.out_dir = folder_->text().toStdString();
-  o.format = exporter::parseFormat(format_->currentData().toString().toStdString());
+  o.format = pipeline::parseFormat(format_->currentData().toString().toStdString());
   if (set_->currentData().toLongLong() > 0) o.label_set = set_->currentData().toLongLong();
   o.only_accepted = accepted_->isChecked();
-  o.split = exporter::parseSplit(split_->currentData().toString().toStdString());
+  o.split = pipeline::parseSplit(split_->currentData().toString().toStdString());
   o.min_range_m = min_range_->value();
   if (max_range_->value() > 0.0) o.max_range_m = max_range_->value();
   o.force = force_->isChecked();

@@ -2,7 +2,7 @@
 // Options of a curated dataset export (format, label set, accepted scans only, split, range).
 #include <QDialog>
 
-#include "core/export/dataset_export.hpp"
+#include "core/pipeline/dataset_export.hpp"
 
 class QComboBox;
 class QCheckBox;
@@ -17,7 +17,7 @@ class ExportDialog : public QDialog {
   Q_OBJECT
  public:
   ExportDialog(ProjectSession& session, QWidget* parent = nullptr);
-  exporter::ExportOptions options() const;
+  pipeline::ExportOptions options() const;
 
  private:
   QComboBox* format_ = nullptr;

@@ -9,10 +9,10 @@
 #include <QString>
 
 #include "core/evaluation/segmentation_metrics.hpp"
-#include "core/export/dataset_export.hpp"
 #include "core/learning/predictor_options.hpp"
 #include "core/learning/trainer.hpp"
 #include "core/occupancy/labeler_config.hpp"
+#include "core/pipeline/dataset_export.hpp"
 #include "ui/jobs/job_runner.hpp"
 
 namespace dynalabel::ui {
@@ -23,7 +23,7 @@ JobRunner::Work labelerJob(const QString& project, std::int64_t sequence_id,
 /// Computes and stores IoU/precision/recall of `pred` against `truth`.
 JobRunner::Work evaluationJob(const QString& project, std::int64_t pred, std::int64_t truth,
                               const evaluation::EvalOptions& options);
-JobRunner::Work exportJob(const QString& project, const exporter::ExportOptions& options);
+JobRunner::Work exportJob(const QString& project, const pipeline::ExportOptions& options);
 /// Trains 3D-MiniNet on label sets of the project and registers the model.
 JobRunner::Work trainJob(const QString& project, std::vector<std::int64_t> train_sets,
                          std::vector<std::int64_t> val_sets, const learning::TrainConfig& config,

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 
 #include "core/common/error.hpp"
+#include "core/pipeline/import_sequence.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/session/edit_command.hpp"
 
@@ -50,14 +51,16 @@ QString ProjectSession::projectPath() const {
 std::int64_t ProjectSession::addSequence(const QString& path, const QString& location,
                                          bool import_labels) {
   const auto sequence = openSequence(path.toStdString());
-  const std::int64_t id = project_->addSequence(*sequence, location.toStdString());
-  if (import_labels && sequence->info().labelled_scans > 0 && project_->labelSets(id).empty()) {
-    const auto set =
-        project_->createLabelSet(id, store::LabelSetKind::GroundTruth, "ground truth", "import",
-                                 "{\"imported_from\":\"" + sequence->info().path + "\"}");
-    for (std::size_t i = 0; i < sequence->size(); ++i)
-      if (auto l = sequence->readLabels(i)) project_->storeLabels(set, i, *l);
+  // Its own labels become the ground truth when the project knows nothing of it yet.
+  const auto known = project_->findSequence(sequence->info().path);
+  std::optional<pipeline::ImportedLabels> labels;
+  if (import_labels && sequence->info().labelled_scans > 0 &&
+      (!known || project_->labelSets(known->id).empty())) {
+    labels.emplace();
+    labels->name = "ground truth";
   }
+  const std::int64_t id =
+      pipeline::importSequence(*project_, *sequence, location.toStdString(), labels).sequence_id;
   selectSequence(id);
   return id;
 }
@@ -126,6 +129,10 @@ void ProjectSession::setScan(std::size_t index) {
   loadLabels();
   cache_->prefetch(index);
   emit scanChanged(index);
+  if (!scan_->deskew_problem.empty())
+    emit scanWarning(tr("Scan %1 is shown as recorded, not deskewed: %2")
+                         .arg(index)
+                         .arg(QString::fromStdString(scan_->deskew_problem)));
   emit labelsChanged();
 }
 

@@ -87,6 +87,8 @@ class ProjectSession : public QObject {
   void filtersChanged();
   void targetLabelChanged();
   void errorOccurred(const QString& message);
+  /// Something about the shown scan the user should know (not an error: the scan is shown).
+  void scanWarning(const QString& message);
 
  private:
   void loadLabels();

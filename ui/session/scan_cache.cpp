@@ -3,7 +3,8 @@
 #include <QThreadPool>
 #include <QtConcurrent>
 
-#include "core/geometry/deskew.hpp"
+#include "core/common/error.hpp"
+#include "core/scan/scan_in_world.hpp"
 
 namespace dynalabel::ui {
 
@@ -23,23 +24,19 @@ ScanCache::~ScanCache() {
 std::shared_ptr<ScanData> ScanCache::load(std::size_t index) const {
   auto d = std::make_shared<ScanData>();
   d->index = index;
-  d->scan = sequence_->readScan(index);
-  if (!sequence_->trajectory().empty()) {
-    try {
-      deskew(d->scan, sequence_->trajectory());
-    } catch (const std::exception&) {
-      // Shown as recorded when the poses do not cover the sweep.
-    }
+  const bool has_poses = !sequence_->trajectory().empty();
+  ScanInWorld in_world;
+  try {
+    in_world = readScanInWorld(*sequence_, index, origin_, has_poses);
+  } catch (const Error& e) {
+    // Shown as recorded, and said so, when the poses do not cover the sweep.
+    d->deskew_problem = e.what();
+    in_world = readScanInWorld(*sequence_, index, origin_, false);
   }
-  const SensorModel& sensor = sequence_->sensor();
-  d->image = RangeImage::fromScan(d->scan, sensor.rings, sensor.columns);
-  Pose to_world = d->scan.pose;
-  to_world.translation() -= origin_;
-  const Eigen::Matrix3f r = to_world.linear().cast<float>();
-  const Eigen::Vector3f t = to_world.translation().cast<float>();
-  d->sensor = t;
-  d->world.resize(d->scan.size());
-  for (std::size_t i = 0; i < d->scan.size(); ++i) d->world[i] = r * d->scan.xyz[i] + t;
+  d->scan = std::move(in_world.scan);
+  d->image = std::move(in_world.image);
+  d->sensor = in_world.origin;
+  d->world = std::move(in_world.points);
   return d;
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <string>
 
 #include <QObject>
 #include <QThreadPool>
@@ -22,6 +23,8 @@ struct ScanData {
   RangeImage image;
   std::vector<Eigen::Vector3f> world;  ///< world frame (relative to the sequence's first pose)
   Eigen::Vector3f sensor = Eigen::Vector3f::Zero();  ///< sensor position in that frame
+  /// Why the scan is shown as recorded, not deskewed (empty when it is deskewed or has no poses).
+  std::string deskew_problem;
 };
 
 class ScanCache : public QObject {

@@ -1,7 +1,7 @@
 #include "ui/views/cluster_pick.hpp"
 
-#include "core/segmentation/dynamic_clusters.hpp"
 #include "core/segmentation/ground_removal.hpp"
+#include "core/segmentation/point_flags.hpp"
 #include "core/segmentation/range_image_clustering.hpp"
 
 namespace dynalabel::ui {
@@ -22,8 +22,8 @@ std::vector<std::uint32_t> pickCluster(const ScanData& data, const std::vector<s
           (flags[i] & (segmentation::flag::kGround | segmentation::flag::kCeiling)) ? 1 : 0;
   } else {
     // No labeler diagnostics for this set: find ground and ceiling here.
-    const auto surface = segmentation::detectGroundAndCeiling(
-        data.world, usable, data.image, data.sensor, segmentation::GroundParams(config, 0));
+    const auto surface = segmentation::detectGroundAndCeiling(data.world, usable, data.image,
+                                                              data.sensor, config.groundParams(0));
     for (std::size_t i = 0; i < n; ++i) no_growth[i] = surface[i] != segmentation::Surface::None;
   }
   const auto cluster = segmentation::growClustersFromSeeds(

@@ -24,7 +24,7 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "core/geometry/voxel_key.hpp"
+#include "core/geometry/voxel_filter.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/views/cluster_pick.hpp"
@@ -289,14 +289,9 @@ void PointCloudView::buildAggregate() {
   setPoints(cloud_, pts, colors_);
   // Level of detail: one point per voxel, the voxel grown until the budget holds.
   float voxel = 0.05f;
-  std::vector<std::size_t> keep;
+  std::vector<std::uint32_t> keep;
   do {
-    keep.clear();
-    std::unordered_set<std::uint64_t> seen;
-    const float inv = 1.0f / voxel;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (seen.insert(voxelKey(pts[i], inv)).second) keep.push_back(i);
-    }
+    keep = firstPointPerVoxel(pts, voxel);
     voxel *= 1.5f;
   } while (keep.size() > kLodBudget);
   std::vector<Eigen::Vector3f> lod_pts;

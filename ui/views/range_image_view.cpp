@@ -7,7 +7,7 @@
 #include <QWheelEvent>
 #include <cmath>
 
-#include "core/segmentation/dynamic_clusters.hpp"
+#include "core/segmentation/point_flags.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/views/cluster_pick.hpp"

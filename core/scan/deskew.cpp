@@ -1,4 +1,4 @@
-#include "core/geometry/deskew.hpp"
+#include "core/scan/deskew.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,19 +8,9 @@
 #include "core/occupancy/labeler_config.hpp"
 #include "core/occupancy/prepared_scan.hpp"
 #include "core/segmentation/ground_removal.hpp"
+#include "core/segmentation/point_flags.hpp"
 
-namespace dynalabel::segmentation {
-
-/// Per-point diagnostics, also shown in the GUI.
-namespace flag {
-inline constexpr std::uint8_t kCandidate = 1;  ///< candidate after ground removal
-inline constexpr std::uint8_t kGround = 2;
-inline constexpr std::uint8_t kCeiling = 4;
-inline constexpr std::uint8_t kSeed = 8;       ///< in a seed cluster of the first stage
-inline constexpr std::uint8_t kRejected = 16;  ///< in a grown cluster that failed validation
-inline constexpr std::uint8_t kDynamic = 32;
-inline constexpr std::uint8_t kTracked = 64;  ///< moving through a track, not a validation
-}  // namespace flag
+namespace dynalabel::occupancy {
 
 struct DynamicSegmentation {
   std::vector<std::uint8_t> flags;   ///< per point
@@ -36,9 +26,9 @@ struct DynamicSegmentation {
   std::vector<std::vector<std::int32_t>> objectPoints() const;
 };
 
-DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& scan,
+DynamicSegmentation segmentDynamicObjects(const PreparedScan& scan,
                                           const std::vector<std::uint8_t>& candidates,
-                                          const std::vector<Surface>& surface,
-                                          const occupancy::LabelerConfig& config);
+                                          const std::vector<segmentation::Surface>& surface,
+                                          const LabelerConfig& config);
 
-}  // namespace dynalabel::segmentation
+}  // namespace dynalabel::occupancy

@@ -1,14 +1,16 @@
-#include "core/segmentation/dynamic_clusters.hpp"
+#include "core/occupancy/dynamic_clusters.hpp"
 
 #include "core/segmentation/euclidean_clustering.hpp"
 #include "core/segmentation/range_image_clustering.hpp"
 
-namespace dynalabel::segmentation {
+namespace dynalabel::occupancy {
+using segmentation::Surface;
+namespace flag = segmentation::flag;
 
-DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& p,
+DynamicSegmentation segmentDynamicObjects(const PreparedScan& p,
                                           const std::vector<std::uint8_t>& candidates,
                                           const std::vector<Surface>& surface,
-                                          const occupancy::LabelerConfig& config) {
+                                          const LabelerConfig& config) {
   const std::size_t n = p.points.size();
   DynamicSegmentation out;
   out.flags.assign(n, 0);
@@ -30,8 +32,8 @@ DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& p,
     }
   }
   // Stage 1: euclidean clusters of candidates; those wider than the minimum diameter seed.
-  const auto ids = euclideanClusters(p.points, candidate_points,
-                                     static_cast<float>(config.candidate_cluster_radius_m));
+  const auto ids = segmentation::euclideanClusters(
+      p.points, candidate_points, static_cast<float>(config.candidate_cluster_radius_m));
   std::int32_t clusters = 0;
   for (auto id : ids) clusters = std::max(clusters, id + 1);
   std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(clusters));
@@ -39,7 +41,8 @@ DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& p,
     members[static_cast<std::size_t>(ids[k])].push_back(candidate_points[k]);
   std::vector<std::int32_t> seeds;
   for (const auto& m : members) {
-    if (clusterDiameter(p.points, m) <= static_cast<float>(config.min_seed_cluster_diameter_m))
+    if (segmentation::clusterDiameter(p.points, m) <=
+        static_cast<float>(config.min_seed_cluster_diameter_m))
       continue;
     for (auto i : m) {
       out.flags[static_cast<std::size_t>(i)] |= flag::kSeed;
@@ -47,9 +50,9 @@ DynamicSegmentation segmentDynamicObjects(const occupancy::PreparedScan& p,
     }
   }
   // Stage 2: their clusters in the full cloud, grown over the range image.
-  const auto grown = growClustersFromSeeds(p.scan.xyz, p.range, p.image, usable, no_growth, seeds,
-                                           static_cast<float>(config.segmentation_angle_deg),
-                                           p.scan.ring, p.scan.column);
+  const auto grown = segmentation::growClustersFromSeeds(
+      p.scan.xyz, p.range, p.image, usable, no_growth, seeds,
+      static_cast<float>(config.segmentation_angle_deg), p.scan.ring, p.scan.column);
   std::int32_t count = 0;
   for (auto g : grown) count = std::max(count, g + 1);
   std::vector<std::size_t> size(static_cast<std::size_t>(count), 0),
@@ -92,4 +95,4 @@ std::vector<std::vector<std::int32_t>> DynamicSegmentation::objectPoints() const
   return points;
 }
 
-}  // namespace dynalabel::segmentation
+}  // namespace dynalabel::occupancy

@@ -1,4 +1,4 @@
-#include "core/learning/inference.hpp"
+#include "core/pipeline/infer_sequence.hpp"
 
 #include <chrono>
 
@@ -9,11 +9,15 @@
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
-namespace dynalabel::learning {
+namespace dynalabel::pipeline {
+using learning::ModelInfo;
+using learning::Prediction;
+using learning::Predictor;
 
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
-                              const std::string& model_path, const PredictorOptions& options,
-                              const std::string& author, const jobs::JobContext& context) {
+                              const std::string& model_path,
+                              const learning::PredictorOptions& options, const std::string& author,
+                              const jobs::JobContext& context) {
   const auto sequence = openSequence(project.sequence(sequence_id).path);
   const Predictor predictor(model_path, options);
   const ModelInfo& info = predictor.info();
@@ -23,9 +27,10 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
          std::to_string(sequence->sensor().rings) + " x " +
          std::to_string(sequence->sensor().columns));
   InferenceReport report;
-  report.model_id = project.registerModel(model_path, toString(info.variant), info.training.dump());
+  report.model_id =
+      project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
   const nlohmann::json params = {
-      {"model", model_path}, {"variant", toString(info.variant)}, {"knn", options.knn}};
+      {"model", model_path}, {"variant", learning::toString(info.variant)}, {"knn", options.knn}};
   report.label_set_id =
       project.createLabelSet(sequence_id, store::LabelSetKind::Model, "3D-MiniNet", author,
                              params.dump(), std::nullopt, report.model_id);
@@ -47,4 +52,4 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
   return report;
 }
 
-}  // namespace dynalabel::learning
+}  // namespace dynalabel::pipeline

@@ -1,4 +1,4 @@
-#include "core/export/dataset_export.hpp"
+#include "core/pipeline/dataset_export.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
-namespace dynalabel::exporter {
+namespace dynalabel::pipeline {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -272,4 +272,4 @@ ExportSummary exportDataset(store::Project& project, const ExportOptions& o,
   return summary;
 }
 
-}  // namespace dynalabel::exporter
+}  // namespace dynalabel::pipeline

@@ -10,7 +10,7 @@ namespace dynalabel::store {
 class Project;
 }
 
-namespace dynalabel::learning {
+namespace dynalabel::pipeline {
 
 struct InferenceReport {
   std::int64_t label_set_id = 0;
@@ -22,7 +22,8 @@ struct InferenceReport {
 
 /// Throws Error when the model does not fit the sequence's range image size.
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
-                              const std::string& model_path, const PredictorOptions& options,
-                              const std::string& author, const jobs::JobContext& context = {});
+                              const std::string& model_path,
+                              const learning::PredictorOptions& options, const std::string& author,
+                              const jobs::JobContext& context = {});
 
-}  // namespace dynalabel::learning
+}  // namespace dynalabel::pipeline

@@ -13,7 +13,7 @@ namespace dynalabel::store {
 class Project;
 }
 
-namespace dynalabel::exporter {
+namespace dynalabel::pipeline {
 
 enum class Format { SemanticKitti, Doals, Pcd };
 enum class Split { None, LeaveOneLocationOut, Sequence };
@@ -46,4 +46,4 @@ struct ExportSummary {
 ExportSummary exportDataset(store::Project& project, const ExportOptions& options,
                             const jobs::JobContext& context = {});
 
-}  // namespace dynalabel::exporter
+}  // namespace dynalabel::pipeline

@@ -1,0 +1,83 @@
+#include "core/pipeline/train_model.hpp"
+
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+#include "core/scan/sequence.hpp"
+#include "core/store/project.hpp"
+
+namespace dynalabel::pipeline {
+namespace {
+
+struct ScanRef {
+  std::string path;
+  std::int64_t set;
+  std::size_t scan;
+};
+
+}  // namespace
+
+learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
+                                   std::size_t limit) {
+  std::vector<ScanRef> refs;
+  learning::ScanSource source;
+  for (auto set : sets) {
+    const auto sequence = project.sequence(project.labelSet(set).sequence_id);
+    for (std::size_t i = 0; i < sequence.scans; ++i) refs.push_back({sequence.path, set, i});
+  }
+  if (limit > 0 && refs.size() > limit) {
+    // Evenly spread over the sets, not the first scans of the first one.
+    std::vector<ScanRef> picked;
+    for (std::size_t k = 0; k < limit; ++k) picked.push_back(refs[k * refs.size() / limit]);
+    refs = picked;
+  }
+  // Sequences are opened once, on first use; the range image size is the sensor's.
+  auto open = std::make_shared<std::map<std::string, std::unique_ptr<Sequence>>>();
+  if (!refs.empty()) {
+    auto& first = (*open)[refs.front().path];
+    first = openSequence(refs.front().path);
+    source.rows = first->sensor().rings;
+    source.columns = first->sensor().columns;
+  }
+  source.size = refs.size();
+  source.read = [&project, refs, open](std::size_t k) -> std::optional<learning::LabelledScan> {
+    const ScanRef& ref = refs.at(k);
+    auto& sequence = (*open)[ref.path];
+    if (!sequence) sequence = openSequence(ref.path);
+    auto labels = project.loadLabels(ref.set, ref.scan);
+    if (!labels) return std::nullopt;
+    return learning::LabelledScan{sequence->readScan(ref.scan), std::move(*labels)};
+  };
+  return source;
+}
+
+learning::TrainReport trainFromProject(store::Project& project,
+                                       const std::vector<std::int64_t>& train_sets,
+                                       const std::vector<std::int64_t>& val_sets,
+                                       const learning::TrainConfig& config,
+                                       const std::string& out_model,
+                                       const jobs::JobContext& context) {
+  if (train_sets.empty()) fail("choose at least one label set to train on");
+  const auto job = project.createJob("train", config.toJson().dump());
+  project.updateJob(job, "running", 0.0, "");
+  try {
+    const auto report = learning::trainModel(
+        labelSetScans(project, train_sets, config.max_train_scans),
+        labelSetScans(project, val_sets, 0), config, out_model,
+        nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}), context);
+    project.registerModel(out_model, learning::toString(config.variant), report.model_training);
+    project.updateJob(job, "done", 1.0, "");
+    return report;
+  } catch (const Cancelled&) {
+    project.updateJob(job, "cancelled", 0.0, "");
+    throw;
+  } catch (const std::exception& e) {
+    project.updateJob(job, "failed", 0.0, "", e.what());
+    throw;
+  }
+}
+
+}  // namespace dynalabel::pipeline

@@ -1,0 +1,98 @@
+#include "core/store/project.hpp"
+
+#include "core/common/error.hpp"
+
+namespace dynalabel::store {
+
+void Project::setReview(std::int64_t sequence_id, std::size_t scan, ReviewStatus status,
+                        const std::string& reviewer, const std::string& comment) {
+  Transaction t(db_);
+  Statement q(
+      db_,
+      "INSERT INTO reviews(sequence_id, scan, status, reviewer, comment) VALUES (?1, ?2, ?3, ?4, "
+      "?5) "
+      "ON CONFLICT(sequence_id, scan) DO UPDATE SET status = ?3, reviewer = ?4, comment = ?5, "
+      "time = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')");
+  q.bind(1, sequence_id)
+      .bind(2, scan)
+      .bind(3, toString(status))
+      .bind(4, reviewer)
+      .bind(5, comment)
+      .run();
+  t.commit();
+}
+
+ReviewRecord Project::review(std::int64_t sequence_id, std::size_t scan) {
+  Statement q(db_,
+              "SELECT scan, status, reviewer, comment, time FROM reviews WHERE sequence_id = ? AND "
+              "scan = ?");
+  q.bind(1, sequence_id).bind(2, scan);
+  if (!q.step()) return {scan, ReviewStatus::Todo, "", "", ""};
+  return {static_cast<std::size_t>(q.int64(0)), parseReviewStatus(q.text(1)), q.text(2), q.text(3),
+          q.text(4)};
+}
+
+std::vector<ReviewRecord> Project::reviews(std::int64_t sequence_id) {
+  std::vector<ReviewRecord> out;
+  Statement q(db_,
+              "SELECT scan, status, reviewer, comment, time FROM reviews WHERE sequence_id = ? "
+              "ORDER BY scan");
+  q.bind(1, sequence_id);
+  while (q.step())
+    out.push_back({static_cast<std::size_t>(q.int64(0)), parseReviewStatus(q.text(1)), q.text(2),
+                   q.text(3), q.text(4)});
+  return out;
+}
+
+void Project::storeMetrics(std::int64_t pred_set, std::int64_t truth_set,
+                           const evaluation::SequenceMetrics& m, const std::string& protocol_json) {
+  requireSet(pred_set);
+  requireSet(truth_set);
+  Transaction t(db_);
+  Statement clear(db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ?");
+  clear.bind(1, pred_set).bind(2, truth_set).run();
+  Statement q(db_,
+              "INSERT INTO metrics(pred_set, truth_set, scan, iou, precision, recall, tp, fp, fn, "
+              "protocol) "
+              "VALUES (?,?,?,?,?,?,?,?,?,?)");
+  auto insert = [&](std::optional<std::int64_t> scan, const evaluation::Confusion& c) {
+    q.bind(1, pred_set)
+        .bind(2, truth_set)
+        .bind(3, scan)
+        .bind(4, c.iou())
+        .bind(5, c.precision())
+        .bind(6, c.recall());
+    q.bind(7, static_cast<std::int64_t>(c.tp))
+        .bind(8, static_cast<std::int64_t>(c.fp))
+        .bind(9, static_cast<std::int64_t>(c.fn));
+    q.bind(10, protocol_json).run();
+    q.reset();
+  };
+  for (const auto& s : m.scans) insert(static_cast<std::int64_t>(s.scan), s.confusion);
+  insert(std::nullopt, m.pooled);
+  t.commit();
+}
+
+std::vector<MetricRecord> Project::metrics(std::int64_t pred_set, std::int64_t truth_set) {
+  std::vector<MetricRecord> out;
+  Statement q(db_,
+              "SELECT scan, iou, precision, recall, tp, fp, fn, protocol, time FROM metrics "
+              "WHERE pred_set = ? AND truth_set = ? ORDER BY scan IS NULL, scan");
+  q.bind(1, pred_set).bind(2, truth_set);
+  while (q.step()) {
+    MetricRecord r;
+    if (!q.isNull(0)) r.scan = static_cast<std::size_t>(q.int64(0));
+    r.iou = q.real(1);
+    r.precision = q.real(2);
+    r.recall = q.real(3);
+    r.tp = static_cast<std::uint64_t>(q.int64(4));
+    r.fp = static_cast<std::uint64_t>(q.int64(5));
+    r.fn = static_cast<std::uint64_t>(q.int64(6));
+    r.protocol = q.text(7);
+    r.time = q.text(8);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace dynalabel::store
