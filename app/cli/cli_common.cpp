@@ -16,7 +16,8 @@ extern "C" void onInterrupt(int) {
 }
 }  // namespace
 
-ProgressPrinter::ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {
+ProgressPrinter::ProgressPrinter(bool quiet, std::string always_stage)
+    : quiet_(quiet), always_stage_(std::move(always_stage)), tty_(::isatty(STDERR_FILENO) == 1) {
   g_interrupt_token = &cancel_;
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
@@ -34,7 +35,11 @@ jobs::JobContext ProgressPrinter::context() {
 }
 
 void ProgressPrinter::print(const jobs::Progress& p) {
-  if (quiet_) return;
+  if (quiet_) {
+    if (p.stage != always_stage_) return;
+    std::fprintf(stderr, "%s %zu/%zu: %s\n", p.stage.c_str(), p.done, p.total, p.message.c_str());
+    return;
+  }
   const int decile = p.total ? static_cast<int>(10 * p.done / p.total) : 0;
   if (tty_) {
     std::fprintf(stderr, "\r%s: %zu/%zu %s\033[K", p.stage.c_str(), p.done, p.total,

@@ -14,13 +14,15 @@ namespace dynalabel::cli {
 /// and turns Ctrl-C / SIGTERM into a cancellation of the job while it lives.
 class ProgressPrinter {
  public:
-  explicit ProgressPrinter(bool quiet = false);
+  /// `quiet` (--json) prints nothing on stderr, except the progress of `always_stage`.
+  explicit ProgressPrinter(bool quiet = false, std::string always_stage = {});
   ~ProgressPrinter();
   jobs::JobContext context();
 
  private:
   void print(const jobs::Progress& p);
   bool quiet_;
+  std::string always_stage_;
   bool tty_;
   jobs::CancelToken cancel_;
   std::string last_stage_;

@@ -72,7 +72,8 @@ void addTrainCommand(CLI::App& app) {
     store::Project project(opt->project, store::Project::Mode::Open);
     learning::TrainReport report;
     {
-      ProgressPrinter progress(opt->json);
+      // The epochs' summaries reach stderr also with --json: a long run is watched.
+      ProgressPrinter progress(opt->json, learning::kEpochStage);
       report =
           pipeline::trainFromProject(project, parseIds(opt->train_sets, "--train-sets"),
                                      opt->val_sets.empty() ? std::vector<std::int64_t>{}
@@ -96,7 +97,7 @@ void addTrainCommand(CLI::App& app) {
               << report.train_scans << " training scans, " << report.seconds << " s\n";
     for (const auto& e : report.epochs)
       std::cerr << "  epoch " << e.epoch << ": loss " << e.train_loss << ", validation IoU "
-                << e.val_iou << "\n";
+                << e.val_iou << " after " << e.elapsed_seconds / 60.0 << " min\n";
   });
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <random>
@@ -138,6 +139,7 @@ EpochReport epochFromJson(const nlohmann::json& j) {
   e.val_precision = j.value("val_precision", 0.0);
   e.val_recall = j.value("val_recall", 0.0);
   e.seconds = j.value("seconds", 0.0);
+  e.elapsed_seconds = j.value("elapsed_seconds", 0.0);
   return e;
 }
 
@@ -152,6 +154,21 @@ bool sameTraining(const std::string& checkpoint_config, const TrainConfig& confi
   return stored == current;
 }
 
+std::string fixed(double value, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f", digits, value);
+  return text;
+}
+
+/// "loss 0.412, validation IoU 0.63, 41 s per epoch, 8.9 min left" (what a user watches).
+std::string epochSummary(const EpochReport& e, bool no_validation, double seconds_left) {
+  std::string text = "loss " + fixed(e.train_loss, 4);
+  text += no_validation ? ", no validation set" : ", validation IoU " + fixed(e.val_iou, 3);
+  text +=
+      ", " + fixed(e.seconds, 0) + " s per epoch, " + fixed(seconds_left / 60.0, 1) + " min left";
+  return text;
+}
+
 }  // namespace
 
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
@@ -162,7 +179,8 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
                    {"val_iou", e.val_iou},
                    {"val_precision", e.val_precision},
                    {"val_recall", e.val_recall},
-                   {"seconds", e.seconds}});
+                   {"seconds", e.seconds},
+                   {"elapsed_seconds", e.elapsed_seconds}});
   return out;
 }
 
@@ -216,6 +234,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                                      std::to_string(rows) + " x " + std::to_string(cols));
   normalize(train, norm);
   normalize(val, norm);
+  const double load_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.train_scans = train.size();
   report.val_scans = val.size();
 
@@ -270,6 +290,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   const std::array<float, 2> weights{class_weights[0].item<float>(),
                                      class_weights[1].item<float>()};
   std::mt19937_64 rng(config.seed);
+  const double resumed_seconds = report.epochs.empty() ? 0.0 : report.epochs.back().elapsed_seconds;
   net->train();
   const std::size_t crops =
       train.size() * static_cast<std::size_t>(std::max(1, config.crops_per_scan));
@@ -330,10 +351,15 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     }
     e.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
+    const double run_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    e.elapsed_seconds = resumed_seconds + run_seconds;
     report.epochs.push_back(e);
-    context.report("validation", static_cast<std::size_t>(epoch),
+    const double seconds_left =
+        (run_seconds - load_seconds) / (epoch - first_epoch + 1) * (config.epochs - epoch);
+    context.report(kEpochStage, static_cast<std::size_t>(epoch),
                    static_cast<std::size_t>(config.epochs),
-                   "IoU " + std::to_string(e.val_iou).substr(0, 5));
+                   epochSummary(e, val.empty(), seconds_left));
     torch::serialize::OutputArchive archive;
     net->save(archive);
     torch::serialize::OutputArchive opt;

@@ -51,8 +51,12 @@ struct EpochReport {
   double train_loss = 0.0;
   double val_iou = 0.0;  ///< pooled over the validation points in the range window
   double val_precision = 0.0, val_recall = 0.0;
-  double seconds = 0.0;
+  double seconds = 0.0;          ///< this epoch, validation included
+  double elapsed_seconds = 0.0;  ///< since the run started (loading included): the learning curve
 };
+
+/// The progress stage reported once per epoch, its message the epoch's summary.
+inline constexpr const char* kEpochStage = "epoch done";
 
 struct TrainReport {
   std::vector<EpochReport> epochs;  ///< all of them, also those before a resume
@@ -78,7 +82,8 @@ struct ScanSource {
   std::function<std::optional<LabelledScan>(std::size_t k)> read;
 };
 
-/// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds.
+/// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds,
+/// elapsed_seconds.
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
 
 /// The learning rate of `epoch` (1-based) of `config.epochs`: cosine from `learning_rate` down to

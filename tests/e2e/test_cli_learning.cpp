@@ -50,9 +50,18 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
       "--out",
       model,
       "--json"};
-  const json trained = runJson(train);
+  const auto run = runCli(train);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json trained = json::parse(run.out);
   ASSERT_EQ(trained["epochs"].size(), 6u);
   const auto& epochs = trained["epochs"];
+  // With --json each epoch's summary still reaches stderr (a long run is watched), and the
+  // report holds the learning curve: validation IoU against the time spent.
+  EXPECT_NE(run.err.find("epoch done 6/6: loss"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("min left"), std::string::npos) << run.err;
+  for (std::size_t k = 1; k < epochs.size(); ++k)
+    EXPECT_GT(epochs[k]["elapsed_seconds"].get<double>(),
+              epochs[k - 1]["elapsed_seconds"].get<double>());
   EXPECT_LT(epochs.back()["train_loss"].get<double>(), epochs.front()["train_loss"].get<double>());
   double best = 0.0;
   for (const auto& e : epochs) best = std::max(best, e["val_iou"].get<double>());
@@ -76,6 +85,10 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
                              "--gt-set", truth, "--json"});
   EXPECT_GT(eval["pooled_iou"].get<double>(), trained["trivial_val_iou"].get<double>());
+  // Validation counts what eval counts (the same points, 0.5-20 m, pooled): the last epoch's
+  // validation IoU is eval's IoU of the model on the validation set, up to the probability
+  // rounding the stored labels go through.
+  EXPECT_NEAR(epochs.back()["val_iou"].get<double>(), eval["pooled_iou"].get<double>(), 0.01);
   store::Project p(project, store::Project::Mode::ReadOnly);
   const auto set = p.labelSet(inferred["label_set_id"]);
   EXPECT_EQ(set.kind, store::LabelSetKind::Model);
