@@ -44,11 +44,14 @@ endif()
 
 if(DYNALABEL_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  # PCL is used by the tests only, as the reference implementation of the PCD format.
-  find_package(PCL 1.13 QUIET COMPONENTS common io)
+  # PCL is used by the tests only: the reference implementation of the PCD format, and the
+  # library the hand-written building blocks are benchmarked against (bench_libraries).
+  find_package(PCL 1.13 QUIET COMPONENTS common io filters sample_consensus segmentation search
+               kdtree registration features)
   if(PCL_FOUND)
     # PCL's imported targets list VTK's Qt 5 modules; scrub them so nothing links Qt 5.
-    foreach(pcl_target pcl_common pcl_io pcl_io_ply pcl_octree)
+    foreach(pcl_target pcl_common pcl_io pcl_io_ply pcl_octree pcl_filters pcl_sample_consensus
+            pcl_segmentation pcl_search pcl_kdtree pcl_registration pcl_features pcl_ml)
       if(TARGET ${pcl_target})
         get_target_property(links ${pcl_target} INTERFACE_LINK_LIBRARIES)
         if(links)

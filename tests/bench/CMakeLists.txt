@@ -17,3 +17,12 @@ if(DYNALABEL_BUILD_GUI)
 endif()
 dynalabel_add_benchmark(bench_learning bench_learning.cpp)
 target_link_libraries(bench_learning PRIVATE dynalabel_learning)
+
+# The hand-written building blocks against PCL's (docs/ARCHITECTURE.md, "Libraries").
+if(PCL_FOUND)
+  dynalabel_add_benchmark(bench_libraries bench_libraries.cpp)
+  target_link_libraries(bench_libraries PRIVATE pcl_io pcl_filters pcl_segmentation
+                        pcl_registration pcl_search pcl_kdtree pcl_sample_consensus pcl_common)
+  # GCC 12 flags Eigen's SSE loads inside PCL's ICP templates, instantiated in this file.
+  target_compile_options(bench_libraries PRIVATE -Wno-array-bounds)
+endif()
