@@ -74,6 +74,7 @@ add_library(dynalabel_core STATIC
   segmentation/range_image_clustering.cpp
   tracking/object_registration.cpp
   tracking/tracker.cpp
+  tracking/track_extension.cpp
   tracking/track_json.cpp
   evaluation/segmentation_metrics.cpp
   evaluation/travelled_objects.cpp

@@ -5,100 +5,13 @@
 #include <tuple>
 
 #include "core/common/error.hpp"
-#include "core/geometry/voxel_key.hpp"
 #include "core/segmentation/range_image_clustering.hpp"
-#include "core/tracking/object_registration.hpp"
+#include "core/tracking/tracker_internal.hpp"
 
 namespace dynalabel::tracking {
-namespace {
-
-/// Scans either side over which a track's speed at a scan is measured.
-constexpr std::int64_t kLocalScans = 2;
-/// How far an object may move in one scan before the tracker knows its velocity (20 m/s).
-constexpr float kMaxStep_m = 2.0f;
-
-/// The median velocity over the steps of [first, last), component by component: one step that
-/// jumps (two objects taken for one) does not make a standing object move, and a cluster that
-/// flickers back and forth goes nowhere.
-Eigen::Vector3d medianVelocity(std::vector<TrackStep>::const_iterator first,
-                               std::vector<TrackStep>::const_iterator last) {
-  std::vector<double> v[3];
-  for (auto it = first; it + 1 < last; ++it) {
-    const double dt = (it + 1)->time_s - it->time_s;
-    if (dt <= 0.0) continue;
-    const Eigen::Vector3d d = ((it + 1)->position - it->position).cast<double>() / dt;
-    for (int k = 0; k < 3; ++k) v[k].push_back(d[k]);
-  }
-  Eigen::Vector3d out = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 3; ++k) {
-    if (v[k].empty()) continue;
-    std::nth_element(v[k].begin(), v[k].begin() + static_cast<std::ptrdiff_t>(v[k].size() / 2),
-                     v[k].end());
-    out[k] = v[k][v[k].size() / 2];
-  }
-  return out;
-}
-
-}  // namespace
-
-struct Tracker::Observation {
-  const std::vector<Eigen::Vector3f>* world = nullptr;
-  std::vector<std::int32_t> points;
-  std::vector<std::int32_t> sample;  ///< of the points, for registration and overlaps
-  Eigen::Vector3f centroid = Eigen::Vector3f::Zero(), lo, hi;
-  float range = 0.0f;  ///< mean distance from the sensor
-  const std::vector<std::uint8_t>* slot_occupied_before = nullptr;
-  bool validated = false;
-  bool on_old_surface = false;
-  /// Where registration put it relative to the observation it was followed from (none for the
-  /// first observation of a track).
-  std::optional<Eigen::Vector3f> moved_by;
-  float diagonal() const { return (hi - lo).norm(); }
-};
-
-struct Tracker::Slot {
-  ScanView view;
-  std::vector<std::int32_t> owner;                                  ///< per point: track id or -1
-  std::vector<std::uint8_t> available;                              ///< usable and not owned
-  std::vector<std::pair<std::uint32_t, Observation>> observations;  ///< by track
-  /// (voxel key, point) of the points an object may grow from, sorted; built on first use.
-  std::vector<std::pair<std::uint64_t, std::int32_t>> index;
-  bool indexed = false;
-
-  const Observation* of(std::uint32_t track) const {
-    for (const auto& [id, obs] : observations)
-      if (id == track) return &obs;
-    return nullptr;
-  }
-  /// Free points in the box [lo, hi] (index built first), by voxel columns of the index.
-  std::vector<std::int32_t> pointsIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
-                                     float inverse_voxel) const {
-    std::vector<std::int32_t> out;
-    const Eigen::Vector3i a = voxelOf(lo, inverse_voxel), b = voxelOf(hi, inverse_voxel);
-    const auto& world = *view.world;
-    for (int x = a.x(); x <= b.x(); ++x)
-      for (int y = a.y(); y <= b.y(); ++y)
-        for (int z = a.z(); z <= b.z(); ++z) {
-          const std::uint64_t k = voxelKey(x, y, z);
-          for (auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(k, -1));
-               it != index.end() && it->first == k; ++it) {
-            const auto i = static_cast<std::size_t>(it->second);
-            if (available[i] && inBox(world[i], lo, hi)) out.push_back(it->second);
-          }
-        }
-    return out;
-  }
-  void buildIndex(float inverse_voxel) {
-    if (indexed) return;
-    indexed = true;
-    const auto& world = *view.world;
-    for (std::size_t i = 0; i < world.size(); ++i)
-      if ((*view.usable)[i] && !(*view.no_growth)[i])
-        index.push_back({voxelKey(world[i], inverse_voxel), static_cast<std::int32_t>(i)});
-    std::sort(index.begin(), index.end());
-  }
-};
-
+using detail::kLocalScans;
+using detail::kMaxStep_m;
+using detail::medianVelocity;
 Tracker::Tracker(TrackerConfig config) : config_(config) {
   if (config_.window_scans < 1 || config_.motion_window_scans < 0 ||
       config_.motion_window_scans > config_.window_scans)
@@ -188,83 +101,6 @@ Tracker::Reference Tracker::reference(std::uint32_t track, bool at_end) const {
       if (s.validated) return take(s), r;
   }
   return r;
-}
-
-std::optional<Tracker::Observation> Tracker::extend(const Observation& from,
-                                                    const Eigen::Vector3f& shift,
-                                                    bool known_velocity, const Reference& reference,
-                                                    Slot& into) {
-  const float voxel = config_.voxel_size_m;
-  const ScanView& v = into.view;
-  // Where to look: the expected box, widened by how far the object may be from where it is
-  // expected (without a velocity yet it may have moved a metre or more: a car at 13 m/s).
-  const float reach = known_velocity ? 2.0f * voxel : kMaxStep_m;
-  const Eigen::Vector3f widen(reach, reach, voxel);
-  const Eigen::Vector3f lo = from.lo + shift - widen, hi = from.hi + shift + widen;
-  into.buildIndex(1.0f / voxel);
-  const std::vector<std::int32_t> seeds = into.pointsIn(lo, hi, 1.0f / voxel);
-  if (seeds.size() < static_cast<std::size_t>(config_.min_points)) return std::nullopt;
-  const auto grown = segmentation::growClustersFromSeeds(
-      *v.sensor, *v.range, *v.image, into.available, *v.no_growth, seeds,
-      config_.segmentation_angle_deg, *v.ring, *v.column);
-  std::vector<std::int32_t> candidates;
-  for (std::size_t i = 0; i < grown.size(); ++i)
-    if (grown[i] >= 0 && inBox((*v.world)[i], lo, hi))
-      candidates.push_back(static_cast<std::int32_t>(i));
-  // The same surface a scan later lies within half a voxel of its previous points, or within
-  // the beam spacing where the object is far and sampled sparsely.
-  const float near = std::max(0.5f * voxel, from.range * config_.beam_spacing_rad);
-  // Where the object went: the horizontal shift that lays most of its points onto what grew,
-  // then a fine translation-only ICP.
-  const Eigen::Vector3f moved =
-      registerShift(*from.world, from.sample, *v.world, candidates, shift, reach, near,
-                    static_cast<std::size_t>(config_.min_points));
-  // The same object a tenth of a second later has about the same shape: what grew beyond that
-  // distance from where its points went leaked into its surroundings (a kerb, the bench a
-  // pedestrian walks past).
-  const PointHash expected_points(*from.world, from.points, moved, near);
-  std::vector<std::int32_t> points;
-  for (const auto i : candidates)
-    if (expected_points.nearest((*v.world)[static_cast<std::size_t>(i)])) points.push_back(i);
-  if (points.size() < static_cast<std::size_t>(config_.min_points)) return std::nullopt;
-  // Nor may it grow much: coming out from behind something it may double in a scan, and it
-  // gains points as the square of its distance when it comes closer; beyond that, or beyond a
-  // few times what was validated, or far larger than that, it has merged with its surroundings.
-  Observation obs = observe(into, std::move(points), false);
-  const float closer =
-      reference.range > 0.0f && obs.range > 0.0f
-          ? std::max(1.0f, reference.range * reference.range / (obs.range * obs.range))
-          : 1.0f;
-  const auto n = static_cast<float>(obs.points.size());
-  if (n > 2.0f * static_cast<float>(from.points.size()) + 10.0f ||
-      n > 3.0f * closer * static_cast<float>(reference.points) + 10.0f)
-    return std::nullopt;
-  if (obs.diagonal() > reference.diagonal + 2.0f * voxel) return std::nullopt;
-  // A cluster without height is a stretch of surface, not a body: the line one beam ring draws
-  // across a table or a roof slides along with the sensor and looks like a moving object.
-  if (obs.hi.z() - obs.lo.z() < voxel) return std::nullopt;
-  obs.on_old_surface = onOldSurface(obs, from, *v.world);
-  obs.moved_by = moved;
-  return obs;
-}
-
-bool Tracker::onOldSurface(const Observation& obs, const Observation& from,
-                           const std::vector<Eigen::Vector3f>& world) const {
-  const auto* before = obs.slot_occupied_before;
-  if (!before) return false;
-  // The object's own voxels of the scan before do not count: a slow object overlaps itself.
-  const float inverse_voxel = 1.0f / config_.voxel_size_m;
-  std::vector<std::uint64_t> own;
-  for (const auto i : from.points)
-    own.push_back(voxelKey((*from.world)[static_cast<std::size_t>(i)], inverse_voxel));
-  std::sort(own.begin(), own.end());
-  std::size_t old = 0;
-  for (const auto i : obs.points) {
-    const auto k = static_cast<std::size_t>(i);
-    old += (*before)[k] &&
-           !std::binary_search(own.begin(), own.end(), voxelKey(world[k], inverse_voxel));
-  }
-  return 2 * old > obs.points.size();
 }
 
 void Tracker::associate(Slot& slot) {
@@ -403,33 +239,6 @@ void Tracker::associate(Slot& slot) {
     record(id, slot, observe(slot, std::move(part), true), false);
     tracks_[id].validated_scans = tracks_[track].validated_scans;
     extendBackward(id);
-  }
-}
-
-std::vector<std::int32_t> Tracker::unexplainedPart(const Observation& last,
-                                                   const Eigen::Vector3f& shift,
-                                                   const std::vector<std::int32_t>& points) const {
-  const Slot& slot = *slots_.back();
-  const float near = std::max(config_.voxel_size_m, last.range * config_.beam_spacing_rad);
-  const PointHash moved(*last.world, last.points, shift, near);
-  std::vector<std::int32_t> out;
-  for (const auto i : points)
-    if (!moved.nearest((*slot.view.world)[static_cast<std::size_t>(i)])) out.push_back(i);
-  return out;
-}
-
-void Tracker::extendBackward(std::uint32_t track) {
-  // From the newest slot back through the ones not yet final.
-  for (std::size_t k = slots_.size() - 1; k-- > 0;) {
-    Slot& into = *slots_[k];
-    const Slot& from_slot = *slots_[k + 1];
-    const Observation* from = from_slot.of(track);
-    if (!from || into.of(track)) return;
-    const double dt = into.view.time_s - from_slot.view.time_s;  // negative
-    auto obs = extend(*from, velocity(track, false) * static_cast<float>(dt),
-                      tracks_[track].steps.size() >= 2, reference(track, false), into);
-    if (!obs) return;
-    record(track, into, std::move(*obs));
   }
 }
 
