@@ -14,6 +14,9 @@ target_link_libraries(dynalabel-cli PRIVATE dynalabel_core dynalabel_learning dy
 target_compile_definitions(dynalabel-cli PRIVATE DYNALABEL_VERSION="${PROJECT_VERSION}")
 dynalabel_set_warnings(dynalabel-cli)
 install(TARGETS dynalabel-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
+# The starter model (scripts/train-starter-model), found beside the installed executable.
+install(FILES ${PROJECT_SOURCE_DIR}/models/starter-tiny.pt
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/dynalabel/models COMPONENT cli)
 
 if(DYNALABEL_BUILD_GUI)
   add_executable(dynalabel gui/main.cpp)

@@ -110,9 +110,13 @@ add_library(dynalabel_learning STATIC
   learning/model_file.cpp
   learning/trainer.cpp
   learning/predictor.cpp
+  learning/starter_model.cpp
 )
 target_link_libraries(dynalabel_learning PUBLIC dynalabel_core ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(dynalabel_learning PRIVATE <torch/torch.h>)
+set_source_files_properties(learning/starter_model.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON
+  COMPILE_DEFINITIONS "DYNALABEL_SOURCE_MODELS=\"${PROJECT_SOURCE_DIR}/models\"")
 dynalabel_set_warnings(dynalabel_learning)
 
 # The user actions: read from and write to the store around the methods above.

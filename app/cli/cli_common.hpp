@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the command-line tool: progress on stderr, JSON on stdout.
 #include <chrono>
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -34,6 +35,9 @@ class ProgressPrinter {
 void printJson(const nlohmann::json& j);
 
 double secondsSince(std::chrono::steady_clock::time_point start);
+
+/// The folder of the running executable (to find files installed beside it).
+std::filesystem::path executableDir();
 
 // One registration function per command; each adds its subcommand and callback.
 void addSimulateCommand(CLI::App& app);

@@ -4,6 +4,7 @@
 
 #include "app/cli/cli_common.hpp"
 #include "core/common/error.hpp"
+#include "core/learning/starter_model.hpp"
 #include "core/pipeline/infer_sequence.hpp"
 #include "core/pipeline/train_model.hpp"
 #include "core/scan/sequence.hpp"
@@ -53,7 +54,8 @@ void addTrainCommand(CLI::App& app) {
                   "1: constant)")
       ->capture_default_str();
   cmd->add_option("--init-from", opt->config.init_from,
-                  "Start from this model's weights (fine-tuning; same variant)");
+                  "Start from this model's weights (fine-tuning; same variant; 'starter': the "
+                  "model that ships with dynalabel, tiny)");
   cmd->add_option("--crop", opt->config.crop_columns, "Training crop width in columns")
       ->capture_default_str();
   cmd->add_option("--crops-per-scan", opt->config.crops_per_scan,
@@ -69,6 +71,8 @@ void addTrainCommand(CLI::App& app) {
   cmd->callback([opt] {
     opt->config.variant = learning::parseVariant(opt->variant);
     opt->config.resume = !opt->no_resume;
+    if (!opt->config.init_from.empty())
+      opt->config.init_from = learning::resolveModel(opt->config.init_from, executableDir());
     store::Project project(opt->project, store::Project::Mode::Open);
     learning::TrainReport report;
     {
@@ -103,7 +107,7 @@ void addTrainCommand(CLI::App& app) {
 
 void addInferCommand(CLI::App& app) {
   struct Options {
-    std::string project, model;
+    std::string project, model = learning::kStarterModelName;
     std::int64_t sequence = 0;
     learning::PredictorOptions predictor;
     bool json = false;
@@ -112,7 +116,9 @@ void addInferCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "infer", "Run a trained 3D-MiniNet on a sequence into a 'model' label set");
   cmd->add_option("--project", opt->project, "Project file")->required();
-  cmd->add_option("--model", opt->model, "Model file from 'train'")->required();
+  cmd->add_option("--model", opt->model,
+                  "Model file from 'train' (default: the starter model that ships with dynalabel)")
+      ->capture_default_str();
   cmd->add_option("--sequence", opt->sequence, "Sequence id in the project")->required();
   cmd->add_flag("--knn", opt->predictor.knn, "k-NN post-processing on the 3D points");
   cmd->add_option("--threads", opt->predictor.threads, "Threads (0: all cores)");
@@ -122,8 +128,9 @@ void addInferCommand(CLI::App& app) {
     pipeline::InferenceReport report;
     {
       ProgressPrinter progress(opt->json);
-      report = pipeline::inferSequence(project, opt->sequence, opt->model, opt->predictor,
-                                       "dynalabel-cli", progress.context());
+      report = pipeline::inferSequence(project, opt->sequence,
+                                       learning::resolveModel(opt->model, executableDir()),
+                                       opt->predictor, "dynalabel-cli", progress.context());
     }
     const nlohmann::json result = {{"label_set_id", report.label_set_id},
                                    {"model_id", report.model_id},

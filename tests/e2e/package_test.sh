@@ -13,6 +13,8 @@ dpkg-deb -x "$deb" "$root/fs"
 version=$("$root/fs/usr/bin/dynalabel-cli" --version)
 echo "$version"
 [[ "$version" == dynalabel-cli* ]]
+# The starter model ships beside the executable, and infer finds it there.
+[ -f "$root/fs/usr/share/dynalabel/models/starter-tiny.pt" ] || { echo "no starter model in $deb"; exit 1; }
 gui=$(ls -t dynalabel_*.deb 2>/dev/null | head -1 || true)
 if [ -n "$gui" ]; then
   contents=$(dpkg-deb -c "$gui")
