@@ -59,17 +59,16 @@ void Database::fail(const std::string& what) const {
 
 void Database::failWithCode(int code, const std::string& what) const {
   const int primary = code & 0xFF;
-  std::string reason = sqlite3_errmsg(db_);
+  // What is wrong with the file is all a user needs; which statement met it is not.
   if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED)
-    reason = "the project is locked by another program (waited " +
-             std::to_string(busy_timeout_ms_) + " ms)";
-  else if (primary == SQLITE_READONLY)
-    reason = "the project file is read-only";
-  else if (primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB)
-    reason = "the project file is damaged or not a dynalabel project (" + reason + ")";
-  else if (primary == SQLITE_FULL)
-    reason = "the disk is full";
-  failInFile(path_, what + ": " + reason);
+    failInFile(path_, "the project is locked by another program (waited " +
+                          std::to_string(busy_timeout_ms_) + " ms)");
+  if (primary == SQLITE_READONLY) failInFile(path_, "the project file is read-only");
+  if (primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB)
+    failInFile(path_, std::string("the project file is damaged or not a dynalabel project (") +
+                          sqlite3_errmsg(db_) + ")");
+  if (primary == SQLITE_FULL) failInFile(path_, "the disk is full");
+  failInFile(path_, what + ": " + sqlite3_errmsg(db_));
 }
 
 void Database::exec(const std::string& sql) {

@@ -202,8 +202,11 @@ TEST(Project, BadFilesGiveClearErrors) {
   EXPECT_NE(openError((tmp / "missing.dlproj").string()).find("no such project file"),
             std::string::npos);
   test::writeText(tmp / "garbage.dlproj", std::string(4096, 'x'));
-  EXPECT_NE(openError((tmp / "garbage.dlproj").string()).find("damaged or not a dynalabel project"),
-            std::string::npos);
+  const std::string garbage = openError((tmp / "garbage.dlproj").string());
+  EXPECT_NE(garbage.find("damaged or not a dynalabel project"), std::string::npos) << garbage;
+  // The user hears what is wrong with the file, not which statement met it.
+  EXPECT_EQ(garbage.find("query"), std::string::npos) << garbage;
+  EXPECT_EQ(garbage.find("SQL"), std::string::npos) << garbage;
   {
     Database db((tmp / "newer.dlproj").string(), Database::Access::ReadWriteCreate);
     db.exec("PRAGMA user_version = 99");
