@@ -107,5 +107,15 @@ TEST_F(SharedActions, EvaluationStoresTheSameMetricsFromTheCliAndTheGui) {
   EXPECT_GT(report["pooled_iou"].get<double>(), 0.7);
 }
 
+TEST_F(SharedActions, LabellingAgainMakesASetWithItsOwnName) {
+  test::runJson(
+      {"label", sequence_, "--project", project("cli.dlproj"), "--threads", "1", "--json"});
+  store::Project cli(project("cli.dlproj"), store::Project::Mode::Open);
+  std::vector<std::string> names;
+  for (const auto& s : cli.labelSets())
+    if (s.kind == store::LabelSetKind::Auto) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"auto", "auto 2"}));
+}
+
 }  // namespace
 }  // namespace dynalabel
