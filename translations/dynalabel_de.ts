@@ -888,12 +888,12 @@
         <translation>Letzter Scan (Ende)</translation>
     </message>
     <message>
-        <source>scan %1 / %2</source>
-        <translation>Scan %1 / %2</translation>
-    </message>
-    <message>
         <source>no sequence</source>
         <translation>keine Sequenz</translation>
+    </message>
+    <message>
+        <source>scan %1 of 0–%2</source>
+        <translation>Scan %1 von 0–%2</translation>
     </message>
 </context>
 <context>

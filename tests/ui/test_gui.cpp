@@ -4,6 +4,8 @@
 // screenshots checked for content.
 #include <QComboBox>
 #include <QDir>
+#include <QHeaderView>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
@@ -390,6 +392,16 @@ class GuiTest : public QObject {
     QCOMPARE(shown->scan.size(), std::size_t{2});  // shown, as recorded
     QVERIFY2(QString::fromStdString(shown->deskew_problem).contains("scan 1"),
              shown->deskew_problem.c_str());
+  }
+
+  void scansAreNumberedAsInTheirFileNames() {
+    window_->session().setScan(2);
+    const auto* number = window_->findChild<QLabel*>("scanNumber");
+    QVERIFY(number);
+    QVERIFY2(number->text().startsWith("scan 2 "), qPrintable(number->text()));
+    const auto* table = window_->reviewDock()->findChild<QTableWidget*>("iouTable");
+    QVERIFY(table);
+    QVERIFY(table->verticalHeader()->isHidden());  // no row numbers beside the scan numbers
   }
 
   void cleanupTestCase() {

@@ -74,6 +74,7 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
   table_->horizontalHeaderItem(5)->setToolTip(
       tr("Model sets: share of points with a moving probability between 0.25 and 0.75"));
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->verticalHeader()->hide();  // row numbers would be a second way of counting scans
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSortingEnabled(true);

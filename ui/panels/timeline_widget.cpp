@@ -96,6 +96,7 @@ TimelineWidget::TimelineWidget(ProjectSession& session, QWidget* parent)
   slider_->setObjectName("scanSlider");
   row->addWidget(slider_, 1);
   label_ = new QLabel(this);
+  label_->setObjectName("scanNumber");
   label_->setMinimumWidth(110);
   row->addWidget(label_);
   layout->addLayout(row);
@@ -129,7 +130,8 @@ void TimelineWidget::syncFromSession() {
   slider_->setRange(0, n > 0 ? static_cast<int>(n) - 1 : 0);
   slider_->setValue(static_cast<int>(session_.currentScan()));
   slider_->blockSignals(false);
-  label_->setText(n ? tr("scan %1 / %2").arg(session_.currentScan() + 1).arg(n)
+  // The scan's number is the one in its file name (000002.bin is scan 2), everywhere.
+  label_->setText(n ? tr("scan %1 of 0–%2").arg(session_.currentScan()).arg(n - 1)
                     : tr("no sequence"));
   strip_->setCurrent(session_.currentScan());
 }
