@@ -1,11 +1,15 @@
-// 3D-MiniNet inference per 64 x 2048 scan on this CPU, per variant (target for `small`:
-// <= 100 ms, faster than the 10 Hz sensor). The baseline in the same run builds the network
-// input alone (range image projection and normalization). Weights are untrained: the time of a
-// forward pass does not depend on them.
+// 3D-MiniNet on this CPU, per variant: inference per 64 x 2048 scan (target for `small`:
+// <= 100 ms, faster than the 10 Hz sensor), and training throughput in crops per second: a
+// training step's forward half (graph and loss, no backward) against the whole step (backward and
+// Adam too), for crop widths 256/512/1024 at the paper's batch of 3, so where the training time
+// goes shows in one run. The baseline in the same run builds the network input alone (range image
+// projection and normalization). Weights are untrained: a pass takes as long either way.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
 
+#include "core/learning/mininet.hpp"
+#include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
 #include "core/sim/lidar_simulator.hpp"
 #include "core/sim/world.hpp"
@@ -54,5 +58,63 @@ BENCHMARK(BM_Inference)
     ->Arg(static_cast<int>(learning::Variant::Full))
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
+
+/// A batch of 3 crops of the scan's input, `columns` wide, and its (all static) targets.
+struct Batch {
+  torch::Tensor image, mask, target;
+};
+Batch cropBatch(int columns) {
+  const learning::Normalization normalization;
+  const auto in = learning::makeInput(crowdScan(), 64, 2048, &normalization);
+  Batch b;
+  b.image = in.image.narrow(-1, 0, columns).unsqueeze(0).repeat({3, 1, 1, 1}).contiguous();
+  b.mask = in.mask.narrow(-1, 0, columns).unsqueeze(0).repeat({3, 1, 1, 1}).contiguous();
+  b.target = torch::zeros({3, 64, columns}, torch::kLong);
+  return b;
+}
+
+void cropsPerSecond(benchmark::State& state) {
+  state.counters["crops_per_s"] = benchmark::Counter(3.0 * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+
+/// Arguments: variant, crop columns.
+void BM_TrainForwardOnly(benchmark::State& state) {
+  learning::MiniNet3D net(static_cast<learning::Variant>(state.range(0)));
+  net->train();
+  const Batch b = cropBatch(static_cast<int>(state.range(1)));
+  // The forward half of a training step: graph recorded, loss computed, no backward.
+  auto forward = [&] {
+    return torch::nn::functional::cross_entropy(net->forward(b.image, b.mask), b.target);
+  };
+  forward();  // first pass allocates and picks its kernels
+  for (auto _ : state) benchmark::DoNotOptimize(forward().data_ptr());
+  cropsPerSecond(state);
+}
+
+void BM_TrainStep(benchmark::State& state) {
+  learning::MiniNet3D net(static_cast<learning::Variant>(state.range(0)));
+  net->train();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(3e-4));
+  const Batch b = cropBatch(static_cast<int>(state.range(1)));
+  auto step = [&] {
+    const torch::Tensor loss =
+        torch::nn::functional::cross_entropy(net->forward(b.image, b.mask), b.target);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+  };
+  step();  // first pass allocates and picks its kernels
+  for (auto _ : state) step();
+  cropsPerSecond(state);
+}
+
+void trainArguments(benchmark::internal::Benchmark* b) {
+  for (const auto variant : {learning::Variant::Tiny, learning::Variant::Small})
+    for (const int columns : {256, 512, 1024}) b->Args({static_cast<int>(variant), columns});
+  b->ArgNames({"variant", "columns"})->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_TrainForwardOnly)->Apply(trainArguments);
+BENCHMARK(BM_TrainStep)->Apply(trainArguments);
 
 }  // namespace
