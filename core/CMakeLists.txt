@@ -57,6 +57,7 @@ add_library(dynalabel_core STATIC
   sim/sensor_path.cpp
   sim/town.cpp
   sim/avenue.cpp
+  sim/canopy.cpp
   sim/lidar_simulator.cpp
   sim/simulate_sequence.cpp
   registration/point_kd_tree.cpp

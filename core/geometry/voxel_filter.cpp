@@ -13,10 +13,8 @@ std::vector<std::uint32_t> firstPointPerVoxel(const std::vector<Eigen::Vector3f>
 
 std::vector<Eigen::Vector3f> voxelDownsample(const std::vector<Eigen::Vector3f>& points,
                                              float voxel_m) {
-  VoxelFilter filter(voxel_m, points.size());
   std::vector<Eigen::Vector3f> out;
-  for (const auto& p : points)
-    if (filter.admit(p)) out.push_back(p);
+  for (const std::uint32_t i : firstPointPerVoxel(points, voxel_m)) out.push_back(points[i]);
   return out;
 }
 

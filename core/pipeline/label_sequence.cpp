@@ -1,6 +1,7 @@
 #include "core/pipeline/label_sequence.hpp"
 
 #include "core/common/error.hpp"
+#include "core/pipeline/job_row.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -52,10 +53,7 @@ LabelOutcome labelSequence(const Sequence& sequence, const occupancy::LabelerCon
     });
   } catch (const std::exception& e) {
     // What was labelled so far stays in the project; the job says how it ended.
-    if (project)
-      project->updateJob(outcome.job_id,
-                         dynamic_cast<const Cancelled*>(&e) ? "cancelled" : "failed", 0.0, "",
-                         e.what());
+    if (project) endJobWith(*project, outcome.job_id, e);
     throw;
   }
   if (project) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/pipeline/job_row.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -71,11 +72,8 @@ learning::TrainReport trainFromProject(store::Project& project,
     project.registerModel(out_model, learning::toString(config.variant), report.model_training);
     project.updateJob(job, "done", 1.0, "");
     return report;
-  } catch (const Cancelled&) {
-    project.updateJob(job, "cancelled", 0.0, "");
-    throw;
   } catch (const std::exception& e) {
-    project.updateJob(job, "failed", 0.0, "", e.what());
+    endJobWith(project, job, e);
     throw;
   }
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/sim/canopy.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/world.hpp"
 
@@ -102,15 +103,7 @@ class AvenueBuilder {
                       rng_.uniform(0.12, 0.22), 0.5 * trunk},
              0.35});
         const Eigen::Vector3d c(x, y, groundAt(x, y) + trunk + 0.8 * r);
-        for (int k = rng_.uniformInt(40, 70); k > 0; --k) {
-          Eigen::Vector3d d(rng_.normal(), rng_.normal(), rng_.normal());
-          d.normalize();
-          const double q = r * std::cbrt(rng_.uniform());
-          world_.static_surfaces.push_back(
-              {Sphere{c + Eigen::Vector3d(d.x() * q, d.y() * q, 0.7 * d.z() * q),
-                      rng_.uniform(0.12, 0.3)},
-               0.3});
-        }
+        addLeafCanopy(world_.static_surfaces, rng_, c, r, rng_.uniformInt(40, 70));
       }
     }
   }

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/sim/canopy.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/world.hpp"
 
@@ -259,15 +260,7 @@ class TownBuilder {
       const double R = rng_.uniform(1.6, 2.6);
       const Eigen::Vector3d c(p->x(), p->y(), groundAt(p->x(), p->y()) + trunk_h + 0.8 * R);
       const int clumps = rng_.uniform(50, 90);
-      for (int j = 0; j < clumps; ++j) {
-        Eigen::Vector3d d(rng_.normal(), rng_.normal(), rng_.normal());
-        d.normalize();
-        const double r = R * std::cbrt(rng_.uniform());
-        world_.static_surfaces.push_back(
-            {Sphere{c + Eigen::Vector3d(d.x() * r, d.y() * r, 0.7 * d.z() * r),
-                    rng_.uniform(0.12, 0.3)},
-             0.3});
-      }
+      addLeafCanopy(world_.static_surfaces, rng_, c, R, clumps);
     }
   }
 
