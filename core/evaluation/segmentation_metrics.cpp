@@ -91,13 +91,25 @@ SequenceMetrics summarize(std::vector<ScanMetrics> scans) {
   return m;
 }
 
+nlohmann::json protocolJson(const EvalOptions& options) {
+  return {{"min_range_m", options.min_range_m},
+          {"max_range_m", options.max_range_m},
+          {"persons_dynamic", options.persons_dynamic},
+          {"min_travel_m", options.min_travel_m}};
+}
+
+EvalOptions protocolOptions(const nlohmann::json& protocol) {
+  EvalOptions o;
+  o.min_range_m = protocol.value("min_range_m", o.min_range_m);
+  o.max_range_m = protocol.value("max_range_m", o.max_range_m);
+  o.persons_dynamic = protocol.value("persons_dynamic", o.persons_dynamic);
+  o.min_travel_m = protocol.value("min_travel_m", o.min_travel_m);
+  return o;
+}
+
 nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool per_scan) {
   nlohmann::json j = {
-      {"protocol",
-       {{"min_range_m", options.min_range_m},
-        {"max_range_m", options.max_range_m},
-        {"persons_dynamic", options.persons_dynamic},
-        {"min_travel_m", options.min_travel_m}}},
+      {"protocol", protocolJson(options)},
       {"scans_evaluated", m.scans.size()},
       {"mean_iou", m.iou.mean},
       {"std_iou", m.iou.std},

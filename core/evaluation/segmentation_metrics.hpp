@@ -77,5 +77,8 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
 SequenceMetrics summarize(std::vector<ScanMetrics> scans);
 
 nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool per_scan = true);
+/// The protocol as stored beside metrics, and back (missing fields keep their defaults).
+nlohmann::json protocolJson(const EvalOptions& options);
+EvalOptions protocolOptions(const nlohmann::json& protocol);
 
 }  // namespace dynalabel::evaluation

@@ -19,9 +19,47 @@ evaluation::SequenceMetrics evaluateSets(store::Project& project, std::int64_t p
   const auto metrics = evaluation::evaluateSequence(
       *sequence, [&](std::size_t i, std::size_t) { return project.loadLabels(predicted, i); },
       [&](std::size_t i) { return project.loadLabels(truth, i); }, options, context);
-  project.storeMetrics(predicted, truth, metrics,
-                       evaluation::toJson(metrics, options, false)["protocol"].dump());
+  project.storeMetrics(predicted, truth, metrics, evaluation::protocolJson(options).dump());
   return metrics;
+}
+
+std::vector<std::int64_t> MetricsRefresher::refresh(store::Project& project,
+                                                    const Sequence& sequence,
+                                                    std::int64_t predicted,
+                                                    const std::vector<std::size_t>& scans) {
+  std::vector<std::int64_t> updated;
+  for (const std::int64_t truth : project.metricTruthSets(predicted)) {
+    const auto stored = project.metrics(predicted, truth);
+    if (stored.empty()) continue;
+    auto protocol = nlohmann::json::parse(stored.front().protocol, nullptr, false);
+    if (!protocol.is_object()) protocol = nlohmann::json::object();
+    const auto options = evaluation::protocolOptions(protocol);
+    const std::set<Label>* travelled = nullptr;
+    if (options.min_travel_m > 0.0) {
+      const auto key = std::make_pair(truth, options.min_travel_m);
+      auto found = travelled_.find(key);
+      if (found == travelled_.end())
+        found = travelled_
+                    .emplace(key, evaluation::objectsThatTravel(
+                                      sequence,
+                                      [&](std::size_t i) { return project.loadLabels(truth, i); },
+                                      options.min_travel_m))
+                    .first;
+      travelled = &found->second;
+    }
+    std::vector<evaluation::ScanMetrics> fresh;
+    for (const std::size_t i : scans) {
+      const auto gt = project.loadLabels(truth, i);
+      const auto pred = project.loadLabels(predicted, i);
+      if (!gt || !pred) continue;
+      fresh.push_back(
+          evaluation::evaluateScan(sequence.readScan(i), *pred, *gt, options, i, travelled));
+    }
+    if (fresh.empty()) continue;
+    project.updateScanMetrics(predicted, truth, fresh);
+    updated.push_back(truth);
+  }
+  return updated;
 }
 
 }  // namespace dynalabel::pipeline

@@ -118,7 +118,8 @@ class Project {
                               const std::string& author, const std::string& params_json,
                               std::optional<std::int64_t> parent = std::nullopt,
                               std::optional<std::int64_t> model = std::nullopt);
-  /// A manual set that starts as a copy-on-write child of `parent`.
+  /// A manual set that starts as a copy-on-write child of `parent`, with the parent's metrics
+  /// (its labels are the parent's until edited).
   std::int64_t createManualSet(std::int64_t parent, const std::string& author,
                                const std::string& name = {});
   std::vector<LabelSetRecord> labelSets(std::optional<std::int64_t> sequence_id = std::nullopt);
@@ -162,6 +163,12 @@ class Project {
   void storeMetrics(std::int64_t pred_set, std::int64_t truth_set,
                     const evaluation::SequenceMetrics& m, const std::string& protocol_json);
   std::vector<MetricRecord> metrics(std::int64_t pred_set, std::int64_t truth_set);
+  /// The sets `pred_set` has metrics against.
+  std::vector<std::int64_t> metricTruthSets(std::int64_t pred_set);
+  /// Replaces the metrics of the given scans and recounts the pooled summary from every scan's
+  /// counts (after an edit changed a few scans' labels); `protocol_json` stays as stored.
+  void updateScanMetrics(std::int64_t pred_set, std::int64_t truth_set,
+                         const std::vector<evaluation::ScanMetrics>& scans);
 
   // Trajectories
   std::int64_t storeTrajectory(std::int64_t sequence_id, const std::string& name,
@@ -184,6 +191,11 @@ class Project {
 
  private:
   void requireSet(std::int64_t set);
+  /// Inside the caller's transaction.
+  std::int64_t insertLabelSet(std::int64_t sequence_id, LabelSetKind kind, const std::string& name,
+                              const std::string& author, const std::string& params_json,
+                              std::optional<std::int64_t> parent,
+                              std::optional<std::int64_t> model);
   void writeOwnLabels(std::int64_t set, std::size_t scan, const Labels& labels);
   void applyChanges(std::int64_t set, std::size_t scan, const std::vector<PointChange>& changes,
                     bool forward);

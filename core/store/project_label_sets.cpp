@@ -34,23 +34,41 @@ std::int64_t Project::createLabelSet(std::int64_t sequence_id, LabelSetKind kind
   sequence(sequence_id);
   if (parent) requireSet(*parent);
   Transaction t(db_);
+  const std::int64_t id =
+      insertLabelSet(sequence_id, kind, name, author, params_json, parent, model);
+  t.commit();
+  return id;
+}
+
+std::int64_t Project::insertLabelSet(std::int64_t sequence_id, LabelSetKind kind,
+                                     const std::string& name, const std::string& author,
+                                     const std::string& params_json,
+                                     std::optional<std::int64_t> parent,
+                                     std::optional<std::int64_t> model) {
   Statement q(db_,
               "INSERT INTO label_sets(sequence_id, kind, name, parent_id, author, params, "
               "model_id) VALUES (?,?,?,?,?,?,?)");
   q.bind(1, sequence_id).bind(2, toString(kind)).bind(3, name).bind(4, parent).bind(5, author);
   q.bind(6, params_json.empty() ? std::string("{}") : params_json).bind(7, model).run();
-  const std::int64_t id = db_.lastInsertId();
-  t.commit();
-  return id;
+  return db_.lastInsertId();
 }
 
 std::int64_t Project::createManualSet(std::int64_t parent, const std::string& author,
                                       const std::string& name) {
   const LabelSetRecord p = labelSet(parent);
   const nlohmann::json params = {{"copy_of", parent}};
-  return createLabelSet(p.sequence_id, LabelSetKind::Manual,
-                        name.empty() ? "manual edits of " + p.name : name, author, params.dump(),
-                        parent);
+  Transaction t(db_);
+  const std::int64_t id = insertLabelSet(p.sequence_id, LabelSetKind::Manual,
+                                         name.empty() ? "manual edits of " + p.name : name, author,
+                                         params.dump(), parent, std::nullopt);
+  // Until it is edited the copy scores what its parent scores: the review carries over.
+  Statement copy(db_,
+                 "INSERT INTO metrics(pred_set, truth_set, scan, iou, precision, recall, tp, fp, "
+                 "fn, protocol, time) SELECT ?1, truth_set, scan, iou, precision, recall, tp, fp, "
+                 "fn, protocol, time FROM metrics WHERE pred_set = ?2");
+  copy.bind(1, id).bind(2, parent).run();
+  t.commit();
+  return id;
 }
 
 std::vector<LabelSetRecord> Project::labelSets(std::optional<std::int64_t> sequence_id) {

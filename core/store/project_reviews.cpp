@@ -95,4 +95,61 @@ std::vector<MetricRecord> Project::metrics(std::int64_t pred_set, std::int64_t t
   return out;
 }
 
+std::vector<std::int64_t> Project::metricTruthSets(std::int64_t pred_set) {
+  std::vector<std::int64_t> out;
+  Statement q(db_, "SELECT DISTINCT truth_set FROM metrics WHERE pred_set = ? ORDER BY truth_set");
+  q.bind(1, pred_set);
+  while (q.step()) out.push_back(q.int64(0));
+  return out;
+}
+
+void Project::updateScanMetrics(std::int64_t pred_set, std::int64_t truth_set,
+                                const std::vector<evaluation::ScanMetrics>& scans) {
+  std::string protocol = "{}";
+  {
+    Statement q(db_, "SELECT protocol FROM metrics WHERE pred_set = ? AND truth_set = ? LIMIT 1");
+    q.bind(1, pred_set).bind(2, truth_set);
+    if (q.step()) protocol = q.text(0);
+  }
+  Transaction t(db_);
+  Statement clear(db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ? AND scan = ?");
+  Statement insert(db_,
+                   "INSERT INTO metrics(pred_set, truth_set, scan, iou, precision, recall, tp, fp, "
+                   "fn, protocol) VALUES (?,?,?,?,?,?,?,?,?,?)");
+  auto write = [&](std::optional<std::int64_t> scan, const evaluation::Confusion& c) {
+    insert.bind(1, pred_set)
+        .bind(2, truth_set)
+        .bind(3, scan)
+        .bind(4, c.iou())
+        .bind(5, c.precision())
+        .bind(6, c.recall());
+    insert.bind(7, static_cast<std::int64_t>(c.tp))
+        .bind(8, static_cast<std::int64_t>(c.fp))
+        .bind(9, static_cast<std::int64_t>(c.fn));
+    insert.bind(10, protocol).run();
+    insert.reset();
+  };
+  for (const auto& s : scans) {
+    clear.bind(1, pred_set).bind(2, truth_set).bind(3, s.scan).run();
+    clear.reset();
+    write(static_cast<std::int64_t>(s.scan), s.confusion);
+  }
+  // The pooled summary is the sum of every scan's counts.
+  Statement sum(db_,
+                "SELECT COALESCE(SUM(tp), 0), COALESCE(SUM(fp), 0), COALESCE(SUM(fn), 0) FROM "
+                "metrics WHERE pred_set = ? AND truth_set = ? AND scan IS NOT NULL");
+  sum.bind(1, pred_set).bind(2, truth_set);
+  evaluation::Confusion pooled;
+  if (sum.step()) {
+    pooled.tp = static_cast<std::uint64_t>(sum.int64(0));
+    pooled.fp = static_cast<std::uint64_t>(sum.int64(1));
+    pooled.fn = static_cast<std::uint64_t>(sum.int64(2));
+  }
+  Statement clear_pooled(
+      db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ? AND scan IS NULL");
+  clear_pooled.bind(1, pred_set).bind(2, truth_set).run();
+  write(std::nullopt, pooled);
+  t.commit();
+}
+
 }  // namespace dynalabel::store

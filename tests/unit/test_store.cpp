@@ -166,6 +166,39 @@ TEST(Project, ReviewsMetricsTrajectoriesAndJobs) {
   EXPECT_THROW(p.updateJob(job, "exploded", 0, ""), Error);  // the schema checks states
 }
 
+TEST(Project, AManualCopyStartsWithItsParentsMetricsAndEditedScansAreRecounted) {
+  Fixture f;
+  Project p(f.project_path, Project::Mode::CreateOrOpen);
+  const auto seq = p.addSequence(*f.sequence, "");
+  const auto a = p.createLabelSet(seq, LabelSetKind::Auto, "auto", "", "{}");
+  const auto truth = p.createLabelSet(seq, LabelSetKind::GroundTruth, "truth", "", "{}");
+  evaluation::ScanMetrics s0, s1;
+  s0.scan = 0;
+  s0.confusion = {3, 1, 0, 10};
+  s1.scan = 1;
+  s1.confusion = {1, 0, 3, 10};
+  p.storeMetrics(a, truth, evaluation::summarize({s0, s1}), R"({"max_range_m":20})");
+  const auto manual = p.createManualSet(a, "ann");
+  const auto copied = p.metrics(manual, truth);
+  ASSERT_EQ(copied.size(), 3u);  // two scans and the pooled summary, as the parent's
+  EXPECT_DOUBLE_EQ(copied[0].iou, 0.75);
+  EXPECT_EQ(copied[2].tp, 4u);
+  EXPECT_EQ(p.metricTruthSets(manual), std::vector<std::int64_t>{truth});
+  // An edit fixed scan 1: its row and the pooled counts change, scan 0 and the protocol stay.
+  s1.confusion = {4, 0, 0, 10};
+  p.updateScanMetrics(manual, truth, {s1});
+  const auto after = p.metrics(manual, truth);
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_DOUBLE_EQ(after[0].iou, 0.75);
+  EXPECT_DOUBLE_EQ(after[1].iou, 1.0);
+  EXPECT_EQ(after[2].tp, 7u);
+  EXPECT_EQ(after[2].fp, 1u);
+  EXPECT_EQ(after[2].fn, 0u);
+  EXPECT_DOUBLE_EQ(after[2].iou, 7.0 / 8.0);
+  EXPECT_EQ(after[1].protocol, R"({"max_range_m":20})");
+  EXPECT_DOUBLE_EQ(p.metrics(a, truth)[1].iou, 0.25);  // the parent keeps its own
+}
+
 TEST(Project, MigratesAVersionOneProject) {
   test::TempDir tmp;
   const std::string path = (tmp / "old.dlproj").string();
