@@ -15,6 +15,8 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_CLI_PACKAGE_NAME dynalabel-cli)
 set(CPACK_DEBIAN_GUI_PACKAGE_NAME dynalabel)
+# Qt's own German strings (dialog buttons) come from the system's Qt translations.
+set(CPACK_DEBIAN_GUI_PACKAGE_RECOMMENDS "qt6-translations-l10n")
 set(CPACK_DEBIAN_GUI_PACKAGE_DEPENDS "dynalabel-cli (= ${PROJECT_VERSION})")
 set(CPACK_COMPONENT_CLI_DESCRIPTION "dynalabel command-line tool: simulate, label, evaluate, export")
 set(CPACK_COMPONENT_GUI_DESCRIPTION "dynalabel review and correction GUI")

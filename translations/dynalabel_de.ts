@@ -33,6 +33,331 @@
     </message>
 </context>
 <context>
+    <name>LabelClass</name>
+    <message>
+        <source>unlabeled</source>
+        <translation>unmarkiert</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>Ausreißer</translation>
+    </message>
+    <message>
+        <source>static</source>
+        <translation>statisch</translation>
+    </message>
+    <message>
+        <source>car</source>
+        <translation>Auto</translation>
+    </message>
+    <message>
+        <source>bicycle</source>
+        <translation>Fahrrad</translation>
+    </message>
+    <message>
+        <source>bus</source>
+        <translation>Bus</translation>
+    </message>
+    <message>
+        <source>motorcycle</source>
+        <translation>Motorrad</translation>
+    </message>
+    <message>
+        <source>on-rails</source>
+        <translation>Schienenfahrzeug</translation>
+    </message>
+    <message>
+        <source>truck</source>
+        <translation>Lastwagen</translation>
+    </message>
+    <message>
+        <source>other-vehicle</source>
+        <translation>anderes Fahrzeug</translation>
+    </message>
+    <message>
+        <source>person</source>
+        <translation>Person</translation>
+    </message>
+    <message>
+        <source>bicyclist</source>
+        <translation>Radfahrer</translation>
+    </message>
+    <message>
+        <source>motorcyclist</source>
+        <translation>Motorradfahrer</translation>
+    </message>
+    <message>
+        <source>road</source>
+        <translation>Straße</translation>
+    </message>
+    <message>
+        <source>parking</source>
+        <translation>Parkfläche</translation>
+    </message>
+    <message>
+        <source>sidewalk</source>
+        <translation>Gehweg</translation>
+    </message>
+    <message>
+        <source>other-ground</source>
+        <translation>anderer Boden</translation>
+    </message>
+    <message>
+        <source>building</source>
+        <translation>Gebäude</translation>
+    </message>
+    <message>
+        <source>fence</source>
+        <translation>Zaun</translation>
+    </message>
+    <message>
+        <source>other-structure</source>
+        <translation>andere Struktur</translation>
+    </message>
+    <message>
+        <source>lane-marking</source>
+        <translation>Fahrbahnmarkierung</translation>
+    </message>
+    <message>
+        <source>vegetation</source>
+        <translation>Vegetation</translation>
+    </message>
+    <message>
+        <source>trunk</source>
+        <translation>Baumstamm</translation>
+    </message>
+    <message>
+        <source>terrain</source>
+        <translation>Gelände</translation>
+    </message>
+    <message>
+        <source>pole</source>
+        <translation>Mast</translation>
+    </message>
+    <message>
+        <source>traffic-sign</source>
+        <translation>Verkehrszeichen</translation>
+    </message>
+    <message>
+        <source>other-object</source>
+        <translation>anderes Objekt</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>bewegt</translation>
+    </message>
+    <message>
+        <source>moving-car</source>
+        <translation>bewegtes Auto</translation>
+    </message>
+    <message>
+        <source>moving-bicyclist</source>
+        <translation>bewegter Radfahrer</translation>
+    </message>
+    <message>
+        <source>moving-person</source>
+        <translation>bewegte Person</translation>
+    </message>
+    <message>
+        <source>moving-motorcyclist</source>
+        <translation>bewegter Motorradfahrer</translation>
+    </message>
+    <message>
+        <source>moving-on-rails</source>
+        <translation>bewegtes Schienenfahrzeug</translation>
+    </message>
+    <message>
+        <source>moving-bus</source>
+        <translation>bewegter Bus</translation>
+    </message>
+    <message>
+        <source>moving-truck</source>
+        <translation>bewegter Lastwagen</translation>
+    </message>
+    <message>
+        <source>moving-other-vehicle</source>
+        <translation>bewegtes anderes Fahrzeug</translation>
+    </message>
+</context>
+<context>
+    <name>LabelSet</name>
+    <message>
+        <source>ground truth</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automatisch</translation>
+    </message>
+    <message>
+        <source>3D-MiniNet</source>
+        <translation>3D-MiniNet</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>manuell</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>by %1</source>
+        <translation>von %1</translation>
+    </message>
+    <message>
+        <source>created %1</source>
+        <translation>angelegt %1</translation>
+    </message>
+    <message>
+        <source>copy of set %1</source>
+        <translation>Kopie von Satz %1</translation>
+    </message>
+    <message>
+        <source>... and %1 more</source>
+        <translation>… und %1 weitere</translation>
+    </message>
+    <message>
+        <source>parameters:</source>
+        <translation>Parameter:</translation>
+    </message>
+</context>
+<context>
+    <name>LabelerParameter</name>
+    <message>
+        <source>scans</source>
+        <translation>Scans</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>Voxel edge</source>
+        <translation>Voxelkante</translation>
+    </message>
+    <message>
+        <source>Undistort each sweep by its motion</source>
+        <translation>Jede Umdrehung um ihre Bewegung entzerren</translation>
+    </message>
+    <message>
+        <source>Free space from the whole sequence first (two passes)</source>
+        <translation>Freiraum zuerst aus der ganzen Sequenz (zwei Durchläufe)</translation>
+    </message>
+    <message>
+        <source>Block voxels behind range discontinuities</source>
+        <translation>Voxel hinter Entfernungssprüngen sperren</translation>
+    </message>
+    <message>
+        <source>Block the neighbours of occupied voxels</source>
+        <translation>Nachbarn belegter Voxel sperren</translation>
+    </message>
+    <message>
+        <source>Scans whose candidates count for a scan</source>
+        <translation>Scans, deren Kandidaten für einen Scan zählen</translation>
+    </message>
+    <message>
+        <source>Ground plane input: elevation below</source>
+        <translation>Bodenebene: Elevation unter</translation>
+    </message>
+    <message>
+        <source>Ground plane: inlier distance</source>
+        <translation>Bodenebene: Abstand der Inlier</translation>
+    </message>
+    <message>
+        <source>Ground growth: steepest slope</source>
+        <translation>Bodenwachstum: steilste Neigung</translation>
+    </message>
+    <message>
+        <source>Candidate clustering radius</source>
+        <translation>Radius der Kandidaten-Cluster</translation>
+    </message>
+    <message>
+        <source>Smallest seed cluster diameter</source>
+        <translation>Kleinster Durchmesser eines Saat-Clusters</translation>
+    </message>
+    <message>
+        <source>Range image segmentation angle</source>
+        <translation>Segmentierungswinkel im Entfernungsbild</translation>
+    </message>
+    <message>
+        <source>Share of candidate points a moving cluster needs</source>
+        <translation>Anteil an Kandidatenpunkten, den ein bewegter Cluster braucht</translation>
+    </message>
+    <message>
+        <source>Fewest points of a cluster</source>
+        <translation>Wenigste Punkte eines Clusters</translation>
+    </message>
+    <message>
+        <source>Closest range labelled</source>
+        <translation>Kleinste markierte Entfernung</translation>
+    </message>
+    <message>
+        <source>Farthest range labelled (0: from sensor and speed)</source>
+        <translation>Größte markierte Entfernung (0: nach Sensor und Geschwindigkeit)</translation>
+    </message>
+    <message>
+        <source>Refine the poses by registration</source>
+        <translation>Posen durch Registrierung verfeinern</translation>
+    </message>
+    <message>
+        <source>Ground plane: RANSAC iterations</source>
+        <translation>Bodenebene: RANSAC-Iterationen</translation>
+    </message>
+    <message>
+        <source>Keep voxels occupied in every scan as candidates</source>
+        <translation>In jedem Scan belegte Voxel als Kandidaten behalten</translation>
+    </message>
+    <message>
+        <source>Ceiling: lowest height above the sensor (0: off)</source>
+        <translation>Decke: kleinste Höhe über dem Sensor (0: aus)</translation>
+    </message>
+    <message>
+        <source>Ceiling: smallest elevation (0: off)</source>
+        <translation>Decke: kleinste Elevation (0: aus)</translation>
+    </message>
+    <message>
+        <source>Surface borders need candidate evidence</source>
+        <translation>Flächenränder brauchen Kandidaten-Evidenz</translation>
+    </message>
+    <message>
+        <source>Follow objects over time (tracks)</source>
+        <translation>Objekte über die Zeit verfolgen (Spuren)</translation>
+    </message>
+    <message>
+        <source>Tracks: how far back they are followed</source>
+        <translation>Spuren: wie weit zurück sie verfolgt werden</translation>
+    </message>
+    <message>
+        <source>Tracks: scans the speed is taken over</source>
+        <translation>Spuren: Scans, über die die Geschwindigkeit gemessen wird</translation>
+    </message>
+    <message>
+        <source>Tracks: smallest displacement that is motion</source>
+        <translation>Spuren: kleinste Verschiebung, die als Bewegung gilt</translation>
+    </message>
+    <message>
+        <source>Tracks: validated scans a track needs</source>
+        <translation>Spuren: bestätigte Scans, die eine Spur braucht</translation>
+    </message>
+    <message>
+        <source>Threads (0: all cores)</source>
+        <translation>Threads (0: alle Kerne)</translation>
+    </message>
+    <message>
+        <source>from the paper</source>
+        <translation>aus der Veröffentlichung</translation>
+    </message>
+    <message>
+        <source>beyond the paper</source>
+        <translation>über die Veröffentlichung hinaus</translation>
+    </message>
+    <message>
+        <source>execution</source>
+        <translation>Ausführung</translation>
+    </message>
+</context>
+<context>
     <name>TrajectoryDock</name>
     <message>
         <source>%1 m</source>
@@ -56,6 +381,69 @@
     <message>
         <source>Project file to open</source>
         <translation>Zu öffnende Projektdatei</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::ColorLegend</name>
+    <message>
+        <source>unlabeled: outside the labeller&apos;s range, shown by intensity</source>
+        <translation>unmarkiert: außerhalb der Reichweite der Markierung, nach Intensität gezeigt</translation>
+    </message>
+    <message>
+        <source>no labels in the shown set for this scan</source>
+        <translation>keine Markierungen des gezeigten Satzes für diesen Scan</translation>
+    </message>
+    <message>
+        <source>low intensity</source>
+        <translation>geringe Intensität</translation>
+    </message>
+    <message>
+        <source>high (99th percentile of the scan)</source>
+        <translation>hoch (99. Perzentil des Scans)</translation>
+    </message>
+    <message>
+        <source>0 m</source>
+        <translation>0 m</translation>
+    </message>
+    <message>
+        <source>%1 m and more</source>
+        <translation>%1 m und mehr</translation>
+    </message>
+    <message>
+        <source>2 m below the sensor</source>
+        <translation>2 m unter dem Sensor</translation>
+    </message>
+    <message>
+        <source>3 m above the sensor</source>
+        <translation>3 m über dem Sensor</translation>
+    </message>
+    <message>
+        <source>choose a set under &apos;Compare with&apos; (label sets dock) to see where two sets differ</source>
+        <translation>unter „Vergleichen mit“ (Sequenzen und Sätze) einen Satz wählen, um zu sehen, wo zwei Sätze sich unterscheiden</translation>
+    </message>
+    <message>
+        <source>moving in both</source>
+        <translation>in beiden bewegt</translation>
+    </message>
+    <message>
+        <source>moving only in %1</source>
+        <translation>nur in %1 bewegt</translation>
+    </message>
+    <message>
+        <source>static in both</source>
+        <translation>in beiden statisch</translation>
+    </message>
+    <message>
+        <source>the shown set has no model probabilities: run 3D-MiniNet (Jobs menu) or show a 3D-MiniNet set</source>
+        <translation>der gezeigte Satz hat keine Modellwahrscheinlichkeiten: 3D-MiniNet anwenden (Menü Aufgaben) oder einen 3D-MiniNet-Satz zeigen</translation>
+    </message>
+    <message>
+        <source>static (0)</source>
+        <translation>statisch (0)</translation>
+    </message>
+    <message>
+        <source>moving (1); yellow: unsure</source>
+        <translation>bewegt (1); gelb: unsicher</translation>
     </message>
 </context>
 <context>
@@ -149,7 +537,7 @@
     <name>dynalabel::ui::HistoryDock</name>
     <message>
         <source>Edit history</source>
-        <translation>Bearbeitungsverlauf</translation>
+        <translation>Verlauf</translation>
     </message>
     <message>
         <source>&lt;original labels&gt;</source>
@@ -171,7 +559,7 @@
     <name>dynalabel::ui::JobsDock</name>
     <message>
         <source>Background jobs</source>
-        <translation>Hintergrundaufgaben</translation>
+        <translation>Aufgaben</translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -369,10 +757,6 @@
         <translation> Angezeigte Scans </translation>
     </message>
     <message>
-        <source>Aggregate this many scans in the world frame (moving red, static grey)</source>
-        <translation>So viele Scans im Weltkoordinatensystem zusammen zeigen (bewegt rot, statisch grau)</translation>
-    </message>
-    <message>
         <source> Camera </source>
         <translation> Kamera </translation>
     </message>
@@ -560,6 +944,18 @@
         <source>Model probability</source>
         <translation>Modellwahrscheinlichkeit</translation>
     </message>
+    <message>
+        <source>Clear selection</source>
+        <translation>Auswahl aufheben</translation>
+    </message>
+    <message>
+        <source>Aggregate this many scans in the world frame, in the chosen colours</source>
+        <translation>So viele Scans im Weltkoordinatensystem zusammen zeigen, in den gewählten Farben</translation>
+    </message>
+    <message>
+        <source>The LOAM map with the dynamic points left out: View menu</source>
+        <translation>Die LOAM-Karte ohne die dynamischen Punkte: Menü Ansicht</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::PointCloudView</name>
@@ -585,6 +981,17 @@
     <message>
         <source>Scan %1 is shown as recorded, not deskewed: %2</source>
         <translation>Scan %1 wird wie aufgezeichnet gezeigt, nicht entzerrt: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n point(s) to %2 in scan %3</source>
+        <translation>
+            <numerusform>%1: %n Punkt zu %2 in Scan %3</numerusform>
+            <numerusform>%1: %n Punkte zu %2 in Scan %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The IoU of scan %1 could not be recounted: %2</source>
+        <translation>Die IoU von Scan %1 konnte nicht neu gezählt werden: %2</translation>
     </message>
 </context>
 <context>
@@ -709,10 +1116,6 @@
         <translation>Scan %1: %2</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
         <source>pooled IoU %1, precision %2, recall %3</source>
         <translation>gesamter IoU %1, Präzision %2, Trefferquote %3</translation>
     </message>
@@ -747,24 +1150,8 @@
 <context>
     <name>dynalabel::ui::SetsDock</name>
     <message>
-        <source>ground truth</source>
-        <translation>Referenz</translation>
-    </message>
-    <message>
-        <source>automatic</source>
-        <translation>automatisch</translation>
-    </message>
-    <message>
-        <source>3D-MiniNet</source>
-        <translation>3D-MiniNet</translation>
-    </message>
-    <message>
-        <source>manual</source>
-        <translation>manuell</translation>
-    </message>
-    <message>
         <source>Sequences and label sets</source>
-        <translation>Sequenzen und Markierungssätze</translation>
+        <translation>Sequenzen und Sätze</translation>
     </message>
     <message>
         <source>Name</source>
@@ -806,10 +1193,6 @@
         <source>%1 (shown)</source>
         <translation>%1 (angezeigt)</translation>
     </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
 </context>
 <context>
     <name>dynalabel::ui::SettingsDialog</name>
@@ -848,6 +1231,18 @@
     <message>
         <source>Invalid parameter</source>
         <translation>Ungültiger Parameter</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Herkunft</translation>
+    </message>
+    <message>
+        <source>%1 in labeler.json</source>
+        <translation>%1 in labeler.json</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,7 @@ add_library(dynalabel_ui STATIC
   command_line.cpp
   translations.cpp
   label_colors.cpp
+  class_names.cpp
   session/scan_cache.cpp
   session/project_session.cpp
   session/edit_command.cpp
@@ -15,9 +16,11 @@ add_library(dynalabel_ui STATIC
   views/cluster_pick.cpp
   views/vtk_render_widget.cpp
   views/point_cloud_view.cpp
+  views/color_legend.cpp
   views/camera_controller.cpp
   panels/timeline_widget.cpp
   panels/sets_dock.cpp
+  panels/set_names.cpp
   panels/history_dock.cpp
   panels/review_dock.cpp
   panels/jobs_dock.cpp
@@ -26,6 +29,7 @@ add_library(dynalabel_ui STATIC
   jobs/gui_jobs.cpp
   dialogs/export_dialog.cpp
   dialogs/settings_dialog.cpp
+  dialogs/labeler_parameters.cpp
   dialogs/shortcuts_dialog.cpp
   dialogs/train_dialog.cpp
   demo.cpp

@@ -52,6 +52,30 @@ void AppSettings::setPointSize(int size) {
   QSettings().setValue("pointSize", size);
 }
 
+namespace {
+QString viewKey(const QString& project_path) {
+  // A path holds '/', which QSettings reads as groups: keep it as one key.
+  return "projectViews/" + QString::fromLatin1(project_path.toUtf8().toBase64(
+                               QByteArray::Base64UrlEncoding | QByteArray::OmitTrailingEquals));
+}
+}  // namespace
+
+ProjectView AppSettings::projectView(const QString& project_path) {
+  const QStringList v = QSettings().value(viewKey(project_path)).toStringList();
+  ProjectView view;
+  if (v.size() == 3) {
+    view.sequence = v[0].toLongLong();
+    view.scan = static_cast<std::size_t>(v[1].toULongLong());
+    view.compare_set = v[2].toLongLong();
+  }
+  return view;
+}
+void AppSettings::setProjectView(const QString& project_path, const ProjectView& view) {
+  QSettings().setValue(viewKey(project_path),
+                       QStringList{QString::number(view.sequence), QString::number(view.scan),
+                                   QString::number(view.compare_set)});
+}
+
 bool AppSettings::demoShown() {
   return QSettings().value("demoShown", false).toBool();
 }

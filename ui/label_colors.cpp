@@ -48,15 +48,26 @@ QColor toQColor(Rgb c) {
   return QColor(c.r, c.g, c.b);
 }
 
-QString className(std::uint16_t id) {
-  return QString::fromStdString(LabelTable::builtin().name(id));
-}
-
 double uncertainShare(const std::vector<std::uint8_t>& probability) {
   if (probability.empty()) return 0.0;
   std::size_t unsure = 0;
   for (const std::uint8_t p : probability) unsure += (p >= 64 && p <= 191) ? 1 : 0;
   return static_cast<double>(unsure) / static_cast<double>(probability.size());
+}
+
+std::pair<float, float> heightWindow(float sensor_z) {
+  return {sensor_z - 2.0f, sensor_z + 3.0f};
+}
+
+Rgb rampColor(float t) {
+  return ramp(t);
+}
+
+Rgb probabilityColor(float t) {
+  // Sure static blue-grey, unsure yellow, sure moving red.
+  const Rgb unsure{250, 215, 40};
+  return t < 0.5f ? blend(Rgb{70, 95, 150}, unsure, 2.0f * t)
+                  : blend(unsure, Rgb{230, 40, 40}, 2.0f * (t - 0.5f));
 }
 
 float intensityScale(const Scan& scan) {
@@ -76,7 +87,7 @@ Rgb colorOfPoint(ColorMode mode, const ColorInputs& in, std::size_t i, float int
     case ColorMode::Intensity:
       return base;
     case ColorMode::Range:
-      return ramp(s.range(i) / 40.0f);
+      return ramp(s.range(i) / kRangeColourEnd);
     case ColorMode::Height: {
       const float z = in.world ? (*in.world)[i].z() : s.xyz[i].z();
       return ramp((z - z_lo) / std::max(1e-3f, z_hi - z_lo));
@@ -91,11 +102,7 @@ Rgb colorOfPoint(ColorMode mode, const ColorInputs& in, std::size_t i, float int
     }
     case ColorMode::Probability: {
       if (!in.probability || i >= in.probability->size()) return base;
-      // Sure static blue-grey, unsure yellow, sure moving red.
-      const float t = static_cast<float>((*in.probability)[i]) / 255.0f;
-      const Rgb unsure{250, 215, 40};
-      return t < 0.5f ? blend(Rgb{70, 95, 150}, unsure, 2.0f * t)
-                      : blend(unsure, Rgb{230, 40, 40}, 2.0f * (t - 0.5f));
+      return probabilityColor(static_cast<float>((*in.probability)[i]) / 255.0f);
     }
     case ColorMode::Difference: {
       if (!in.labels || !in.compare || i >= in.labels->size() || i >= in.compare->size())
@@ -108,25 +115,6 @@ Rgb colorOfPoint(ColorMode mode, const ColorInputs& in, std::size_t i, float int
     }
   }
   return base;
-}
-
-std::vector<Rgb> colorize(ColorMode mode, const ColorInputs& in) {
-  const Scan& s = *in.scan;
-  std::vector<Rgb> out(s.size());
-  const float scale = intensityScale(s);
-  float lo = 1e9f, hi = -1e9f;
-  if (mode == ColorMode::Height) {
-    std::vector<float> z;
-    for (std::size_t i = 0; i < s.size(); i += 5)
-      z.push_back(in.world ? (*in.world)[i].z() : s.xyz[i].z());
-    std::sort(z.begin(), z.end());
-    if (!z.empty()) {
-      lo = z[z.size() / 50];
-      hi = z[z.size() - 1 - z.size() / 50];
-    }
-  }
-  for (std::size_t i = 0; i < s.size(); ++i) out[i] = colorOfPoint(mode, in, i, scale, lo, hi);
-  return out;
 }
 
 }  // namespace dynalabel::ui

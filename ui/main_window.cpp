@@ -22,6 +22,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 #include "core/scan/label_table.hpp"
 #include "ui/app_settings.hpp"
@@ -39,6 +40,7 @@
 #include "ui/panels/timeline_widget.hpp"
 #include "ui/panels/trajectory_dock.hpp"
 #include "ui/session/project_session.hpp"
+#include "ui/views/color_legend.hpp"
 #include "ui/views/point_cloud_view.hpp"
 
 namespace dynalabel::ui {
@@ -53,7 +55,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   cloud_view_ = new PointCloudView(*session_, splitter);
   cloud_view_->setObjectName("cloudView");
   cloud_view_->setPointSize(AppSettings::pointSize());
-  splitter->addWidget(range_view_);
+  // The legend sits between the two views: it explains the colours of both.
+  auto* range_pane = new QWidget(splitter);
+  auto* range_layout = new QVBoxLayout(range_pane);
+  range_layout->setContentsMargins(0, 0, 0, 0);
+  range_layout->setSpacing(0);
+  range_view_->setParent(range_pane);
+  range_layout->addWidget(range_view_, 1);
+  legend_ = new ColorLegend(*session_, range_pane);
+  range_layout->addWidget(legend_);
+  splitter->addWidget(range_pane);
   splitter->addWidget(cloud_view_);
   splitter->setStretchFactor(0, 1);
   splitter->setStretchFactor(1, 3);
@@ -133,6 +144,9 @@ void MainWindow::buildActions() {
   make(tr("Label as moving"), QKeySequence(Qt::Key_M), [this] {
     target_class_->setCurrentIndex(target_class_->findData(static_cast<int>(label::kMoving)));
   });
+  make(tr("Clear selection"), QKeySequence(Qt::Key_Escape), [this] {
+    session_->setSelection({});
+  })->setObjectName("clearSelection");
   make(tr("Open &demo"), QKeySequence(), [this] { startDemo(); });
   make(tr("&Keyboard shortcuts"), QKeySequence::HelpContents,
        [this] { ShortcutsDialog(actions_, this).exec(); });
@@ -214,6 +228,9 @@ void MainWindow::buildToolBars() {
   range_view_->setBrushRadius(brush_radius_->value());
   cloud_view_->setBrushRadius(4 * brush_radius_->value());
 
+  // The view tools get their own row: side by side with the editing tools they overflow in
+  // German, and the overflow hides the Trajectory button.
+  addToolBarBreak();
   auto* view = addToolBar(tr("View"));
   view->setObjectName("viewToolBar");
   view->addWidget(new QLabel(tr(" Colour ")));
@@ -233,7 +250,7 @@ void MainWindow::buildToolBars() {
   aggregation_->setObjectName("aggregation");
   aggregation_->setRange(1, 100);
   aggregation_->setToolTip(
-      tr("Aggregate this many scans in the world frame (moving red, static grey)"));
+      tr("Aggregate this many scans in the world frame, in the chosen colours"));
   connect(aggregation_, &QSpinBox::valueChanged, this,
           [this](int n) { cloud_view_->setAggregation(n); });
   view->addWidget(aggregation_);
@@ -298,6 +315,16 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(jobs_dock_, trajectory_dock_);
   sets_dock_->raise();
   review_dock_->raise();
+  // Wide enough that no tab title is cut ("Bearbeitu..." in German).
+  auto tabs_width = [this](std::initializer_list<QDockWidget*> docks) {
+    int width = 0;
+    for (QDockWidget* d : docks) width += fontMetrics().horizontalAdvance(d->windowTitle()) + 40;
+    return width;
+  };
+  resizeDocks({sets_dock_, review_dock_},
+              {std::max(320, tabs_width({sets_dock_, history_dock_, filters})),
+               std::max(420, tabs_width({review_dock_, jobs_dock_, trajectory_dock_}))},
+              Qt::Horizontal);
 
   connect(trajectory_dock_, &TrajectoryDock::compareRequested, this, [this] {
     const std::int64_t shown = session_->shownSet();
@@ -305,6 +332,10 @@ void MainWindow::buildDocks() {
   });
   connect(sets_dock_, &SetsDock::addSequenceRequested, this, &MainWindow::addSequenceDialog);
   connect(sets_dock_, &SetsDock::runLabelerRequested, this, &MainWindow::runLabeler);
+  // Choosing a set to compare with is asking to see the difference.
+  connect(sets_dock_, &SetsDock::compareChosen, this, [this](std::int64_t set) {
+    if (set > 0) setColorMode(ColorMode::Difference);
+  });
   connect(review_dock_, &ReviewDock::evaluateRequested, this,
           [this](std::int64_t p, std::int64_t t) { computeIou(p, t); });
   connect(review_dock_, &ReviewDock::scoresChanged, this,
@@ -340,6 +371,7 @@ void MainWindow::buildMenus() {
             [this, id = c.id](bool on) { session_->setClassHidden(id, on); });
   }
   show_map_ = view->addAction(tr("LOAM map with dynamic points left out"));
+  show_map_->setObjectName("showOdometryMap");
   show_map_->setCheckable(true);
   show_map_->setEnabled(false);
   connect(show_map_, &QAction::toggled, this,
@@ -378,6 +410,7 @@ void MainWindow::setTool(Tool tool) {
 void MainWindow::setColorMode(ColorMode mode) {
   range_view_->setColorMode(mode);
   cloud_view_->setColorMode(mode);
+  legend_->setColorMode(mode);
   const int index = color_mode_->findData(static_cast<int>(mode));
   if (index != color_mode_->currentIndex()) color_mode_->setCurrentIndex(index);
 }
@@ -551,9 +584,14 @@ int MainWindow::runOdometryComparison(std::optional<std::int64_t> labels) {
                           trajectory_dock_->refresh();
                           trajectory_dock_->show();
                           trajectory_dock_->raise();
-                          cloud_view_->showOdometryMap(maps->map_points, maps->discarded_points);
+                          // The map is offered (View menu), not switched on: no view change
+                          // the user did not ask for.
+                          cloud_view_->setOdometryMap(maps->map_points, maps->discarded_points);
                           show_map_->setEnabled(true);
-                          show_map_->setChecked(true);
+                          cloud_view_->setShowOdometryMap(show_map_->isChecked());
+                          statusBar()->showMessage(
+                              tr("The LOAM map with the dynamic points left out: View menu"),
+                              10000);
                         });
 }
 

@@ -28,6 +28,7 @@ class JobsDock;
 class HistoryDock;
 class JobRunner;
 class TrajectoryDock;
+class ColorLegend;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -42,6 +43,7 @@ class MainWindow : public QMainWindow {
   ReviewDock* reviewDock() const { return review_dock_; }
   TimelineWidget* timeline() const { return timeline_; }
   TrajectoryDock* trajectoryDock() const { return trajectory_dock_; }
+  ColorLegend* legend() const { return legend_; }
 
   /// Opens a project; shows a message and returns false when that fails.
   bool openProject(const QString& path, bool create = false);
@@ -93,6 +95,7 @@ class MainWindow : public QMainWindow {
   JobsDock* jobs_dock_ = nullptr;
   HistoryDock* history_dock_ = nullptr;
   TrajectoryDock* trajectory_dock_ = nullptr;
+  ColorLegend* legend_ = nullptr;
   QAction* show_map_ = nullptr;
   QString last_model_;
   QLabel* hover_ = nullptr;

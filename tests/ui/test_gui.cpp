@@ -190,7 +190,11 @@ class GuiTest : public QObject {
                           ->widgetPosition(data->scan.ring[moving], data->scan.column[moving])
                           .toPoint();
     QTest::mouseClick(window_->rangeView(), Qt::LeftButton, Qt::NoModifier, at);
-    const std::size_t picked = window_->session().selection().points.size();
+    const auto manual = *window_->session().editSet();
+    auto last_edit_points = [&] {
+      return window_->session().project().history(manual).back().points;
+    };
+    const std::size_t picked = last_edit_points();
     QVERIFY(picked > 30);
     window_->session().undoStack()->undo();
     // The pick segments with the labeler's settings: at 85 degrees even a body facing the
@@ -201,8 +205,8 @@ class GuiTest : public QObject {
     AppSettings::setLabelerConfig(strict);
     QTest::mouseClick(window_->rangeView(), Qt::LeftButton, Qt::NoModifier, at);
     AppSettings::setLabelerConfig(saved);
-    QVERIFY(!window_->session().selection().points.empty());
-    QVERIFY(window_->session().selection().points.size() < picked);
+    QVERIFY(last_edit_points() > 0);
+    QVERIFY(last_edit_points() < picked);
     window_->session().undoStack()->undo();  // keep the scan as the labeler made it
     window_->setTool(Tool::Navigate);
   }
@@ -278,7 +282,12 @@ class GuiTest : public QObject {
       const double rte = dock->cell(row, 2).toDouble(&ok);
       QVERIFY2(ok && rte > 0.0 && rte < 50.0, qPrintable(dock->cell(row, 2)));
     }
-    // The map of the dynamic-aware run, with the features on moving people left out (red).
+    // The map of the dynamic-aware run, with the features on moving people left out (red):
+    // offered in the View menu, shown when the user asks for it, not before.
+    QVERIFY(!window_->cloudView()->showingOdometryMap());
+    auto* show_map = window_->findChild<QAction*>("showOdometryMap");
+    QVERIFY(show_map && show_map->isEnabled() && !show_map->isChecked());
+    show_map->trigger();
     QVERIFY(window_->cloudView()->showingOdometryMap());
     QVERIFY(window_->cloudView()->odometryMapPoints() > 1000);
     QVERIFY(window_->cloudView()->odometryDiscardedPoints() > 0);
@@ -289,6 +298,8 @@ class GuiTest : public QObject {
     for (const auto& t : stored)  // the passes chosen in the dock are what ran
       QVERIFY(QString::fromStdString(t.params).contains("\"deskew_passes\":2"));
     dock->grab().save(artifact("trajectories.png"));
+    show_map->trigger();
+    QVERIFY(!window_->cloudView()->showingOdometryMap());
   }
 
   void trainingAndInferenceRunAsJobs() {

@@ -1,6 +1,8 @@
 #pragma once
 // User settings: author name for edits and reviews, language, point size and the labeler's
 // parameters (the paper's defaults, editable; invalid values are refused).
+#include <string>
+
 #include <QDialog>
 
 class QLineEdit;
@@ -17,6 +19,8 @@ class SettingsDialog : public QDialog {
   void accept() override;
 
  private:
+  /// The labeller parameter of a table row, as named in labeler.json.
+  std::string identifier(int row) const;
   QLineEdit* author_ = nullptr;
   QComboBox* language_ = nullptr;
   QSpinBox* point_size_ = nullptr;

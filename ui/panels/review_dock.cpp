@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "ui/label_colors.hpp"
+#include "ui/panels/set_names.hpp"
 #include "ui/session/project_session.hpp"
 
 namespace dynalabel::ui {
@@ -58,6 +59,10 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
   pred_->setObjectName("predSet");
   truth_ = new QComboBox(body);
   truth_->setObjectName("truthSet");
+  for (QComboBox* box : {pred_, truth_}) {
+    box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    box->setMinimumContentsLength(12);
+  }
   pick->addWidget(pred_, 1);
   pick->addWidget(new QLabel(tr("against"), body));
   pick->addWidget(truth_, 1);
@@ -112,6 +117,10 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
         static_cast<std::size_t>(table_->item(row, 0)->data(Qt::UserRole).toLongLong()));
   });
   connect(&session_, &ProjectSession::setsChanged, this, &ReviewDock::refreshSets);
+  // An edit recounted the shown pair: the rows stay where the user sorted them.
+  connect(&session_, &ProjectSession::metricsChanged, this, [this](std::int64_t set) {
+    if (set == predSet()) showMetrics(true);
+  });
   connect(&session_, &ProjectSession::projectChanged, this, [this] {
     unsure_by_set_.clear();  // set ids belong to a project
     showMetrics();
@@ -143,9 +152,10 @@ void ReviewDock::refreshSets() {
   if (session_.hasProject() && session_.hasSequence()) {
     const auto sets = session_.project().labelSets(session_.sequenceId());
     for (const auto& s : sets) {
-      const QString name = tr("%1: %2").arg(s.id).arg(QString::fromStdString(s.name));
-      pred_->addItem(name, static_cast<qlonglong>(s.id));
-      truth_->addItem(name, static_cast<qlonglong>(s.id));
+      for (QComboBox* box : {pred_, truth_}) {
+        box->addItem(setDisplayName(s), static_cast<qlonglong>(s.id));
+        box->setItemData(box->count() - 1, labelSetToolTip(s), Qt::ToolTipRole);
+      }
     }
     // Keep what the user chose; by default the newest non-truth set against the ground truth.
     std::int64_t pred = user_chose_ ? keep_pred : 0, truth = user_chose_ ? keep_truth : 0;
@@ -158,10 +168,13 @@ void ReviewDock::refreshSets() {
   }
   pred_->blockSignals(false);
   truth_->blockSignals(false);
-  showMetrics();
+  showMetrics(true);
 }
 
-void ReviewDock::showMetrics() {
+void ReviewDock::showMetrics(bool keep_order) {
+  const int sort_column = table_->horizontalHeader()->sortIndicatorSection();
+  const Qt::SortOrder sort_order = table_->horizontalHeader()->sortIndicatorOrder();
+  const bool had_rows = table_->rowCount() > 0;
   table_->setSortingEnabled(false);
   table_->setRowCount(0);
   summary_->clear();
@@ -241,7 +254,9 @@ void ReviewDock::showMetrics() {
       add_unsure(row, i);
     }
   table_->setSortingEnabled(true);
-  if (n > 0)
+  if (keep_order && had_rows)
+    table_->sortItems(sort_column, sort_order);
+  else if (n > 0)
     table_->sortItems(1, Qt::AscendingOrder);  // worst first
   else
     table_->sortItems(5, Qt::DescendingOrder);  // most unsure first
@@ -271,7 +286,7 @@ void ReviewDock::review(int status) {
                                comment_->text().toStdString());
   status_->setText(tr("Scan %1: %2").arg(session_.currentScan()).arg(statusName(s)));
   emit reviewChanged();
-  showMetrics();
+  showMetrics(true);
 }
 
 }  // namespace dynalabel::ui

@@ -20,8 +20,9 @@ class ReviewDock : public QDockWidget {
   Q_OBJECT
  public:
   explicit ReviewDock(ProjectSession& session, QWidget* parent = nullptr);
-  /// Shows the stored metrics of the chosen pair (after an evaluation job finished).
-  void showMetrics();
+  /// Shows the stored metrics of the chosen pair (after an evaluation job finished); with
+  /// `keep_order` the rows keep the user's sorting (an edit recounted a scan).
+  void showMetrics(bool keep_order = false);
   std::int64_t predSet() const;
   std::int64_t truthSet() const;
   int rows() const;

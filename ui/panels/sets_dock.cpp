@@ -8,24 +8,10 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include "ui/panels/set_names.hpp"
 #include "ui/session/project_session.hpp"
 
 namespace dynalabel::ui {
-namespace {
-QString kindName(store::LabelSetKind kind) {
-  switch (kind) {
-    case store::LabelSetKind::GroundTruth:
-      return SetsDock::tr("ground truth");
-    case store::LabelSetKind::Auto:
-      return SetsDock::tr("automatic");
-    case store::LabelSetKind::Model:
-      return SetsDock::tr("3D-MiniNet");
-    case store::LabelSetKind::Manual:
-      return SetsDock::tr("manual");
-  }
-  return {};
-}
-}  // namespace
 
 SetsDock::SetsDock(ProjectSession& session, QWidget* parent)
     : QDockWidget(tr("Sequences and label sets"), parent), session_(session) {
@@ -41,6 +27,7 @@ SetsDock::SetsDock(ProjectSession& session, QWidget* parent)
   row->addWidget(new QLabel(tr("Compare with:"), body));
   compare_ = new QComboBox(body);
   compare_->setObjectName("compareSet");
+  compare_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   row->addWidget(compare_, 1);
   layout->addLayout(row);
   auto* buttons = new QHBoxLayout;
@@ -68,6 +55,7 @@ SetsDock::SetsDock(ProjectSession& session, QWidget* parent)
     if (refreshing_ || index < 0) return;
     const auto id = compare_->itemData(index).toLongLong();
     session_.setCompareSet(id > 0 ? std::optional<std::int64_t>(id) : std::nullopt);
+    emit compareChosen(id);
   });
   connect(&session_, &ProjectSession::setsChanged, this, &SetsDock::refresh);
   connect(&session_, &ProjectSession::projectChanged, this, &SetsDock::refresh);
@@ -91,6 +79,7 @@ void SetsDock::refresh() {
             top, {QString::fromStdString(set.name), kindName(set.kind), QString::number(set.id)});
         item->setData(0, Qt::UserRole, static_cast<qlonglong>(seq.id));
         item->setData(0, Qt::UserRole + 1, static_cast<qlonglong>(set.id));
+        item->setToolTip(0, labelSetToolTip(set));
         const bool shown =
             set.id == session_.shownSet() || (session_.editSet() && set.id == *session_.editSet());
         if (shown) {
@@ -100,8 +89,8 @@ void SetsDock::refresh() {
           item->setText(0, tr("%1 (shown)").arg(item->text(0)));
         }
         if (seq.id == session_.sequenceId()) {
-          compare_->addItem(tr("%1: %2").arg(set.id).arg(QString::fromStdString(set.name)),
-                            static_cast<qlonglong>(set.id));
+          compare_->addItem(setDisplayName(set), static_cast<qlonglong>(set.id));
+          compare_->setItemData(compare_->count() - 1, labelSetToolTip(set), Qt::ToolTipRole);
           if (session_.compareSet() && *session_.compareSet() == set.id)
             compare_->setCurrentIndex(compare_->count() - 1);
         }

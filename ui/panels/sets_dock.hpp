@@ -20,6 +20,8 @@ class SetsDock : public QDockWidget {
  signals:
   void addSequenceRequested();
   void runLabelerRequested();
+  /// The user chose a set to compare with (0: none).
+  void compareChosen(std::int64_t set);
 
  private:
   ProjectSession& session_;

@@ -19,6 +19,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QValueAxis>
+#include <cmath>
+#include <memory>
 
 #include "core/evaluation/trajectory_metrics.hpp"
 #include "core/store/project.hpp"
@@ -141,6 +143,24 @@ void TrajectoryDock::refresh() {
         s->attachAxis(ax);
         s->attachAxis(ay);
       }
+      // Equal ranges are not enough: the plot area is rarely square. Widen the longer side's
+      // range so a metre is as long in x as in y, whenever the plot area changes size.
+      auto adjusting = std::make_shared<bool>(false);
+      connect(path_chart, &QChart::plotAreaChanged, ax,
+              [ax, ay, cx, cy, span, adjusting](const QRectF& area) {
+                if (*adjusting || area.width() <= 1.0 || area.height() <= 1.0) return;
+                const double aspect = area.width() / area.height();
+                const double sx = aspect > 1.0 ? span * aspect : span;
+                const double sy = aspect > 1.0 ? span : span / aspect;
+                // New ranges relabel the axes, which moves the plot area again: not from
+                // inside this handler, and only for changes of more than half a percent.
+                *adjusting = true;
+                if (std::abs((ax->max() - ax->min()) - 2.0 * sx) > 5e-3 * sx)
+                  ax->setRange(cx - sx, cx + sx);
+                if (std::abs((ay->max() - ay->min()) - 2.0 * sy) > 5e-3 * sy)
+                  ay->setRange(cy - sy, cy + sy);
+                *adjusting = false;
+              });
     }
 
     auto* bars = new QBarSeries;
@@ -217,6 +237,18 @@ void TrajectoryDock::refresh() {
   delete old_path;
   delete old_bars;
   table_->setSortingEnabled(true);
+}
+
+std::pair<double, double> TrajectoryDock::pathMetresPerPixel() const {
+  QChart* chart = path_view_->chart();
+  if (!chart) return {0.0, 0.0};
+  const auto x = chart->axes(Qt::Horizontal), y = chart->axes(Qt::Vertical);
+  const QRectF area = chart->plotArea();
+  if (x.isEmpty() || y.isEmpty() || area.width() <= 0.0 || area.height() <= 0.0) return {0.0, 0.0};
+  const auto* ax = qobject_cast<QValueAxis*>(x.first());
+  const auto* ay = qobject_cast<QValueAxis*>(y.first());
+  if (!ax || !ay) return {0.0, 0.0};
+  return {(ax->max() - ax->min()) / area.width(), (ay->max() - ay->min()) / area.height()};
 }
 
 int TrajectoryDock::rows() const {

@@ -2,6 +2,8 @@
 // Trajectory comparison (the paper's odometry result): the ground truth and the stored LOAM and
 // dynamic-aware LOAM estimates of the sequence side by side in a top-down plot, their relative
 // translational error per segment length as grouped bars, and a table of every metric.
+#include <utility>
+
 #include <QDockWidget>
 
 class QChartView;
@@ -23,6 +25,8 @@ class TrajectoryDock : public QDockWidget {
   /// Lines in the top-down plot (ground truth included).
   int plottedTrajectories() const;
   QString cell(int row, int column) const;
+  /// Metres per pixel along x and along y of the top view (equal: the paths keep their shape).
+  std::pair<double, double> pathMetresPerPixel() const;
   /// How often the next comparison runs over the sequence (1: online LOAM).
   int deskewPasses() const;
   void setDeskewPasses(int passes);

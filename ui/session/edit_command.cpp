@@ -32,13 +32,13 @@ void EditCommand::redo() {
   } else {
     project.redo(set_);
   }
-  session_.labelsChangedExternally(scan_);
+  session_.labelsEdited(set_, scan_);
 }
 
 void EditCommand::undo() {
   if (replaying) return;
   session_.project().undo(set_);
-  session_.labelsChangedExternally(scan_);
+  session_.labelsEdited(set_, scan_);
 }
 
 }  // namespace dynalabel::ui

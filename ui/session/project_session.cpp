@@ -6,6 +6,7 @@
 #include "core/common/error.hpp"
 #include "core/pipeline/import_sequence.hpp"
 #include "ui/app_settings.hpp"
+#include "ui/class_names.hpp"
 #include "ui/session/edit_command.hpp"
 
 namespace dynalabel::ui {
@@ -23,12 +24,33 @@ void ProjectSession::openProject(const QString& path, bool create) {
   project_ = std::move(project);
   AppSettings::addRecentProject(QFileInfo(path).absoluteFilePath());
   emit projectChanged();
+  // Back where the user left it: the sequence, the scan, the set compared with.
+  const ProjectView left = AppSettings::projectView(projectPath());
   const auto sequences = project_->sequences();
-  if (!sequences.empty()) selectSequence(sequences.front().id);
+  if (sequences.empty()) return;
+  std::int64_t sequence = sequences.front().id;
+  for (const auto& s : sequences)
+    if (s.id == left.sequence) sequence = s.id;
+  restoring_ = true;
+  selectSequence(sequence);
+  if (sequence == left.sequence) {
+    for (const auto& set : project_->labelSets(sequence))
+      if (set.id == left.compare_set) setCompareSet(set.id);
+    setScan(std::min(left.scan, scanCount() ? scanCount() - 1 : 0));
+  }
+  restoring_ = false;
+  rememberView();
+}
+
+void ProjectSession::rememberView() {
+  if (!project_ || restoring_) return;
+  AppSettings::setProjectView(projectPath(),
+                              {sequence_id_, current_scan_, compare_set_ ? *compare_set_ : 0});
 }
 
 void ProjectSession::closeProject() {
   undo_stack_.clear();
+  metrics_refresher_ = {};
   cache_.reset();
   sequence_.reset();
   project_.reset();
@@ -107,6 +129,7 @@ void ProjectSession::setShownSet(std::int64_t id) {
 
 void ProjectSession::setCompareSet(std::optional<std::int64_t> id) {
   compare_set_ = id;
+  rememberView();
   loadLabels();
   emit setsChanged();
   emit labelsChanged();
@@ -125,6 +148,7 @@ void ProjectSession::setScan(std::size_t index) {
     return;
   }
   current_scan_ = index;
+  rememberView();
   selection_ = {};
   loadLabels();
   cache_->prefetch(index);
@@ -136,31 +160,37 @@ void ProjectSession::setScan(std::size_t index) {
   emit labelsChanged();
 }
 
-void ProjectSession::loadLabels() {
-  labels_.clear();
-  compare_labels_.clear();
-  flags_.clear();
-  probabilities_.clear();
-  if (!project_ || !scan_) return;
-  const std::size_t n = scan_->scan.size();
+ScanLabels ProjectSession::labelsOfScan(std::size_t scan, std::size_t points) const {
+  ScanLabels out;
+  if (!project_) return out;
   auto fetch = [&](std::int64_t set) {
-    auto l = project_->loadLabels(set, current_scan_);
-    return (l && l->size() == n) ? *l : Labels();
+    auto l = project_->loadLabels(set, scan);
+    return (l && l->size() == points) ? *l : Labels();
   };
   const std::int64_t shown = edit_set_ ? *edit_set_ : shown_set_;
-  if (shown) labels_ = fetch(shown);
-  if (compare_set_) compare_labels_ = fetch(*compare_set_);
+  if (shown) out.labels = fetch(shown);
+  if (compare_set_) out.compare = fetch(*compare_set_);
   // Diagnostics (or a model's probabilities) come from the set the shown labels descend from.
   for (std::optional<std::int64_t> s = shown ? std::optional<std::int64_t>(shown) : std::nullopt;
        s;) {
     const auto record = project_->labelSet(*s);
-    if (auto f = project_->loadFlags(*s, current_scan_)) {
-      if (f->size() == n)
-        (record.kind == store::LabelSetKind::Model ? probabilities_ : flags_) = std::move(*f);
+    if (auto f = project_->loadFlags(*s, scan)) {
+      if (f->size() == points)
+        (record.kind == store::LabelSetKind::Model ? out.probabilities : out.flags) = std::move(*f);
       break;
     }
     s = record.parent_id;
   }
+  return out;
+}
+
+void ProjectSession::loadLabels() {
+  ScanLabels loaded;
+  if (scan_) loaded = labelsOfScan(current_scan_, scan_->scan.size());
+  labels_ = std::move(loaded.labels);
+  compare_labels_ = std::move(loaded.compare);
+  flags_ = std::move(loaded.flags);
+  probabilities_ = std::move(loaded.probabilities);
 }
 
 void ProjectSession::setTargetLabel(Label l) {
@@ -187,13 +217,27 @@ void ProjectSession::applyLabel(const std::vector<std::uint32_t>& points, Label 
   if (!project_ || !scan_ || points.empty()) return;
   try {
     const std::int64_t set = ensureEditSet();
-    undo_stack_.push(new EditCommand(*this, set, current_scan_, points, label, description));
+    // The history says what the stroke did, not only which tool made it.
+    const QString text = tr("%1: %n point(s) to %2 in scan %3", "", static_cast<int>(points.size()))
+                             .arg(description, className(label::classOf(label)))
+                             .arg(current_scan_);
+    undo_stack_.push(new EditCommand(*this, set, current_scan_, points, label, text));
+    // The painted points show their new label, not the selection's highlight.
+    setSelection({});
   } catch (const std::exception& e) {
     emit errorOccurred(QString::fromUtf8(e.what()));
   }
 }
 
-void ProjectSession::labelsChangedExternally(std::size_t scan) {
+void ProjectSession::labelsEdited(std::int64_t set, std::size_t scan) {
+  try {
+    if (!metrics_refresher_.refresh(*project_, *sequence_, set, {scan}).empty())
+      emit metricsChanged(set);
+  } catch (const std::exception& e) {
+    emit scanWarning(tr("The IoU of scan %1 could not be recounted: %2")
+                         .arg(scan)
+                         .arg(QString::fromUtf8(e.what())));
+  }
   if (scan != current_scan_) {
     setScan(scan);  // show the scan whose labels the undo or redo changed
     return;

@@ -9,11 +9,19 @@
 #include <QObject>
 #include <QUndoStack>
 
+#include "core/pipeline/evaluate_sets.hpp"
 #include "core/store/project.hpp"
 #include "ui/session/scan_cache.hpp"
 #include "ui/session/selection.hpp"
 
 namespace dynalabel::ui {
+
+/// What is shown of one scan: the shown set's labels, the compared set's, and the labeller's
+/// diagnostics or a model's probabilities (empty where there are none).
+struct ScanLabels {
+  Labels labels, compare;
+  std::vector<std::uint8_t> flags, probabilities;
+};
 
 class ProjectSession : public QObject {
   Q_OBJECT
@@ -54,6 +62,8 @@ class ProjectSession : public QObject {
   const std::vector<std::uint8_t>& flags() const { return flags_; }
   /// A model set's moving probabilities (x 255) when the shown labels descend from one.
   const std::vector<std::uint8_t>& probabilities() const { return probabilities_; }
+  /// The same for any scan of the sequence (the aggregated view), which has `points` points.
+  ScanLabels labelsOfScan(std::size_t scan, std::size_t points) const;
 
   // Editing
   Label targetLabel() const { return target_label_; }
@@ -64,8 +74,9 @@ class ProjectSession : public QObject {
   QUndoStack* undoStack() { return &undo_stack_; }
   /// The manual set edits go to (created on the first edit when the shown set is not manual).
   std::optional<std::int64_t> editSet() const { return edit_set_; }
-  /// Called by edit commands after the journal changed labels of `scan`.
-  void labelsChangedExternally(std::size_t scan);
+  /// Called by edit commands after the journal changed labels of `scan` in `set`: the set's
+  /// stored metrics are recounted for that scan, and the scan is shown.
+  void labelsEdited(std::int64_t set, std::size_t scan);
 
   // Highlighting and filters
   const Selection& selection() const { return selection_; }
@@ -83,6 +94,8 @@ class ProjectSession : public QObject {
   void setsChanged();
   void scanChanged(std::size_t index);
   void labelsChanged();
+  /// The stored metrics of `set` changed (an edit was recounted).
+  void metricsChanged(std::int64_t set);
   void selectionChanged();
   void filtersChanged();
   void targetLabelChanged();
@@ -94,6 +107,8 @@ class ProjectSession : public QObject {
   void loadLabels();
   void rebuildUndoStack();
   std::int64_t ensureEditSet();
+  /// Keeps where the user is (sequence, scan, comparison) for the next opening.
+  void rememberView();
 
   std::unique_ptr<store::Project> project_;
   std::shared_ptr<const Sequence> sequence_;
@@ -109,9 +124,11 @@ class ProjectSession : public QObject {
   std::vector<std::uint8_t> probabilities_;
   Label target_label_ = label::make(label::kMoving);
   QUndoStack undo_stack_;
+  pipeline::MetricsRefresher metrics_refresher_;
   Selection selection_;
   std::set<std::uint16_t> hidden_classes_;
   std::pair<float, float> height_filter_{-1e9f, 1e9f};
+  bool restoring_ = false;
 };
 
 }  // namespace dynalabel::ui

@@ -125,7 +125,10 @@ PointCloudView::~PointCloudView() = default;
 
 void PointCloudView::setColorMode(ColorMode mode) {
   mode_ = mode;
-  recolor();
+  if (aggregate_ > 1)
+    rebuild();
+  else
+    recolor();
 }
 
 void PointCloudView::setTool(Tool tool) {
@@ -148,8 +151,8 @@ void PointCloudView::setShowTrajectory(bool show) {
   render();
 }
 
-void PointCloudView::showOdometryMap(const std::vector<Eigen::Vector3f>& map,
-                                     const std::vector<Eigen::Vector3f>& discarded) {
+void PointCloudView::setOdometryMap(const std::vector<Eigen::Vector3f>& map,
+                                    const std::vector<Eigen::Vector3f>& discarded) {
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   if (session_.cache()) origin = session_.cache()->origin().cast<float>();
   std::vector<Eigen::Vector3f> pts;
@@ -165,7 +168,6 @@ void PointCloudView::showOdometryMap(const std::vector<Eigen::Vector3f>& map,
   map_->Modified();
   map_points_ = map.size();
   map_discarded_ = discarded.size();
-  setShowOdometryMap(true);
 }
 
 void PointCloudView::setShowOdometryMap(bool show) {
@@ -232,10 +234,10 @@ void PointCloudView::recolor() {
                        session_.compareLabels().empty() ? nullptr : &session_.compareLabels(),
                        session_.probabilities().empty() ? nullptr : &session_.probabilities()};
   const float scale = intensityScale(scan_data->scan);
-  const float z0 = scan_data->sensor.z();
+  const auto [z_lo, z_hi] = heightWindow(scan_data->sensor.z());
   auto* out = colors_->GetPointer(0);
   for (std::size_t v = 0; v < vertex_point_.size(); ++v) {
-    const Rgb c = colorOfPoint(mode_, in, vertex_point_[v], scale, z0 - 2.0f, z0 + 3.0f);
+    const Rgb c = colorOfPoint(mode_, in, vertex_point_[v], scale, z_lo, z_hi);
     out[3 * v] = c.r;
     out[3 * v + 1] = c.g;
     out[3 * v + 2] = c.b;
@@ -253,8 +255,10 @@ void PointCloudView::recolor() {
 }
 
 void PointCloudView::buildAggregate() {
-  // The last N scans in the world frame: moving red, static grey (by the shown label set).
+  // The last N scans in the world frame, coloured in the chosen mode (the paper's map figures:
+  // labels, moving red over static grey); heights on one scale, the shown scan's.
   const std::size_t last = session_.currentScan();
+  const auto [z_lo, z_hi] = heightWindow(session_.scanData()->sensor.z());
   const std::size_t first = last + 1 >= static_cast<std::size_t>(aggregate_)
                                 ? last + 1 - static_cast<std::size_t>(aggregate_)
                                 : 0;
@@ -267,18 +271,16 @@ void PointCloudView::buildAggregate() {
     } catch (const std::exception&) {
       continue;
     }
-    const auto labels = session_.project().loadLabels(
-        session_.editSet() ? *session_.editSet() : session_.shownSet(), k);
+    // Coloured as the single scan would be, in the chosen mode.
+    const ScanLabels shown = session_.labelsOfScan(k, d->scan.size());
+    const ColorInputs in{&d->scan, &d->world, shown.labels.empty() ? nullptr : &shown.labels,
+                         shown.compare.empty() ? nullptr : &shown.compare,
+                         shown.probabilities.empty() ? nullptr : &shown.probabilities};
     const float scale = intensityScale(d->scan);
     for (std::size_t i = 0; i < d->scan.size(); ++i) {
       if (!d->scan.hasReturn(i)) continue;
-      const bool moving = labels && i < labels->size() && label::isMoving((*labels)[i]);
-      const float g = 0.35f + 0.5f * std::min(1.0f, std::sqrt(d->scan.intensity[i] / scale));
       pts.push_back(d->world[i]);
-      cols.push_back(moving ? Rgb{235, 40, 40}
-                            : Rgb{static_cast<std::uint8_t>(g * 200),
-                                  static_cast<std::uint8_t>(g * 200),
-                                  static_cast<std::uint8_t>(g * 210)});
+      cols.push_back(colorOfPoint(mode_, in, i, scale, z_lo, z_hi));
     }
   }
   vertex_point_.clear();

@@ -1,7 +1,7 @@
 #pragma once
 // The VTK 3D view: the shown scan coloured like the range image (labels, intensity, height,
-// range or the difference of two sets), or the last N scans aggregated in the world frame with
-// moving points red and static grey (the paper's map figures), and the sensor's trajectory.
+// range, the difference of two sets, a model's probability), or the last N scans aggregated in
+// the world frame in the same colours (the paper's map figures), and the sensor's trajectory.
 // The labeling tools work here too, on the points' screen positions. While the camera moves an
 // aggregated cloud is shown voxel-downsampled (at most 300k points), in full when it rests.
 #include <vector>
@@ -39,9 +39,9 @@ class PointCloudView : public VtkRenderWidget {
   void setCameraPreset(CameraPreset preset);
   void setShowTrajectory(bool show);
   /// The feature map a LOAM run built (grey) with the dynamic points it left out (red), in the
-  /// world frame, drawn with the scans; hidden again with setShowOdometryMap(false).
-  void showOdometryMap(const std::vector<Eigen::Vector3f>& map,
-                       const std::vector<Eigen::Vector3f>& discarded);
+  /// world frame; drawn with the scans while setShowOdometryMap(true).
+  void setOdometryMap(const std::vector<Eigen::Vector3f>& map,
+                      const std::vector<Eigen::Vector3f>& discarded);
   void setShowOdometryMap(bool show);
   bool showingOdometryMap() const;
   std::size_t odometryMapPoints() const { return map_points_; }

@@ -47,13 +47,14 @@ void RangeImageView::rebuild() {
                        session_.labels().empty() ? nullptr : &session_.labels(),
                        session_.compareLabels().empty() ? nullptr : &session_.compareLabels(),
                        session_.probabilities().empty() ? nullptr : &session_.probabilities()};
+  const auto [z_lo, z_hi] = heightWindow(scan_data->sensor.z());
   for (int r = 0; r < im.rows(); ++r) {
     auto* line = reinterpret_cast<QRgb*>(image_.scanLine(r));
     for (int c = 0; c < im.cols(); ++c) {
       const std::int32_t i = im.index(r, c);
       if (i == RangeImage::kEmpty || !session_.visible(static_cast<std::size_t>(i))) continue;
       const Rgb col =
-          colorOfPoint(mode_, in, static_cast<std::size_t>(i), intensity_scale_, -2.0f, 4.0f);
+          colorOfPoint(mode_, in, static_cast<std::size_t>(i), intensity_scale_, z_lo, z_hi);
       line[c] = qRgb(col.r, col.g, col.b);
     }
   }
