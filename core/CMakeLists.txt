@@ -129,6 +129,7 @@ add_library(dynalabel_pipeline STATIC
   pipeline/infer_sequence.cpp
   pipeline/odometry_in_project.cpp
   pipeline/dataset_export.cpp
+  pipeline/project_overview.cpp
 )
 target_link_libraries(dynalabel_pipeline PUBLIC dynalabel_core dynalabel_learning
   PRIVATE nlohmann_json::nlohmann_json)

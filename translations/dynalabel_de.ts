@@ -956,6 +956,69 @@
         <source>The LOAM map with the dynamic points left out: View menu</source>
         <translation>Die LOAM-Karte ohne die dynamischen Punkte: Menü Ansicht</translation>
     </message>
+    <message>
+        <source>%1: starting</source>
+        <translation>%1: startet</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3</source>
+        <translation>%1: %2 von %3</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::OverviewDock</name>
+    <message>
+        <source>Project overview</source>
+        <translation>Projektübersicht</translation>
+    </message>
+    <message>
+        <source>Sequence</source>
+        <translation>Sequenz</translation>
+    </message>
+    <message>
+        <source>Label set</source>
+        <translation>Markierungssatz</translation>
+    </message>
+    <message>
+        <source>Mean IoU</source>
+        <translation>Mittlerer IoU</translation>
+    </message>
+    <message>
+        <source>Pooled IoU</source>
+        <translation>Gesamter IoU</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>Präzision</translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation>Trefferquote</translation>
+    </message>
+    <message>
+        <source>Accepted</source>
+        <translation>Angenommen</translation>
+    </message>
+    <message>
+        <source>Rejected</source>
+        <translation>Abgelehnt</translation>
+    </message>
+    <message>
+        <source>To do</source>
+        <translation>Offen</translation>
+    </message>
+    <message>
+        <source>To look at</source>
+        <translation>Anzusehen</translation>
+    </message>
+    <message>
+        <source>Scans not accepted yet, the worst IoU first</source>
+        <translation>Noch nicht angenommene Scans, der schlechteste IoU zuerst</translation>
+    </message>
+    <message>
+        <source>%1 scans</source>
+        <translation>%1 Scans</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::PointCloudView</name>
@@ -1138,6 +1201,10 @@
     <message>
         <source>Model sets: share of points with a moving probability between 0.25 and 0.75</source>
         <translation>Modellsätze: Anteil der Punkte mit einer Bewegungswahrscheinlichkeit zwischen 0,25 und 0,75</translation>
+    </message>
+    <message>
+        <source>Nothing to review yet: run the labeller, then compute the IoU.</source>
+        <translation>Noch nichts zu prüfen: automatisch markieren, dann den IoU berechnen.</translation>
     </message>
 </context>
 <context>

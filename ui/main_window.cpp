@@ -35,6 +35,7 @@
 #include "ui/jobs/job_runner.hpp"
 #include "ui/panels/history_dock.hpp"
 #include "ui/panels/jobs_dock.hpp"
+#include "ui/panels/overview_dock.hpp"
 #include "ui/panels/review_dock.hpp"
 #include "ui/panels/sets_dock.hpp"
 #include "ui/panels/timeline_widget.hpp"
@@ -84,6 +85,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this](const QString& message) { statusBar()->showMessage(message, 10000); });
   connect(session_, &ProjectSession::projectChanged, this, &MainWindow::updateTitle);
   connect(session_, &ProjectSession::sequenceChanged, this, &MainWindow::updateTitle);
+  // A running job shows in the status bar and its tab comes forward: the user sees work going on.
+  connect(runner_, &JobRunner::started, this, [this](int, const QString& name) {
+    statusBar()->showMessage(tr("%1: starting").arg(name));
+    jobs_dock_->show();
+    jobs_dock_->raise();
+  });
+  connect(runner_, &JobRunner::progress, this,
+          [this](int, const QString& stage, qint64 done, qint64 total, const QString&) {
+            if (total > 0)
+              statusBar()->showMessage(tr("%1: %2 of %3").arg(stage).arg(done).arg(total));
+          });
   connect(runner_, &JobRunner::finished, this,
           [this](int, bool ok, bool cancelled, const QString& message) {
             if (!ok && !cancelled)
@@ -311,8 +323,11 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(history_dock_, filters);
   trajectory_dock_ = new TrajectoryDock(*session_, this);
   addDockWidget(Qt::RightDockWidgetArea, trajectory_dock_);
+  overview_dock_ = new OverviewDock(*session_, this);
+  addDockWidget(Qt::RightDockWidgetArea, overview_dock_);
   tabifyDockWidget(review_dock_, jobs_dock_);
   tabifyDockWidget(jobs_dock_, trajectory_dock_);
+  tabifyDockWidget(trajectory_dock_, overview_dock_);
   sets_dock_->raise();
   review_dock_->raise();
   // Wide enough that no tab title is cut ("Bearbeitu..." in German).
@@ -321,10 +336,11 @@ void MainWindow::buildDocks() {
     for (QDockWidget* d : docks) width += fontMetrics().horizontalAdvance(d->windowTitle()) + 40;
     return width;
   };
-  resizeDocks({sets_dock_, review_dock_},
-              {std::max(320, tabs_width({sets_dock_, history_dock_, filters})),
-               std::max(420, tabs_width({review_dock_, jobs_dock_, trajectory_dock_}))},
-              Qt::Horizontal);
+  resizeDocks(
+      {sets_dock_, review_dock_},
+      {std::max(320, tabs_width({sets_dock_, history_dock_, filters})),
+       std::max(420, tabs_width({review_dock_, jobs_dock_, trajectory_dock_, overview_dock_}))},
+      Qt::Horizontal);
 
   connect(trajectory_dock_, &TrajectoryDock::compareRequested, this, [this] {
     const std::int64_t shown = session_->shownSet();
@@ -341,6 +357,7 @@ void MainWindow::buildDocks() {
   connect(review_dock_, &ReviewDock::scoresChanged, this,
           [this](const std::vector<double>& s) { timeline_->setScores(s); });
   connect(review_dock_, &ReviewDock::reviewChanged, timeline_, &TimelineWidget::refreshReviews);
+  connect(review_dock_, &ReviewDock::reviewChanged, overview_dock_, &OverviewDock::refresh);
 }
 
 void MainWindow::buildMenus() {
@@ -600,7 +617,10 @@ int MainWindow::computeIou(std::int64_t pred, std::int64_t truth) {
   return runner_->start(
       tr("IoU review"),
       evaluationJob(session_->projectPath(), pred, truth, evaluation::EvalOptions{}),
-      [this](const QString&) { review_dock_->showMetrics(); });
+      [this](const QString&) {
+        review_dock_->showMetrics();
+        overview_dock_->refresh();
+      });
 }
 
 void MainWindow::startDemo(const QString& folder) {

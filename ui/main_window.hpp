@@ -29,6 +29,7 @@ class HistoryDock;
 class JobRunner;
 class TrajectoryDock;
 class ColorLegend;
+class OverviewDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   TimelineWidget* timeline() const { return timeline_; }
   TrajectoryDock* trajectoryDock() const { return trajectory_dock_; }
   ColorLegend* legend() const { return legend_; }
+  OverviewDock* overviewDock() const { return overview_dock_; }
 
   /// Opens a project; shows a message and returns false when that fails.
   bool openProject(const QString& path, bool create = false);
@@ -96,6 +98,7 @@ class MainWindow : public QMainWindow {
   HistoryDock* history_dock_ = nullptr;
   TrajectoryDock* trajectory_dock_ = nullptr;
   ColorLegend* legend_ = nullptr;
+  OverviewDock* overview_dock_ = nullptr;
   QAction* show_map_ = nullptr;
   QString last_model_;
   QLabel* hover_ = nullptr;

@@ -50,5 +50,6 @@ void addTrainCommand(CLI::App& app);
 void addInferCommand(CLI::App& app);
 void addOdometryCommand(CLI::App& app);
 void addTrajEvalCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
 
 }  // namespace dynalabel::cli

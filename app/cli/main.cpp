@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   dynalabel::cli::addInferCommand(app);
   dynalabel::cli::addOdometryCommand(app);
   dynalabel::cli::addTrajEvalCommand(app);
+  dynalabel::cli::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -65,6 +65,59 @@ TEST_F(ProjectWorkflow, ImportLabelAndEvaluateInsideTheProject) {
   EXPECT_NE(mixed.err.find("different sequences"), std::string::npos);
 }
 
+TEST_F(ProjectWorkflow, ReportTablesEverySetWithItsReviewAndPlotsIouPerScan) {
+  const json eval =
+      runJson({"eval", "--project", project_, "--pred-set", std::to_string(auto_hall_), "--gt-set",
+               std::to_string(gt_hall_), "--json"});
+  {
+    store::Project p(project_, store::Project::Mode::Open);
+    const auto hall = p.labelSet(auto_hall_).sequence_id;
+    p.setReview(hall, 2, store::ReviewStatus::Accepted, "rev", "");
+    p.setReview(hall, 6, store::ReviewStatus::Rejected, "rev", "legs");
+  }
+  const std::string out = (*dir_ / "report").string();
+  const json r = runJson({"report", "--project", project_, "--out", out, "--json"});
+  ASSERT_EQ(r["rows"].size(), 2u);  // one per automatic set; ground truths are not rows
+  const json& hall = r["rows"][0];
+  const json& plaza = r["rows"][1];
+  EXPECT_EQ(hall["sequence"], "hall");
+  EXPECT_EQ(hall["set_id"], auto_hall_);
+  EXPECT_EQ(hall["truth_set_id"], gt_hall_);
+  EXPECT_NEAR(hall["mean_iou"].get<double>(), eval["mean_iou"].get<double>(), 1e-9);
+  EXPECT_NEAR(hall["pooled_iou"].get<double>(), eval["pooled_iou"].get<double>(), 1e-9);
+  EXPECT_EQ(hall["accepted"], 1);
+  EXPECT_EQ(hall["rejected"], 1);
+  EXPECT_EQ(hall["to_do"], 10);
+  // Still to look at: every scan but the accepted one, the worst first.
+  const auto look = hall["to_look_at"].get<std::vector<std::size_t>>();
+  ASSERT_EQ(look.size(), 11u);
+  EXPECT_EQ(std::count(look.begin(), look.end(), 2u), 0);
+  double worst = 2.0;
+  std::size_t worst_scan = 0;
+  for (const auto& s : eval["scans"])
+    if (s["scan"] != 2 && s["iou"].get<double>() < worst) {
+      worst = s["iou"].get<double>();
+      worst_scan = s["scan"].get<std::size_t>();
+    }
+  EXPECT_EQ(look.front(), worst_scan);
+  EXPECT_TRUE(plaza["mean_iou"].is_null());  // never evaluated
+  EXPECT_EQ(plaza["to_look_at"].size(), 10u);
+  // The same table as Markdown and CSV, one plot for the evaluated set.
+  const std::string md = readTextFile(out + "/overview.md");
+  char mean[16];
+  std::snprintf(mean, sizeof mean, "%.3f", eval["mean_iou"].get<double>());
+  EXPECT_NE(md.find("| hall | 12 | " + std::to_string(auto_hall_) + ": "), std::string::npos) << md;
+  EXPECT_NE(md.find(mean), std::string::npos) << md;
+  const std::string csv = readTextFile(out + "/overview.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(csv.find(",hall,12," + std::to_string(auto_hall_) + ","), std::string::npos) << csv;
+  const std::string png =
+      readTextFile(out + "/iou_sequence1_set" + std::to_string(auto_hall_) + ".png");
+  ASSERT_GT(png.size(), 2000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_FALSE(fs::exists(out + "/iou_sequence2_set" + std::to_string(auto_plaza_) + ".png"));
+}
+
 TEST_F(ProjectWorkflow, SemanticKittiExportRoundTripsAndDescribesItself) {
   const std::string out = (*dir_ / "export-kitti").string();
   const json e = runJson({"export", "--project", project_, "--out", out, "--split",

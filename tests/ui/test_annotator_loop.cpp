@@ -7,9 +7,11 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTabBar>
 #include <QTableWidget>
 #include <QToolBar>
@@ -24,6 +26,7 @@
 #include "ui/dialogs/settings_dialog.hpp"
 #include "ui/jobs/job_runner.hpp"
 #include "ui/main_window.hpp"
+#include "ui/panels/overview_dock.hpp"
 #include "ui/panels/review_dock.hpp"
 #include "ui/panels/trajectory_dock.hpp"
 #include "ui/session/project_session.hpp"
@@ -293,6 +296,50 @@ class AnnotatorLoopTest : public QObject {
     for (int row = 0; row < table->rowCount(); ++row)  // every parameter has a readable name
       QVERIFY2(table->item(row, 0)->text() != table->item(row, 0)->data(Qt::UserRole).toString(),
                qPrintable(table->item(row, 0)->text()));
+  }
+
+  void theProjectOverviewListsEverySetAndOpensOne() {
+    auto* overview = window_->overviewDock();
+    overview->refresh();
+    // The automatic set and the manual copy the edits made; ground truths are not rows.
+    QCOMPARE(overview->rows(), 2);
+    const std::int64_t manual = *window_->session().editSet();
+    int manual_row = -1;
+    for (int row = 0; row < overview->rows(); ++row)
+      if (overview->cell(row, 1).startsWith(QString("%1:").arg(manual))) manual_row = row;
+    QVERIFY(manual_row >= 0);
+    QCOMPARE(overview->cell(manual_row, 6), QString("1"));  // scan 2 accepted
+    const auto stored = project().metrics(manual, truth_set_);
+    QCOMPARE(overview->cell(manual_row, 3), QString::number(stored.back().iou, 'f', 3));
+    window_->session().setShownSet(auto_set_);
+    overview->openRow(manual_row);
+    QCOMPARE(window_->session().shownSet(), manual);
+    const QString first = overview->cell(manual_row, 9).section(',', 0, 0);
+    QCOMPARE(window_->session().currentScan(), static_cast<std::size_t>(first.toULongLong()));
+  }
+
+  void aFreshProjectSaysWhatToDoAndShowsTheJobRunning() {
+    const auto sim = test::runJson({"simulate", "--out", (*dir_ / "fresh").string(), "--scans", "6",
+                                    "--seed", "22", "--json"});
+    const QString fresh = QString::fromStdString((*dir_ / "fresh.dlproj").string());
+    test::runJson({"import", sim["sequence"].get<std::string>(), "--project", fresh.toStdString(),
+                   "--labels-as", "ground_truth", "--json"});
+    QVERIFY2(window_->openProject(fresh), qPrintable(window_->statusBar()->currentMessage()));
+    // Only a ground truth: no pair chosen, not "ground truth against ground truth".
+    auto* pred = window_->reviewDock()->findChild<QComboBox*>("predSet");
+    QCOMPARE(pred->currentIndex(), -1);
+    QCOMPARE(window_->reviewDock()->rows(), 0);
+    const auto labels = window_->reviewDock()->findChildren<QLabel*>();
+    QVERIFY(std::any_of(labels.begin(), labels.end(),
+                        [](QLabel* l) { return l->text().contains("run the labeller"); }));
+    // A job shows at once: its tab comes forward and the status bar says it runs.
+    QVERIFY(window_->runLabeler() > 0);
+    auto* jobs = window_->findChild<QDockWidget*>("jobsDock");
+    QVERIFY(jobs);
+    QVERIFY(!jobs->visibleRegion().isEmpty());
+    QVERIFY(!window_->statusBar()->currentMessage().isEmpty());
+    window_->jobs().waitForAll();
+    QVERIFY(window_->reviewDock()->predSet() > 0);
   }
 
   void germanTranslatesQtsButtonsAndClassNamesAndFits() {

@@ -122,8 +122,9 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
     if (set == predSet()) showMetrics(true);
   });
   connect(&session_, &ProjectSession::projectChanged, this, [this] {
-    unsure_by_set_.clear();  // set ids belong to a project
-    showMetrics();
+    unsure_by_set_.clear();  // set ids belong to a project: choose the pair afresh
+    user_chose_ = false;
+    refreshSets();
   });
   connect(&session_, &ProjectSession::scanChanged, this, [this](std::size_t scan) {
     if (!session_.hasProject()) return;
@@ -163,8 +164,9 @@ void ReviewDock::refreshSets() {
       if (!user_chose_ && s.kind != store::LabelSetKind::GroundTruth) pred = s.id;
       if (!user_chose_ && s.kind == store::LabelSetKind::GroundTruth && truth == 0) truth = s.id;
     }
-    pred_->setCurrentIndex(std::max(0, pred_->findData(static_cast<qlonglong>(pred))));
-    truth_->setCurrentIndex(std::max(0, truth_->findData(static_cast<qlonglong>(truth))));
+    // Nothing to review yet (only the ground truth): no pair, not the truth against itself.
+    pred_->setCurrentIndex(pred_->findData(static_cast<qlonglong>(pred)));
+    truth_->setCurrentIndex(truth_->findData(static_cast<qlonglong>(truth)));
   }
   pred_->blockSignals(false);
   truth_->blockSignals(false);
@@ -179,7 +181,10 @@ void ReviewDock::showMetrics(bool keep_order) {
   table_->setRowCount(0);
   summary_->clear();
   std::vector<double> scores(session_.scanCount(), std::nan(""));
+  replaceChart(new QChart);  // no axes without data
   if (!session_.hasProject() || predSet() <= 0) {
+    if (session_.hasSequence())
+      summary_->setText(tr("Nothing to review yet: run the labeller, then compute the IoU."));
     emit scoresChanged(scores);
     return;
   }
@@ -274,8 +279,15 @@ void ReviewDock::showMetrics(bool keep_order) {
   series->attachAxis(x);
   series->attachAxis(y);
   chart->legend()->hide();
-  chart_->setChart(chart);
+  replaceChart(chart);
   emit scoresChanged(scores);
+}
+
+void ReviewDock::replaceChart(QChart* chart) {
+  // A chart view releases, not deletes, the chart it showed.
+  QChart* old = chart_->chart();
+  chart_->setChart(chart);
+  delete old;
 }
 
 void ReviewDock::review(int status) {

@@ -10,6 +10,7 @@ class QComboBox;
 class QTableWidget;
 class QLineEdit;
 class QLabel;
+class QChart;
 class QChartView;
 
 namespace dynalabel::ui {
@@ -35,6 +36,7 @@ class ReviewDock : public QDockWidget {
  private:
   void refreshSets();
   void review(int status);
+  void replaceChart(QChart* chart);
 
   ProjectSession& session_;
   QComboBox* pred_ = nullptr;
