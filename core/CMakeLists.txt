@@ -130,6 +130,8 @@ add_library(dynalabel_pipeline STATIC
   pipeline/odometry_in_project.cpp
   pipeline/dataset_export.cpp
   pipeline/project_overview.cpp
+  pipeline/track_edit.cpp
+  pipeline/labeller_doubt.cpp
 )
 target_link_libraries(dynalabel_pipeline PUBLIC dynalabel_core dynalabel_learning
   PRIVATE nlohmann_json::nlohmann_json)

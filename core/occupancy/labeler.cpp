@@ -74,6 +74,7 @@ LabeledScan labelScan(HeldScan& h, const tracking::TrackedScan* tracked, Labeler
   out.index = p.index;
   out.objects = seg.objects;
   out.flags = std::move(h.seg.flags);
+  if (tracked) out.track = tracked->track;
   out.labels.assign(p.points.size(), label::make(label::kUnlabeled));
   for (std::size_t k = 0; k < p.points.size(); ++k) {
     if (!p.in_range[k]) continue;  // never looked at: unlabeled, not static

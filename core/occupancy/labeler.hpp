@@ -20,6 +20,8 @@ struct LabeledScan {
   /// range [min_range_m, max_range_m]
   Labels labels;
   std::vector<std::uint8_t> flags;  ///< segmentation::flag bits per point
+  /// Per point: the id of the track it belongs to (moving or not), -1 none; empty without tracks.
+  std::vector<std::int32_t> track;
   std::size_t objects = 0;
 };
 

@@ -4,6 +4,7 @@
 #include "core/pipeline/job_row.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
+#include "core/tracking/track_json.hpp"
 
 namespace dynalabel::pipeline {
 namespace {
@@ -49,6 +50,7 @@ LabelOutcome labelSequence(const Sequence& sequence, const occupancy::LabelerCon
       if (project) {
         project->storeLabels(outcome.label_set_id, s.index, s.labels);
         project->storeFlags(outcome.label_set_id, s.index, s.flags);
+        if (!s.track.empty()) project->storeTrackPoints(outcome.label_set_id, s.index, s.track);
       }
     });
   } catch (const std::exception& e) {
@@ -57,6 +59,10 @@ LabelOutcome labelSequence(const Sequence& sequence, const occupancy::LabelerCon
     throw;
   }
   if (project) {
+    if (outcome.config.tracks)
+      project->storeTracks(
+          outcome.label_set_id,
+          tracking::toJson(outcome.stats.tracks, outcome.stats.grid_offset).dump());
     project->updateLabelSetParams(
         outcome.label_set_id, nlohmann::json({{"labeler", outcome.config.toJson()},
                                               {"complete", true},

@@ -52,6 +52,17 @@ struct EditRecord {
   std::string author, time, description;
   std::size_t points = 0;
   bool undone = false;
+  /// The step it belongs to: edits of several scans at once share the id of the first.
+  std::int64_t group_id = 0;
+  /// undo() and redo(): every scan of the step, in edit order.
+  std::vector<std::size_t> group_scans;
+};
+
+/// New labels for points of one scan: one label for all, or one per point.
+struct ScanEdit {
+  std::size_t scan = 0;
+  std::vector<std::uint32_t> indices;
+  std::vector<Label> new_labels;
 };
 
 struct PointHistoryEntry {
@@ -137,6 +148,13 @@ class Project {
   void storeFlags(std::int64_t set, std::size_t scan, const std::vector<std::uint8_t>& flags);
   std::optional<std::vector<std::uint8_t>> loadFlags(std::int64_t set, std::size_t scan);
 
+  /// The labeller's tracks of a set (tracks.json's content) and, per scan, each point's track id
+  /// (-1: none). Sets without tracks (older projects, models) have none: nullopt.
+  void storeTracks(std::int64_t set, const std::string& tracks_json);
+  std::optional<std::string> loadTracks(std::int64_t set);
+  void storeTrackPoints(std::int64_t set, std::size_t scan, const std::vector<std::int32_t>& track);
+  std::optional<std::vector<std::int32_t>> loadTrackPoints(std::int64_t set, std::size_t scan);
+
   // The edit journal
   /// Sets `indices` to `new_labels` (one each, or one for all) in a manual set, journalled, in
   /// one transaction. Discards the redo branch. Returns the edit id (0 when nothing changed).
@@ -144,9 +162,13 @@ class Project {
                          const std::vector<std::uint32_t>& indices,
                          const std::vector<Label>& new_labels, const std::string& author,
                          const std::string& description);
-  /// Reverts the newest edit not yet undone; nullopt when there is none.
+  /// Edits several scans as one step (one undo, one redo), in one transaction. Returns the
+  /// step's id (0 when nothing changed).
+  std::int64_t applyEdits(std::int64_t set, const std::vector<ScanEdit>& edits,
+                          const std::string& author, const std::string& description);
+  /// Reverts the newest step not yet undone (every scan of it); nullopt when there is none.
   std::optional<EditRecord> undo(std::int64_t set);
-  /// Re-applies the oldest undone edit; nullopt when there is none.
+  /// Re-applies the oldest undone step; nullopt when there is none.
   std::optional<EditRecord> redo(std::int64_t set);
   std::vector<EditRecord> history(std::int64_t set, std::optional<std::size_t> scan = std::nullopt);
   std::vector<PointChange> editChanges(std::int64_t edit_id);
@@ -199,6 +221,8 @@ class Project {
   void writeOwnLabels(std::int64_t set, std::size_t scan, const Labels& labels);
   void applyChanges(std::int64_t set, std::size_t scan, const std::vector<PointChange>& changes,
                     bool forward);
+  /// One step of the journal backward (undo) or forward (redo).
+  std::optional<EditRecord> step(std::int64_t set, bool forward);
 
   Database db_;
 };

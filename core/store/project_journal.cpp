@@ -1,5 +1,7 @@
 #include "core/store/project.hpp"
 
+#include <algorithm>
+
 #include "core/common/error.hpp"
 
 namespace dynalabel::store {
@@ -15,10 +17,12 @@ EditRecord readEdit(const Statement& q) {
   e.description = q.text(5);
   e.points = static_cast<std::size_t>(q.int64(6));
   e.undone = q.int64(7) != 0;
+  e.group_id = q.int64(8);
   return e;
 }
 
-constexpr const char* kEditColumns = "id, set_id, scan, author, time, description, points, undone";
+constexpr const char* kEditColumns =
+    "id, set_id, scan, author, time, description, points, undone, COALESCE(group_id, id)";
 
 }  // namespace
 
@@ -40,72 +44,94 @@ std::int64_t Project::applyEdit(std::int64_t set, std::size_t scan,
                                 const std::vector<std::uint32_t>& indices,
                                 const std::vector<Label>& new_labels, const std::string& author,
                                 const std::string& description) {
+  return applyEdits(set, {{scan, indices, new_labels}}, author, description);
+}
+
+std::int64_t Project::applyEdits(std::int64_t set, const std::vector<ScanEdit>& edits,
+                                 const std::string& author, const std::string& description) {
   const LabelSetRecord s = labelSet(set);
   if (s.kind != LabelSetKind::Manual)
     failInFile(path(), "label set " + std::to_string(set) + " is '" + toString(s.kind) +
                            "': edits go to a manual set (create one on top of it)");
-  if (new_labels.size() != 1 && new_labels.size() != indices.size())
-    fail("an edit needs one new label, or one per point");
+  for (const auto& e : edits)
+    if (e.new_labels.size() != 1 && e.new_labels.size() != e.indices.size())
+      fail("an edit needs one new label, or one per point");
   Transaction t(db_);
-  auto labels = loadLabels(set, scan);
-  if (!labels)
-    failInFile(path(),
-               "set " + std::to_string(set) + " has no labels for scan " + std::to_string(scan));
-  std::vector<PointChange> changes;
-  changes.reserve(indices.size());
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    const std::uint32_t i = indices[k];
-    if (i >= labels->size())
-      fail("point " + std::to_string(i) + " is outside scan " + std::to_string(scan));
-    const Label after = new_labels.size() == 1 ? new_labels[0] : new_labels[k];
-    if ((*labels)[i] == after) continue;
-    changes.push_back({i, (*labels)[i], after});
-    (*labels)[i] = after;
+  std::int64_t group = 0;
+  for (const auto& edit : edits) {
+    auto labels = loadLabels(set, edit.scan);
+    if (!labels)
+      failInFile(path(), "set " + std::to_string(set) + " has no labels for scan " +
+                             std::to_string(edit.scan));
+    std::vector<PointChange> changes;
+    changes.reserve(edit.indices.size());
+    for (std::size_t k = 0; k < edit.indices.size(); ++k) {
+      const std::uint32_t i = edit.indices[k];
+      if (i >= labels->size())
+        fail("point " + std::to_string(i) + " is outside scan " + std::to_string(edit.scan));
+      const Label after = edit.new_labels.size() == 1 ? edit.new_labels[0] : edit.new_labels[k];
+      if ((*labels)[i] == after) continue;
+      changes.push_back({i, (*labels)[i], after});
+      (*labels)[i] = after;
+    }
+    if (changes.empty()) continue;
+    if (group == 0) {
+      // A new edit ends the redo branch, like any undo stack.
+      Statement drop(db_, "DELETE FROM edits WHERE set_id = ? AND undone = 1");
+      drop.bind(1, set).run();
+    }
+    writeOwnLabels(set, edit.scan, *labels);
+    const auto blob = encodeChanges(changes);
+    Statement q(db_,
+                "INSERT INTO edits(set_id, scan, author, description, points, changes, group_id) "
+                "VALUES (?,?,?,?,?,?,?)");
+    q.bind(1, set).bind(2, edit.scan).bind(3, author).bind(4, description).bind(5, changes.size());
+    q.bindBlob(6, blob.data(), blob.size());
+    q.bind(7, group ? std::optional<std::int64_t>(group) : std::nullopt).run();
+    if (group == 0) group = db_.lastInsertId();
   }
-  if (changes.empty()) return 0;
-  // A new edit ends the redo branch, like any undo stack.
-  Statement drop(db_, "DELETE FROM edits WHERE set_id = ? AND undone = 1");
-  drop.bind(1, set).run();
-  writeOwnLabels(set, scan, *labels);
-  const auto blob = encodeChanges(changes);
-  Statement q(
-      db_,
-      "INSERT INTO edits(set_id, scan, author, description, points, changes) VALUES (?,?,?,?,?,?)");
-  q.bind(1, set).bind(2, scan).bind(3, author).bind(4, description).bind(5, changes.size());
-  q.bindBlob(6, blob.data(), blob.size()).run();
-  const std::int64_t id = db_.lastInsertId();
+  if (group == 0) return 0;
   t.commit();
-  return id;
+  return group;
 }
 
 std::optional<EditRecord> Project::undo(std::int64_t set) {
-  Transaction t(db_);
-  Statement q(db_, std::string("SELECT ") + kEditColumns +
-                       " FROM edits WHERE set_id = ? AND undone = 0 ORDER BY id DESC LIMIT 1");
-  q.bind(1, set);
-  if (!q.step()) return std::nullopt;
-  EditRecord e = readEdit(q);
-  applyChanges(set, e.scan, editChanges(e.id), false);
-  Statement mark(db_, "UPDATE edits SET undone = 1 WHERE id = ?");
-  mark.bind(1, e.id).run();
-  t.commit();
-  e.undone = true;
-  return e;
+  return step(set, false);
 }
 
 std::optional<EditRecord> Project::redo(std::int64_t set) {
+  return step(set, true);
+}
+
+std::optional<EditRecord> Project::step(std::int64_t set, bool forward) {
   Transaction t(db_);
-  Statement q(db_, std::string("SELECT ") + kEditColumns +
-                       " FROM edits WHERE set_id = ? AND undone = 1 ORDER BY id ASC LIMIT 1");
+  // Undo: the newest step still applied; redo: the oldest undone one.
+  Statement q(db_, std::string("SELECT ") + kEditColumns + " FROM edits WHERE set_id = ? AND " +
+                       (forward ? "undone = 1 ORDER BY id ASC" : "undone = 0 ORDER BY id DESC") +
+                       " LIMIT 1");
   q.bind(1, set);
   if (!q.step()) return std::nullopt;
-  EditRecord e = readEdit(q);
-  applyChanges(set, e.scan, editChanges(e.id), true);
-  Statement mark(db_, "UPDATE edits SET undone = 0 WHERE id = ?");
-  mark.bind(1, e.id).run();
+  const std::int64_t group = readEdit(q).group_id;
+  Statement members(db_, std::string("SELECT ") + kEditColumns +
+                             " FROM edits WHERE set_id = ? AND COALESCE(group_id, id) = ? ORDER BY "
+                             "id " +
+                             (forward ? "ASC" : "DESC"));
+  members.bind(1, set).bind(2, group);
+  std::vector<EditRecord> edits;
+  while (members.step()) edits.push_back(readEdit(members));
+  Statement mark(db_, "UPDATE edits SET undone = ? WHERE id = ?");
+  for (const EditRecord& e : edits) {
+    applyChanges(set, e.scan, editChanges(e.id), forward);
+    mark.bind(1, forward ? 0 : 1).bind(2, e.id).run();
+    mark.reset();
+  }
   t.commit();
-  e.undone = false;
-  return e;
+  // The step as its first edit, with every scan it touched in edit order.
+  if (!forward) std::reverse(edits.begin(), edits.end());
+  EditRecord first = edits.front();
+  for (const EditRecord& e : edits) first.group_scans.push_back(e.scan);
+  first.undone = !forward;
+  return first;
 }
 
 std::vector<EditRecord> Project::history(std::int64_t set, std::optional<std::size_t> scan) {

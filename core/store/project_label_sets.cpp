@@ -180,4 +180,44 @@ std::optional<std::vector<std::uint8_t>> Project::loadFlags(std::int64_t set, st
   return std::vector<std::uint8_t>(values.begin(), values.end());
 }
 
+void Project::storeTracks(std::int64_t set, const std::string& tracks_json) {
+  requireSet(set);
+  Transaction t(db_);
+  Statement q(db_, "INSERT OR REPLACE INTO tracks(set_id, data) VALUES (?,?)");
+  q.bind(1, set).bind(2, tracks_json).run();
+  t.commit();
+}
+
+std::optional<std::string> Project::loadTracks(std::int64_t set) {
+  Statement q(db_, "SELECT data FROM tracks WHERE set_id = ?");
+  q.bind(1, set);
+  if (!q.step()) return std::nullopt;
+  return q.text(0);
+}
+
+void Project::storeTrackPoints(std::int64_t set, std::size_t scan,
+                               const std::vector<std::int32_t>& track) {
+  // Track ids shifted by one (0: none) compress like labels: long runs of "none".
+  Labels shifted(track.size());
+  for (std::size_t i = 0; i < track.size(); ++i) shifted[i] = static_cast<Label>(track[i] + 1);
+  const auto blob = encodeLabels(shifted);
+  Transaction t(db_);
+  Statement q(db_, "INSERT OR REPLACE INTO track_points(set_id, scan, data) VALUES (?,?,?)");
+  q.bind(1, set).bind(2, scan).bindBlob(3, blob.data(), blob.size()).run();
+  t.commit();
+}
+
+std::optional<std::vector<std::int32_t>> Project::loadTrackPoints(std::int64_t set,
+                                                                  std::size_t scan) {
+  Statement q(db_, "SELECT data FROM track_points WHERE set_id = ? AND scan = ?");
+  q.bind(1, set).bind(2, scan);
+  if (!q.step()) return std::nullopt;
+  const Labels shifted =
+      decodeLabels(q.blob(0), path() + ": track points of set " + std::to_string(set));
+  std::vector<std::int32_t> track(shifted.size());
+  for (std::size_t i = 0; i < shifted.size(); ++i)
+    track[i] = static_cast<std::int32_t>(shifted[i]) - 1;
+  return track;
+}
+
 }  // namespace dynalabel::store

@@ -117,6 +117,23 @@ CREATE TABLE models (
 );
 )sql";
 
+// Version 3 keeps the labeller's object tracks with its label sets: each track's steps (JSON, as
+// in tracks.json) and, per scan, which track each point belongs to; and an edit of several scans
+// (along a track, in the aggregated view) is one step: its rows share a group (NULL: alone).
+constexpr const char* kMigrate2To3 = R"sql(
+ALTER TABLE edits ADD COLUMN group_id INTEGER;
+CREATE TABLE tracks (
+  set_id INTEGER PRIMARY KEY REFERENCES label_sets(id) ON DELETE CASCADE,
+  data TEXT NOT NULL
+);
+CREATE TABLE track_points (
+  set_id INTEGER NOT NULL REFERENCES label_sets(id) ON DELETE CASCADE,
+  scan INTEGER NOT NULL,
+  data BLOB NOT NULL,
+  PRIMARY KEY (set_id, scan)
+);
+)sql";
+
 }  // namespace
 
 const char* schemaVersion1() {
@@ -150,6 +167,10 @@ void migrate(Database& db) {
   if (version == 1) {
     db.exec(kMigrate1To2);
     version = 2;
+  }
+  if (version == 2) {
+    db.exec(kMigrate2To3);
+    version = 3;
   }
   db.exec("PRAGMA user_version = " + std::to_string(version));
   t.commit();

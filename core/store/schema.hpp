@@ -6,7 +6,7 @@ namespace dynalabel::store {
 
 class Database;
 
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 /// The schema of version 1 (kept so tests can build an old project and migrate it).
 const char* schemaVersion1();

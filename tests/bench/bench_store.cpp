@@ -1,7 +1,9 @@
 // Project store speed on realistic labels (a simulated crowd scan, 64 x 2048 slots):
 // storing a scan's labels (target <= 5 ms), journalling a 1,000-point edit (<= 2 ms), loading a
-// scan's labels (<= 3 ms). The baseline in the same run is encoding the labels alone. The blob
-// size counter gives the project size for 12,000 scans.
+// scan's labels (<= 3 ms), an edit along a track over 100 scans and its undo (<= 1 s each). The
+// baseline in the same run is encoding the labels alone. The blob size counter gives the
+// project size for 12,000 scans.
+#include <chrono>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -34,17 +36,19 @@ struct BenchProject {
   std::string path = "/tmp/dynalabel-bench-" + std::to_string(::getpid()) + ".dlproj";
   std::unique_ptr<store::Project> project;
   std::int64_t automatic = 0, manual = 0;
-  BenchProject() {
+  explicit BenchProject(std::size_t scans = 1) {
     std::filesystem::remove(path);
     project = std::make_unique<store::Project>(path, store::Project::Mode::CreateOrOpen);
-    Scan scan;
-    scan.resize(realisticLabels().size());
-    std::vector<Scan> scans(1, scan);
-    InMemorySequence seq(SensorModel::os1_64(), scans);
+    std::vector<Scan> sweeps(scans);
+    for (std::size_t i = 0; i < scans; ++i) {
+      sweeps[i].resize(realisticLabels().size());
+      sweeps[i].stamp_ns = static_cast<std::int64_t>(i) * 100'000'000;  // 10 Hz
+    }
+    InMemorySequence seq(SensorModel::os1_64(), sweeps);
     seq.setPath(path + ".seq");
     const auto id = project->addSequence(seq, "");
     automatic = project->createLabelSet(id, store::LabelSetKind::Auto, "auto", "", "{}");
-    project->storeLabels(automatic, 0, realisticLabels());
+    for (std::size_t i = 0; i < scans; ++i) project->storeLabels(automatic, i, realisticLabels());
     manual = project->createManualSet(automatic, "bench");
   }
   ~BenchProject() {
@@ -85,5 +89,31 @@ void BM_LoadScanLabels(benchmark::State& state) {
     benchmark::DoNotOptimize(b.project->loadLabels(b.manual, 0));  // through the parent
 }
 BENCHMARK(BM_LoadScanLabels)->Unit(benchmark::kMillisecond);
+
+/// "Apply along the track" over 100 scans (a walker of ~400 points each) as one journalled step,
+/// and its undo (targets: <= 1 s each).
+void BM_TrackEdit100Scans(benchmark::State& state) {
+  BenchProject b(100);
+  std::uint16_t k = 0;
+  double apply_s = 0.0, undo_s = 0.0;
+  for (auto _ : state) {
+    std::vector<store::ScanEdit> edits;
+    for (std::size_t scan = 0; scan < 100; ++scan) {
+      store::ScanEdit e{scan, {}, {label::make(251, ++k)}};
+      for (std::uint32_t i = 0; i < 400; ++i) e.indices.push_back(50000u + 3u * i + scan);
+      edits.push_back(std::move(e));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    b.project->applyEdits(b.manual, edits, "bench", "track");
+    const auto t1 = std::chrono::steady_clock::now();
+    b.project->undo(b.manual);
+    const auto t2 = std::chrono::steady_clock::now();
+    apply_s = std::chrono::duration<double>(t1 - t0).count();
+    undo_s = std::chrono::duration<double>(t2 - t1).count();
+  }
+  state.counters["apply_s"] = apply_s;
+  state.counters["undo_s"] = undo_s;
+}
+BENCHMARK(BM_TrackEdit100Scans)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

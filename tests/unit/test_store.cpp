@@ -199,6 +199,56 @@ TEST(Project, AManualCopyStartsWithItsParentsMetricsAndEditedScansAreRecounted) 
   EXPECT_DOUBLE_EQ(p.metrics(a, truth)[1].iou, 0.25);  // the parent keeps its own
 }
 
+TEST(Project, AnEditOfSeveralScansIsOneStep) {
+  Fixture f;
+  Project p(f.project_path, Project::Mode::CreateOrOpen);
+  const auto seq = p.addSequence(*f.sequence, "");
+  const auto a = p.createLabelSet(seq, LabelSetKind::Auto, "auto", "", "{}");
+  for (std::size_t scan = 0; scan < 3; ++scan)
+    p.storeLabels(a, scan, Labels(f.sequence->readScan(scan).size(), label::make(9)));
+  const auto manual = p.createManualSet(a, "ann");
+  EXPECT_GT(p.applyEdit(manual, 1, {7}, {label::make(251)}, "ann", "before"), 0);
+  const auto step = p.applyEdits(manual,
+                                 {{0, {1, 2}, {label::make(251, 4)}},
+                                  {2, {5}, {label::make(251, 4)}},
+                                  {1, {9}, {label::make(251, 4)}}},
+                                 "ann", "track 4");
+  ASSERT_GT(step, 0);
+  const auto history = p.history(manual);
+  ASSERT_EQ(history.size(), 4u);
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(history[k].group_id, step);
+  EXPECT_EQ(history[0].group_id, history[0].id);  // alone
+  const auto undone = p.undo(manual);             // all three scans at once
+  ASSERT_TRUE(undone);
+  EXPECT_EQ(undone->group_scans, (std::vector<std::size_t>{0, 2, 1}));
+  EXPECT_EQ((*p.loadLabels(manual, 0))[1], label::make(9));
+  EXPECT_EQ((*p.loadLabels(manual, 2))[5], label::make(9));
+  EXPECT_EQ((*p.loadLabels(manual, 1))[9], label::make(9));
+  EXPECT_EQ((*p.loadLabels(manual, 1))[7], label::make(251));  // the edit before stays
+  ASSERT_TRUE(p.redo(manual));
+  EXPECT_EQ((*p.loadLabels(manual, 2))[5], label::make(251, 4));
+  EXPECT_EQ((*p.loadLabels(manual, 1))[9], label::make(251, 4));
+  // Nothing to change in any scan: no step.
+  EXPECT_EQ(p.applyEdits(manual, {{0, {1}, {label::make(251, 4)}}}, "ann", "again"), 0);
+}
+
+TEST(Project, TracksAndEachPointsTrackRoundTrip) {
+  Fixture f;
+  Project p(f.project_path, Project::Mode::CreateOrOpen);
+  const auto seq = p.addSequence(*f.sequence, "");
+  const auto a = p.createLabelSet(seq, LabelSetKind::Auto, "auto", "", "{}");
+  EXPECT_FALSE(p.loadTracks(a).has_value());
+  EXPECT_FALSE(p.loadTrackPoints(a, 0).has_value());
+  p.storeTracks(a, R"([{"id":3}])");
+  const std::vector<std::int32_t> ids = {-1, -1, 3, 3, 70000, -1};
+  p.storeTrackPoints(a, 0, ids);
+  EXPECT_EQ(*p.loadTracks(a), R"([{"id":3}])");
+  EXPECT_EQ(*p.loadTrackPoints(a, 0), ids);
+  p.deleteLabelSet(a);  // they go with their set
+  const auto b = p.createLabelSet(seq, LabelSetKind::Auto, "auto 2", "", "{}");
+  EXPECT_FALSE(p.loadTracks(b).has_value());
+}
+
 TEST(Project, MigratesAVersionOneProject) {
   test::TempDir tmp;
   const std::string path = (tmp / "old.dlproj").string();
@@ -212,11 +262,13 @@ TEST(Project, MigratesAVersionOneProject) {
     db.exec("INSERT INTO label_sets(sequence_id, kind, name) VALUES (1, 'auto', 'old auto')");
   }
   Project p(path, Project::Mode::Open);
-  EXPECT_EQ(p.schemaVersion(), 2);
+  EXPECT_EQ(p.schemaVersion(), kSchemaVersion);
   EXPECT_EQ(p.sequences().at(0).path, "/data/a");
   EXPECT_EQ(p.labelSet(1).name, "old auto");
   EXPECT_FALSE(p.labelSet(1).model_id.has_value());
   EXPECT_NO_THROW(p.createJob("label", "{}"));  // a table version 1 did not have
+  EXPECT_NO_THROW(p.storeTracks(1, "[]"));      // ... nor version 2
+  EXPECT_EQ(p.loadTracks(1), std::optional<std::string>("[]"));
   EXPECT_TRUE(p.integrityOk());
 }
 
