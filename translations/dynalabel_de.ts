@@ -1053,8 +1053,8 @@
         </translation>
     </message>
     <message>
-        <source>The IoU of scan %1 could not be recounted: %2</source>
-        <translation>Die IoU von Scan %1 konnte nicht neu gezählt werden: %2</translation>
+        <source>The IoU of the edited scans could not be recounted: %1</source>
+        <translation>Die IoU der geänderten Scans konnte nicht neu gezählt werden: %1</translation>
     </message>
 </context>
 <context>
@@ -1206,6 +1206,40 @@
         <source>Nothing to review yet: run the labeller, then compute the IoU.</source>
         <translation>Noch nichts zu prüfen: automatisch markieren, dann den IoU berechnen.</translation>
     </message>
+    <message>
+        <source>Doubt</source>
+        <translation>Zweifel</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Warum</translation>
+    </message>
+    <message>
+        <source>The labeller&apos;s own doubt: objects near the candidate threshold, tracks that flip between moving and static, disagreement with a 3D-MiniNet set (sort to review the most doubtful first)</source>
+        <translation>Der eigene Zweifel der Markierung: Objekte nahe der Kandidatenschwelle, Spuren, die zwischen bewegt und statisch wechseln, Abweichung von einem 3D-MiniNet-Satz (sortieren, um die zweifelhaftesten zuerst zu prüfen)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s) near the candidate threshold</source>
+        <translation>
+            <numerusform>%n Objekt nahe der Kandidatenschwelle</numerusform>
+            <numerusform>%n Objekte nahe der Kandidatenschwelle</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n track(s) flip</source>
+        <translation>
+            <numerusform>%n Spur wechselt</numerusform>
+            <numerusform>%n Spuren wechseln</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the model disagrees on %1 % of points</source>
+        <translation>das Modell weicht bei %1 % der Punkte ab</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>; </translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::ScoreStrip</name>
@@ -1356,6 +1390,96 @@
     <message>
         <source>scan %1 of 0–%2</source>
         <translation>Scan %1 von 0–%2</translation>
+    </message>
+</context>
+<context>
+    <name>dynalabel::ui::TrackDock</name>
+    <message>
+        <source>Tracks</source>
+        <translation>Spuren</translation>
+    </message>
+    <message>
+        <source>Track</source>
+        <translation>Spur</translation>
+    </message>
+    <message>
+        <source>Points here</source>
+        <translation>Punkte hier</translation>
+    </message>
+    <message>
+        <source>Here</source>
+        <translation>Hier</translation>
+    </message>
+    <message>
+        <source>Moving in</source>
+        <translation>Bewegt in</translation>
+    </message>
+    <message>
+        <source>State changes</source>
+        <translation>Wechsel</translation>
+    </message>
+    <message>
+        <source>Scans</source>
+        <translation>Scans</translation>
+    </message>
+    <message>
+        <source>How often the labeller&apos;s moving/static call changes along the track: worth a look</source>
+        <translation>Wie oft die Markierung entlang der Spur zwischen bewegt und statisch wechselt: einen Blick wert</translation>
+    </message>
+    <message>
+        <source>Preview along the track</source>
+        <translation>Vorschau entlang der Spur</translation>
+    </message>
+    <message>
+        <source>The target class for the selected object in every scan the labeller followed it in</source>
+        <translation>Die Zielklasse für das gewählte Objekt in jedem Scan, in dem die Markierung es verfolgt hat</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <source>The shown set has no tracks (run the labeller with tracks on).</source>
+        <translation>Der gezeigte Satz hat keine Spuren (automatisch markieren mit eingeschalteten Spuren).</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>bewegt</translation>
+    </message>
+    <message>
+        <source>static</source>
+        <translation>statisch</translation>
+    </message>
+    <message>
+        <source>%1 of %2 scans</source>
+        <translation>%1 von %2 Scans</translation>
+    </message>
+    <message>
+        <source>%1–%2</source>
+        <translation>%1–%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n track(s) in scan %1</source>
+        <translation>
+            <numerusform>%n Spur in Scan %1</numerusform>
+            <numerusform>%n Spuren in Scan %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select an object on a track first (click a row, or paint it).</source>
+        <translation>Zuerst ein Objekt auf einer Spur wählen (eine Zeile anklicken oder es bemalen).</translation>
+    </message>
+    <message>
+        <source>Track %1 is %2 in every scan already.</source>
+        <translation>Spur %1 ist schon in jedem Scan %2.</translation>
+    </message>
+    <message>
+        <source>Track %1: %2 points to %3 in %4 scans (%5–%6). Apply to change them.</source>
+        <translation>Spur %1: %2 Punkte zu %3 in %4 Scans (%5–%6). Mit Anwenden ändern.</translation>
+    </message>
+    <message>
+        <source>track %1: %2 points to %3 in %4 scans</source>
+        <translation>Spur %1: %2 Punkte zu %3 in %4 Scans</translation>
     </message>
 </context>
 <context>

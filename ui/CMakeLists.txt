@@ -24,6 +24,7 @@ add_library(dynalabel_ui STATIC
   panels/history_dock.cpp
   panels/review_dock.cpp
   panels/overview_dock.cpp
+  panels/track_dock.cpp
   panels/jobs_dock.cpp
   panels/trajectory_dock.cpp
   jobs/job_runner.cpp

@@ -39,6 +39,7 @@
 #include "ui/panels/review_dock.hpp"
 #include "ui/panels/sets_dock.hpp"
 #include "ui/panels/timeline_widget.hpp"
+#include "ui/panels/track_dock.hpp"
 #include "ui/panels/trajectory_dock.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/views/color_legend.hpp"
@@ -319,8 +320,11 @@ void MainWindow::buildDocks() {
   form->addRow(tr("to"), hi);
   filters->setWidget(body);
   addDockWidget(Qt::LeftDockWidgetArea, filters);
+  track_dock_ = new TrackDock(*session_, this);
+  addDockWidget(Qt::LeftDockWidgetArea, track_dock_);
   tabifyDockWidget(sets_dock_, history_dock_);
   tabifyDockWidget(history_dock_, filters);
+  tabifyDockWidget(filters, track_dock_);
   trajectory_dock_ = new TrajectoryDock(*session_, this);
   addDockWidget(Qt::RightDockWidgetArea, trajectory_dock_);
   overview_dock_ = new OverviewDock(*session_, this);

@@ -30,6 +30,7 @@ class JobRunner;
 class TrajectoryDock;
 class ColorLegend;
 class OverviewDock;
+class TrackDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   TrajectoryDock* trajectoryDock() const { return trajectory_dock_; }
   ColorLegend* legend() const { return legend_; }
   OverviewDock* overviewDock() const { return overview_dock_; }
+  TrackDock* trackDock() const { return track_dock_; }
 
   /// Opens a project; shows a message and returns false when that fails.
   bool openProject(const QString& path, bool create = false);
@@ -99,6 +101,7 @@ class MainWindow : public QMainWindow {
   TrajectoryDock* trajectory_dock_ = nullptr;
   ColorLegend* legend_ = nullptr;
   OverviewDock* overview_dock_ = nullptr;
+  TrackDock* track_dock_ = nullptr;
   QAction* show_map_ = nullptr;
   QString last_model_;
   QLabel* hover_ = nullptr;

@@ -18,7 +18,9 @@
 #include <QUndoStack>
 #include <QtTest>
 #include <cmath>
+#include <map>
 
+#include "core/pipeline/labeller_doubt.hpp"
 #include "core/store/project.hpp"
 #include "tests/support/test_support.hpp"
 #include "ui/app_settings.hpp"
@@ -28,6 +30,7 @@
 #include "ui/main_window.hpp"
 #include "ui/panels/overview_dock.hpp"
 #include "ui/panels/review_dock.hpp"
+#include "ui/panels/track_dock.hpp"
 #include "ui/panels/trajectory_dock.hpp"
 #include "ui/session/project_session.hpp"
 #include "ui/translations.hpp"
@@ -157,6 +160,27 @@ class AnnotatorLoopTest : public QObject {
     session.undoStack()->redo();
   }
 
+  void theReviewRanksScansByTheLabellersDoubtWithTheReason() {
+    const auto expected = pipeline::labellerDoubt(project(), auto_set_, std::nullopt);
+    QCOMPARE(expected.size(), std::size_t{12});
+    auto* table = iouTable();
+    QCOMPARE(table->rowCount(), 12);
+    double most = 0.0;
+    bool some_reason = false;
+    for (int row = 0; row < table->rowCount(); ++row) {
+      const auto scan =
+          static_cast<std::size_t>(table->item(row, 0)->data(Qt::UserRole).toLongLong());
+      QVERIFY(table->item(row, 6));
+      QCOMPARE(table->item(row, 6)->data(Qt::UserRole).toDouble(), expected[scan].score());
+      most = std::max(most, expected[scan].score());
+      if (table->item(row, 7) && !table->item(row, 7)->text().isEmpty()) some_reason = true;
+    }
+    QVERIFY2(some_reason && most > 0.0, "the crowd leaves the labeller some doubt somewhere");
+    table->sortItems(6, Qt::DescendingOrder);  // what a click on the header does
+    QCOMPARE(table->item(0, 6)->data(Qt::UserRole).toDouble(), most);
+    table->sortItems(1, Qt::AscendingOrder);
+  }
+
   void paintedPointsShowTheirLabelAndEscapeClearsASelection() {
     auto& session = window_->session();
     session.setScan(5);
@@ -268,6 +292,66 @@ class AnnotatorLoopTest : public QObject {
     QVERIFY2(std::abs(x - y) < 0.02 * std::max(x, y), qPrintable(QString("%1 %2").arg(x).arg(y)));
   }
 
+  void aTrackEditChangesEveryScanOfTheTrackAsOneUndoStep() {
+    auto& session = window_->session();
+    auto* tracks = window_->trackDock();
+    const std::int64_t manual = *session.editSet();
+    // The scan whose biggest track spans the most scans.
+    int best_row = -1;
+    std::size_t best_scan = 0, best_span = 0;
+    for (std::size_t scan = 0; scan < 12; ++scan) {
+      session.setScan(scan);
+      for (int row = 0; row < tracks->rows(); ++row) {
+        const QStringList ends = tracks->cell(row, 5).split(QChar(0x2013));
+        const std::size_t span =
+            ends.size() == 2 ? ends[1].toULongLong() - ends[0].toULongLong() : 0;
+        if (span > best_span) {
+          best_span = span;
+          best_scan = scan;
+          best_row = row;
+        }
+      }
+    }
+    QVERIFY2(best_span >= 3, "the crowd's walkers are tracked over several scans");
+    session.setScan(best_scan);
+    tracks->selectRow(best_row);
+    QVERIFY(!session.selection().empty());
+    session.setTargetLabel(label::make(label::kStatic));
+    QVERIFY(tracks->preview());
+    const auto pending = tracks->pending();
+    QVERIFY2(pending.size() >= 3, qPrintable(QString::number(pending.size())));
+    QVERIFY(tracks->findChild<QLabel*>("trackEditSummary")->text().contains("scans"));
+    // Nothing changed before Apply: the preview only shows.
+    std::map<std::size_t, Labels> before;
+    for (const auto& e : pending) {
+      before[e.scan] = *project().loadLabels(manual, e.scan);
+      for (const std::uint32_t i : e.indices)
+        QVERIFY(before[e.scan][i] != label::make(label::kStatic));
+    }
+    const int steps = session.undoStack()->count();
+    QElapsedTimer timer;
+    timer.start();
+    tracks->apply();
+    const double apply_ms = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+    QCOMPARE(session.undoStack()->count(), steps + 1);
+    for (const auto& e : pending) {
+      const auto now = *project().loadLabels(manual, e.scan);
+      for (const std::uint32_t i : e.indices) QCOMPARE(now[i], label::make(label::kStatic));
+    }
+    const auto history = project().history(manual);
+    QCOMPARE(std::count_if(history.begin(), history.end(),
+                           [&](const auto& h) { return h.group_id == history.back().group_id; }),
+             static_cast<long>(pending.size()));
+    timer.restart();
+    session.undoStack()->undo();  // one step back restores every scan
+    const double undo_ms = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+    for (const auto& [scan, labels] : before) QCOMPARE(*project().loadLabels(manual, scan), labels);
+    session.undoStack()->redo();
+    std::printf("track edit over %zu scans: apply %.0f ms, undo %.0f ms\n", pending.size(),
+                apply_ms, undo_ms);
+    session.setTargetLabel(label::make(label::kMoving));
+  }
+
   void reopeningReturnsToTheScanAndTheComparison() {
     window_->session().setScan(7);
     window_->session().setCompareSet(auto_set_);
@@ -276,6 +360,10 @@ class AnnotatorLoopTest : public QObject {
     openWindow();
     QCOMPARE(window_->session().currentScan(), std::size_t{7});
     QVERIFY(window_->session().compareSet() == auto_set_);
+    // The track edit is still one step on the rebuilt undo stack.
+    auto* stack = window_->session().undoStack();
+    QVERIFY2(stack->text(stack->count() - 1).startsWith("track "),
+             qPrintable(stack->text(stack->count() - 1)));
     window_->session().setCompareSet(std::nullopt);
   }
 

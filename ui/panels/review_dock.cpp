@@ -14,6 +14,7 @@
 #include <QValueAxis>
 #include <cmath>
 
+#include "core/pipeline/labeller_doubt.hpp"
 #include "ui/label_colors.hpp"
 #include "ui/panels/set_names.hpp"
 #include "ui/session/project_session.hpp"
@@ -72,13 +73,18 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
   layout->addLayout(pick);
   summary_ = new QLabel(body);
   layout->addWidget(summary_);
-  table_ = new QTableWidget(0, 6, body);
+  table_ = new QTableWidget(0, 8, body);
   table_->setObjectName("iouTable");
-  table_->setHorizontalHeaderLabels(
-      {tr("Scan"), tr("IoU"), tr("Precision"), tr("Recall"), tr("Review"), tr("Unsure %")});
+  table_->setHorizontalHeaderLabels({tr("Scan"), tr("IoU"), tr("Precision"), tr("Recall"),
+                                     tr("Review"), tr("Unsure %"), tr("Doubt"), tr("Why")});
   table_->horizontalHeaderItem(5)->setToolTip(
       tr("Model sets: share of points with a moving probability between 0.25 and 0.75"));
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeaderItem(6)->setToolTip(
+      tr("The labeller's own doubt: objects near the candidate threshold, tracks that flip "
+         "between moving and static, disagreement with a 3D-MiniNet set (sort to review the "
+         "most doubtful first)"));
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();  // row numbers would be a second way of counting scans
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -123,6 +129,7 @@ ReviewDock::ReviewDock(ProjectSession& session, QWidget* parent)
   });
   connect(&session_, &ProjectSession::projectChanged, this, [this] {
     unsure_by_set_.clear();  // set ids belong to a project: choose the pair afresh
+    doubt_by_source_.clear();
     user_chose_ = false;
     refreshSets();
   });
@@ -200,7 +207,8 @@ void ReviewDock::showMetrics(bool keep_order) {
   const auto cached = unsure_by_set_.find(predSet());
   const std::vector<double> unsure =
       cached == unsure_by_set_.end() ? std::vector<double>{} : cached->second;
-  if (truthSet() <= 0 && unsure.empty()) {
+  const std::map<std::size_t, pipeline::ScanDoubt> doubt = doubtOf(predSet());
+  if (truthSet() <= 0 && unsure.empty() && doubt.empty()) {
     emit scoresChanged(scores);
     return;
   }
@@ -209,6 +217,10 @@ void ReviewDock::showMetrics(bool keep_order) {
   auto add_unsure = [&](int row, std::size_t scan) {
     if (scan < unsure.size() && !std::isnan(unsure[scan]))
       table_->setItem(row, 5, new NumberItem(unsure[scan], 1));
+    const auto d = doubt.find(scan);
+    if (d == doubt.end()) return;
+    table_->setItem(row, 6, new NumberItem(d->second.score(), 1));
+    table_->setItem(row, 7, new QTableWidgetItem(doubtReason(d->second)));
   };
   std::map<std::size_t, store::ReviewStatus> reviews;
   for (const auto& r : session_.project().reviews(session_.sequenceId()))
@@ -249,7 +261,8 @@ void ReviewDock::showMetrics(bool keep_order) {
     summary_->setText(
         tr("mean IoU %1 over %2 scans · %3").arg(sum / n, 0, 'f', 3).arg(n).arg(summary_->text()));
   if (n == 0)
-    for (std::size_t i = 0; i < unsure.size(); ++i) {
+    for (std::size_t i = 0; i < session_.scanCount(); ++i) {
+      if (i >= unsure.size() && !doubt.count(i)) continue;
       const int row = table_->rowCount();
       table_->insertRow(row);
       auto* scan = new NumberItem(static_cast<double>(i), 0);
@@ -264,7 +277,7 @@ void ReviewDock::showMetrics(bool keep_order) {
   else if (n > 0)
     table_->sortItems(1, Qt::AscendingOrder);  // worst first
   else
-    table_->sortItems(5, Qt::DescendingOrder);  // most unsure first
+    table_->sortItems(unsure.empty() ? 6 : 5, Qt::DescendingOrder);  // most unsure first
   auto* chart = new QChart;
   series->setName(tr("IoU per scan"));
   chart->addSeries(series);
@@ -281,6 +294,41 @@ void ReviewDock::showMetrics(bool keep_order) {
   chart->legend()->hide();
   replaceChart(chart);
   emit scoresChanged(scores);
+}
+
+std::map<std::size_t, pipeline::ScanDoubt> ReviewDock::doubtOf(std::int64_t set) {
+  auto& project = session_.project();
+  // The labeller's doubt belongs to the automatic set the shown labels descend from; a model
+  // set of the sequence, the newest, is what it is compared with.
+  std::optional<std::int64_t> source;
+  for (std::optional<std::int64_t> s = set; s; s = project.labelSet(*s).parent_id)
+    if (project.labelSet(*s).kind == store::LabelSetKind::Auto) {
+      source = s;
+      break;
+    }
+  if (!source) return {};
+  std::optional<std::int64_t> model;
+  for (const auto& s : project.labelSets(session_.sequenceId()))
+    if (s.kind == store::LabelSetKind::Model) model = s.id;
+  const auto key = std::make_pair(*source, model.value_or(0));
+  auto found = doubt_by_source_.find(key);
+  if (found == doubt_by_source_.end()) {
+    std::map<std::size_t, pipeline::ScanDoubt> by_scan;
+    for (const auto& d : pipeline::labellerDoubt(project, *source, model)) by_scan[d.scan] = d;
+    found = doubt_by_source_.emplace(key, std::move(by_scan)).first;
+  }
+  return found->second;
+}
+
+QString ReviewDock::doubtReason(const pipeline::ScanDoubt& d) {
+  QStringList why;
+  if (d.near_threshold > 0)
+    why << tr("%n object(s) near the candidate threshold", "", static_cast<int>(d.near_threshold));
+  if (d.flipping > 0) why << tr("%n track(s) flip", "", static_cast<int>(d.flipping));
+  if (d.model_disagreement && *d.model_disagreement >= 0.005)
+    why << tr("the model disagrees on %1 % of points")
+               .arg(100.0 * *d.model_disagreement, 0, 'f', 1);
+  return why.join(tr("; "));
 }
 
 void ReviewDock::replaceChart(QChart* chart) {

@@ -1,8 +1,12 @@
 #pragma once
 // IoU review: metrics of one label set against another per scan (table sortable worst first,
-// plot over the sequence), a click jumps to the scan, and review actions for the shown scan.
+// plot over the sequence) or by the labeller's own doubt (with the reason), a click jumps to
+// the scan, and review actions for the shown scan.
 #include <map>
+#include <utility>
 #include <vector>
+
+#include "core/pipeline/labeller_doubt.hpp"
 
 #include <QDockWidget>
 
@@ -37,6 +41,9 @@ class ReviewDock : public QDockWidget {
   void refreshSets();
   void review(int status);
   void replaceChart(QChart* chart);
+  /// The labeller's doubt per scan for the automatic set `set` descends from (cached).
+  std::map<std::size_t, pipeline::ScanDoubt> doubtOf(std::int64_t set);
+  static QString doubtReason(const pipeline::ScanDoubt& d);
 
   ProjectSession& session_;
   QComboBox* pred_ = nullptr;
@@ -50,6 +57,9 @@ class ReviewDock : public QDockWidget {
   /// Unsure share per scan of model sets (their probabilities never change once stored), so
   /// review actions do not reload every scan's probabilities.
   std::map<std::int64_t, std::vector<double>> unsure_by_set_;
+  /// By (automatic set, model set or 0): flags and tracks never change once stored.
+  std::map<std::pair<std::int64_t, std::int64_t>, std::map<std::size_t, pipeline::ScanDoubt>>
+      doubt_by_source_;
 };
 
 }  // namespace dynalabel::ui

@@ -1,5 +1,7 @@
 #include "ui/session/project_session.hpp"
 
+#include <algorithm>
+
 #include <QCoreApplication>
 #include <QFileInfo>
 
@@ -50,6 +52,7 @@ void ProjectSession::rememberView() {
 
 void ProjectSession::closeProject() {
   undo_stack_.clear();
+  last_edit_.clear();
   metrics_refresher_ = {};
   cache_.reset();
   sequence_.reset();
@@ -215,13 +218,20 @@ std::int64_t ProjectSession::ensureEditSet() {
 void ProjectSession::applyLabel(const std::vector<std::uint32_t>& points, Label label,
                                 const QString& description) {
   if (!project_ || !scan_ || points.empty()) return;
+  // The history says what the stroke did, not only which tool made it.
+  const QString text = tr("%1: %n point(s) to %2 in scan %3", "", static_cast<int>(points.size()))
+                           .arg(description, className(label::classOf(label)))
+                           .arg(current_scan_);
+  applyEdits({{current_scan_, points, {label}}}, text);
+}
+
+void ProjectSession::applyEdits(std::vector<store::ScanEdit> edits, const QString& text) {
+  if (!project_ || edits.empty()) return;
   try {
     const std::int64_t set = ensureEditSet();
-    // The history says what the stroke did, not only which tool made it.
-    const QString text = tr("%1: %n point(s) to %2 in scan %3", "", static_cast<int>(points.size()))
-                             .arg(description, className(label::classOf(label)))
-                             .arg(current_scan_);
-    undo_stack_.push(new EditCommand(*this, set, current_scan_, points, label, text));
+    last_edit_.clear();
+    for (const auto& e : edits) last_edit_[e.scan] = e.indices;
+    undo_stack_.push(new EditCommand(*this, set, std::move(edits), text));
     // The painted points show their new label, not the selection's highlight.
     setSelection({});
   } catch (const std::exception& e) {
@@ -229,17 +239,24 @@ void ProjectSession::applyLabel(const std::vector<std::uint32_t>& points, Label 
   }
 }
 
-void ProjectSession::labelsEdited(std::int64_t set, std::size_t scan) {
+std::vector<std::uint32_t> ProjectSession::lastEditedPoints(std::size_t scan) const {
+  const auto found = last_edit_.find(scan);
+  return found == last_edit_.end() ? std::vector<std::uint32_t>{} : found->second;
+}
+
+void ProjectSession::labelsEdited(std::int64_t set, const std::vector<std::size_t>& scans) {
   try {
-    if (!metrics_refresher_.refresh(*project_, *sequence_, set, {scan}).empty())
+    if (!metrics_refresher_.refresh(*project_, *sequence_, set, scans).empty())
       emit metricsChanged(set);
   } catch (const std::exception& e) {
-    emit scanWarning(tr("The IoU of scan %1 could not be recounted: %2")
-                         .arg(scan)
+    emit scanWarning(tr("The IoU of the edited scans could not be recounted: %1")
                          .arg(QString::fromUtf8(e.what())));
   }
-  if (scan != current_scan_) {
-    setScan(scan);  // show the scan whose labels the undo or redo changed
+  emit scansEdited(scans);
+  if (scans.empty()) return;
+  // Show a scan the step changed (the undone or redone one), the shown one when it is among them.
+  if (std::find(scans.begin(), scans.end(), current_scan_) == scans.end()) {
+    setScan(scans.front());
     return;
   }
   loadLabels();
@@ -252,14 +269,19 @@ void ProjectSession::rebuildUndoStack() {
   const auto set = project_->labelSet(shown_set_);
   if (set.kind != store::LabelSetKind::Manual) return;
   edit_set_ = shown_set_;
+  // One command per step: the edits of a step share its group.
   const auto history = project_->history(shown_set_);
   EditCommand::replaying = true;
   int applied = 0;
-  for (const auto& e : history) {
+  for (std::size_t k = 0; k < history.size();) {
+    const auto& first = history[k];
+    std::vector<std::size_t> scans;
+    for (; k < history.size() && history[k].group_id == first.group_id; ++k)
+      scans.push_back(history[k].scan);
     undo_stack_.push(
-        new EditCommand(*this, shown_set_, e.id, e.scan,
-                        QString::fromStdString(e.description + " (" + e.author + ")")));
-    if (!e.undone) ++applied;
+        new EditCommand(*this, shown_set_, first.group_id, std::move(scans),
+                        QString::fromStdString(first.description + " (" + first.author + ")")));
+    if (!first.undone) ++applied;
   }
   undo_stack_.setIndex(applied);
   undo_stack_.setClean();

@@ -2,6 +2,7 @@
 // What the GUI is looking at: the open project, the chosen sequence and label sets, the shown
 // scan and its labels, the tool's target class, and the undo stack over the edit journal.
 // Views and panels read from it and react to its signals; every change goes through it.
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -74,9 +75,13 @@ class ProjectSession : public QObject {
   QUndoStack* undoStack() { return &undo_stack_; }
   /// The manual set edits go to (created on the first edit when the shown set is not manual).
   std::optional<std::int64_t> editSet() const { return edit_set_; }
-  /// Called by edit commands after the journal changed labels of `scan` in `set`: the set's
-  /// stored metrics are recounted for that scan, and the scan is shown.
-  void labelsEdited(std::int64_t set, std::size_t scan);
+  /// Edits several scans as one undo step (along a track, in the aggregated view).
+  void applyEdits(std::vector<store::ScanEdit> edits, const QString& text);
+  /// The points the newest edit of this session gave a label in `scan` (empty: none).
+  std::vector<std::uint32_t> lastEditedPoints(std::size_t scan) const;
+  /// Called by edit commands after the journal changed labels of `scans` in `set`: the set's
+  /// stored metrics are recounted for them, and one of them is shown.
+  void labelsEdited(std::int64_t set, const std::vector<std::size_t>& scans);
 
   // Highlighting and filters
   const Selection& selection() const { return selection_; }
@@ -96,6 +101,8 @@ class ProjectSession : public QObject {
   void labelsChanged();
   /// The stored metrics of `set` changed (an edit was recounted).
   void metricsChanged(std::int64_t set);
+  /// An edit step, its undo or redo changed the labels of these scans.
+  void scansEdited(const std::vector<std::size_t>& scans);
   void selectionChanged();
   void filtersChanged();
   void targetLabelChanged();
@@ -125,6 +132,7 @@ class ProjectSession : public QObject {
   Label target_label_ = label::make(label::kMoving);
   QUndoStack undo_stack_;
   pipeline::MetricsRefresher metrics_refresher_;
+  std::map<std::size_t, std::vector<std::uint32_t>> last_edit_;
   Selection selection_;
   std::set<std::uint16_t> hidden_classes_;
   std::pair<float, float> height_filter_{-1e9f, 1e9f};
