@@ -1038,6 +1038,10 @@
         <source>rectangle</source>
         <translation>Rechteck</translation>
     </message>
+    <message>
+        <source>%1: %2 points to %3 in %4 scans</source>
+        <translation>%1: %2 Punkte zu %3 in %4 Scans</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::ProjectSession</name>

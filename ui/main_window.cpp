@@ -21,6 +21,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -107,7 +108,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1500, 950);
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  // A layout saved by a version with other docks or tool bars is not restored (Qt refuses a
+  // state of another version): the new docks and the tool bar rows would be lost in it.
+  restoreState(settings.value("window/state").toByteArray(), kLayoutVersion);
   updateTitle();
 }
 
@@ -334,17 +337,6 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(trajectory_dock_, overview_dock_);
   sets_dock_->raise();
   review_dock_->raise();
-  // Wide enough that no tab title is cut ("Bearbeitu..." in German).
-  auto tabs_width = [this](std::initializer_list<QDockWidget*> docks) {
-    int width = 0;
-    for (QDockWidget* d : docks) width += fontMetrics().horizontalAdvance(d->windowTitle()) + 40;
-    return width;
-  };
-  resizeDocks(
-      {sets_dock_, review_dock_},
-      {std::max(320, tabs_width({sets_dock_, history_dock_, filters})),
-       std::max(420, tabs_width({review_dock_, jobs_dock_, trajectory_dock_, overview_dock_}))},
-      Qt::Horizontal);
 
   connect(trajectory_dock_, &TrajectoryDock::compareRequested, this, [this] {
     const std::int64_t shown = session_->shownSet();
@@ -652,10 +644,35 @@ void MainWindow::updateTitle() {
   setWindowTitle(title);
 }
 
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (!tabs_checked_) {
+    tabs_checked_ = true;
+    // After the layout is known (a restored one too): widen a dock area whose tab titles do not
+    // fit ("Bearbeitu..." in German); never narrower than the user left it.
+    QTimer::singleShot(0, this, [this] { fitDockTabs(); });
+  }
+}
+
+void MainWindow::fitDockTabs() {
+  auto tabs_width = [this](const QList<QDockWidget*>& docks) {
+    int width = 0;
+    for (QDockWidget* d : docks) width += fontMetrics().horizontalAdvance(d->windowTitle()) + 40;
+    return width;
+  };
+  for (QDockWidget* first :
+       {static_cast<QDockWidget*>(sets_dock_), static_cast<QDockWidget*>(review_dock_)}) {
+    QList<QDockWidget*> group = tabifiedDockWidgets(first);
+    group.prepend(first);
+    const int needed = tabs_width(group);
+    if (first->width() < needed) resizeDocks({first}, {needed}, Qt::Horizontal);
+  }
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue("window/state", saveState(kLayoutVersion));
   // Running jobs are cancelled; what they stored stays in the project.
   runner_->waitForAll();
   e->accept();

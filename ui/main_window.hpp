@@ -70,6 +70,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent*) override;
+  void showEvent(QShowEvent*) override;
   void dragEnterEvent(QDragEnterEvent*) override;
   void dropEvent(QDropEvent*) override;
 
@@ -88,6 +89,10 @@ class MainWindow : public QMainWindow {
   void showError(const QString& message);
   void updateTitle();
   void refreshRecentMenu();
+  void fitDockTabs();
+
+  /// Raised whenever docks or tool bars change: an older saved layout is then not restored.
+  static constexpr int kLayoutVersion = 2;
 
   ProjectSession* session_ = nullptr;
   JobRunner* runner_ = nullptr;
@@ -116,6 +121,7 @@ class MainWindow : public QMainWindow {
   QMenu* hide_menu_ = nullptr;
   QList<QAction*> actions_;
   bool demo_running_ = false;
+  bool tabs_checked_ = false;
 };
 
 }  // namespace dynalabel::ui

@@ -19,6 +19,7 @@
 #include <QtTest>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/pipeline/labeller_doubt.hpp"
 #include "core/store/project.hpp"
@@ -273,6 +274,33 @@ class AnnotatorLoopTest : public QObject {
     QVERIFY2(differing > total / 50, qPrintable(QString("%1 of %2").arg(differing).arg(total)));
   }
 
+  void aStrokeOnAggregatedScansLabelsEveryShownScanAsOneStep() {
+    auto& session = window_->session();
+    auto* view = window_->cloudView();
+    const std::int64_t manual = *session.editSet();
+    session.setScan(10);
+    view->setAggregation(5);
+    window_->setTool(Tool::Rectangle);
+    const int steps = session.undoStack()->count();
+    const QPoint c = view->rect().center();
+    QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, c - QPoint(60, 60));
+    QTest::mouseMove(view, c + QPoint(60, 60));
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, c + QPoint(60, 60));
+    window_->setTool(Tool::Navigate);
+    QCOMPARE(session.undoStack()->count(), steps + 1);
+    const auto history = project().history(manual);
+    std::set<std::size_t> scans;
+    for (const auto& h : history)
+      if (h.group_id == history.back().group_id) scans.insert(h.scan);
+    QVERIFY2(scans.size() >= 3, qPrintable(QString::number(scans.size())));
+    for (const std::size_t scan : scans) QVERIFY(scan >= 6 && scan <= 10);  // the shown five
+    QVERIFY(QString::fromStdString(history.back().description).contains("scans"));
+    session.undoStack()->undo();  // one step back, every scan
+    for (const auto& h : project().history(manual))
+      if (scans.count(h.scan) && h.group_id == history.back().group_id) QVERIFY(h.undone);
+    view->setAggregation(1);
+  }
+
   void aLoamRunDoesNotSwitchTheMapOn() {
     QVERIFY(window_->runOdometryComparison(std::nullopt) > 0);
     window_->jobs().waitForAll();
@@ -328,12 +356,12 @@ class AnnotatorLoopTest : public QObject {
       for (const std::uint32_t i : e.indices)
         QVERIFY(before[e.scan][i] != label::make(label::kStatic));
     }
-    const int steps = session.undoStack()->count();
+    const int steps = session.undoStack()->index();
     QElapsedTimer timer;
     timer.start();
     tracks->apply();
     const double apply_ms = static_cast<double>(timer.nsecsElapsed()) / 1e6;
-    QCOMPARE(session.undoStack()->count(), steps + 1);
+    QCOMPARE(session.undoStack()->index(), steps + 1);
     for (const auto& e : pending) {
       const auto now = *project().loadLabels(manual, e.scan);
       for (const std::uint32_t i : e.indices) QCOMPARE(now[i], label::make(label::kStatic));
@@ -430,6 +458,39 @@ class AnnotatorLoopTest : public QObject {
     QVERIFY(window_->reviewDock()->predSet() > 0);
   }
 
+  /// No dock tab title is cut, and every tool bar button is on its tool bar (none in the
+  /// overflow menu), in a window of a laptop's size.
+  static void checkTheLayoutFits(MainWindow& window) {
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::qWait(100);  // the tabs are fitted once the layout is known
+    for (QTabBar* bar : window.findChildren<QTabBar*>())
+      for (int i = 0; i < bar->count(); ++i)
+        QVERIFY2(bar->tabRect(i).width() >= bar->fontMetrics().horizontalAdvance(bar->tabText(i)),
+                 qPrintable(bar->tabText(i)));
+    for (QToolBar* bar : window.findChildren<QToolBar*>())
+      for (QAction* a : bar->actions())
+        if (!a->isSeparator() && bar->widgetForAction(a))
+          QVERIFY2(bar->widgetForAction(a)->isVisible(), qPrintable(a->text()));
+  }
+
+  void theLayoutFitsAfterTheUserLeftADockNarrow() {
+    {
+      MainWindow narrow;
+      narrow.resize(1280, 800);
+      narrow.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&narrow));
+      narrow.resizeDocks({narrow.findChild<QDockWidget*>("setsDock"),
+                          narrow.findChild<QDockWidget*>("reviewDock")},
+                         {60, 60}, Qt::Horizontal);
+      QTest::qWait(50);
+      narrow.close();  // saves the layout, restored by the next window
+    }
+    MainWindow english;
+    checkTheLayoutFits(english);
+  }
+
   void germanTranslatesQtsButtonsAndClassNamesAndFits() {
     QCOMPARE(installTranslation(*qApp, "de"), QString("de"));
     QVERIFY2(qtTranslationInstalled(), "qtbase_de.qm missing: install qt6-translations-l10n");
@@ -439,19 +500,7 @@ class AnnotatorLoopTest : public QObject {
       QCOMPARE(className(label::kMoving), QString("bewegt"));
       QCOMPARE(className(30), QString("Person"));
       MainWindow german;
-      german.resize(1280, 800);  // a laptop screen
-      german.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&german));
-      // No dock tab title is cut.
-      for (QTabBar* bar : german.findChildren<QTabBar*>())
-        for (int i = 0; i < bar->count(); ++i)
-          QVERIFY2(bar->tabRect(i).width() >= bar->fontMetrics().horizontalAdvance(bar->tabText(i)),
-                   qPrintable(bar->tabText(i)));
-      // Every toolbar button is on its toolbar, none in the overflow menu.
-      for (QToolBar* bar : german.findChildren<QToolBar*>())
-        for (QAction* a : bar->actions())
-          if (!a->isSeparator() && bar->widgetForAction(a))
-            QVERIFY2(bar->widgetForAction(a)->isVisible(), qPrintable(a->text()));
+      checkTheLayoutFits(german);
     }
     QCOMPARE(installTranslation(*qApp, "en"), QString("en"));
   }

@@ -1,5 +1,7 @@
 #include "ui/views/point_cloud_view.hpp"
 
+#include <map>
+
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QPainterPath>
@@ -264,6 +266,7 @@ void PointCloudView::buildAggregate() {
                                 : 0;
   std::vector<Eigen::Vector3f> pts;
   std::vector<Rgb> cols;
+  aggregate_origin_.clear();
   for (std::size_t k = first; k <= last; ++k) {
     std::shared_ptr<const ScanData> d;
     try {
@@ -281,6 +284,7 @@ void PointCloudView::buildAggregate() {
       if (!d->scan.hasReturn(i)) continue;
       pts.push_back(d->world[i]);
       cols.push_back(colorOfPoint(mode_, in, i, scale, z_lo, z_hi));
+      aggregate_origin_.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(i));
     }
   }
   vertex_point_.clear();
@@ -289,6 +293,7 @@ void PointCloudView::buildAggregate() {
   for (std::size_t i = 0; i < cols.size(); ++i)
     colors_->SetTypedTuple(static_cast<vtkIdType>(i), &cols[i].r);
   setPoints(cloud_, pts, colors_);
+  aggregate_world_ = pts;
   // Level of detail: one point per voxel, the voxel grown until the budget holds.
   float voxel = 0.05f;
   std::vector<std::uint32_t> keep;
@@ -359,9 +364,14 @@ void PointCloudView::updateOverlay() {
 }
 
 void PointCloudView::projectPoints() {
-  // World -> widget coordinates of every point of the shown scan, for the tools.
+  // World -> widget coordinates for the tools: of every point of the shown scan, or of every
+  // vertex of the aggregated cloud.
   const auto scan_data = session_.scanData();
-  screen_.assign(scan_data ? scan_data->scan.size() : 0, QPointF(std::nan(""), std::nan("")));
+  const bool aggregated = aggregate_ > 1;
+  const std::size_t n = aggregated  ? aggregate_world_.size()
+                        : scan_data ? scan_data->scan.size()
+                                    : 0;
+  screen_.assign(n, QPointF(std::nan(""), std::nan("")));
   if (!scan_data) return;
   const double aspect = static_cast<double>(width()) / std::max(1, height());
   vtkMatrix4x4* m =
@@ -369,15 +379,57 @@ void PointCloudView::projectPoints() {
   double a[16];
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) a[r * 4 + c] = m->GetElement(r, c);
-  for (std::size_t i = 0; i < scan_data->scan.size(); ++i) {
-    if (!scan_data->scan.hasReturn(i) || !session_.visible(i)) continue;
-    const Eigen::Vector3f& p = scan_data->world[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!aggregated && (!scan_data->scan.hasReturn(i) || !session_.visible(i))) continue;
+    const Eigen::Vector3f& p = aggregated ? aggregate_world_[i] : scan_data->world[i];
     const double w = a[12] * p.x() + a[13] * p.y() + a[14] * p.z() + a[15];
     if (w <= 1e-6) continue;
     const double x = (a[0] * p.x() + a[1] * p.y() + a[2] * p.z() + a[3]) / w;
     const double y = (a[4] * p.x() + a[5] * p.y() + a[6] * p.z() + a[7]) / w;
     screen_[i] = QPointF((x + 1.0) * 0.5 * width(), (1.0 - y) * 0.5 * height());
   }
+}
+
+QPointF PointCloudView::aggregatedPosition(std::size_t scan, std::size_t point) {
+  projectPoints();
+  for (std::size_t v = 0; v < aggregate_origin_.size(); ++v)
+    if (aggregate_origin_[v].first == scan && aggregate_origin_[v].second == point)
+      return v < screen_.size() ? screen_[v] : QPointF();
+  return QPointF(std::nan(""), std::nan(""));
+}
+
+void PointCloudView::markAggregated(const std::vector<std::uint32_t>& vertices) {
+  // The stroke so far, yellow like the single scan's selection.
+  auto* out = colors_->GetPointer(0);
+  for (const std::uint32_t v : vertices) {
+    if (v >= aggregate_origin_.size()) continue;
+    if (!stroke_picked_.insert(v).second) continue;
+    out[3 * v] = 255;
+    out[3 * v + 1] = 230;
+    out[3 * v + 2] = 0;
+  }
+  colors_->Modified();
+}
+
+void PointCloudView::applyAggregated(const QString& tool) {
+  // Every shown scan the stroke touched, as one undo step.
+  std::map<std::size_t, std::vector<std::uint32_t>> by_scan;
+  for (const std::uint32_t v : stroke_picked_)
+    by_scan[aggregate_origin_[v].first].push_back(aggregate_origin_[v].second);
+  stroke_picked_.clear();
+  if (by_scan.empty()) return;
+  std::vector<store::ScanEdit> edits;
+  std::size_t points = 0;
+  for (auto& [scan, indices] : by_scan) {
+    points += indices.size();
+    edits.push_back({scan, std::move(indices), {session_.targetLabel()}});
+  }
+  const QString text = tr("%1: %2 points to %3 in %4 scans")
+                           .arg(tool)
+                           .arg(points)
+                           .arg(className(label::classOf(session_.targetLabel())))
+                           .arg(edits.size());
+  session_.applyEdits(std::move(edits), text);
 }
 
 QPointF PointCloudView::widgetPosition(std::size_t point) {
@@ -442,13 +494,23 @@ void PointCloudView::endInteraction() {
 void PointCloudView::mousePressEvent(QMouseEvent* e) {
   button_ = e->button();
   last_ = e->pos();
-  const bool edit = tool_ != Tool::Navigate && e->button() == Qt::LeftButton && aggregate_ == 1 &&
-                    session_.scanData();
+  // The cluster pick works on one scan; brush, lasso and rectangle also on aggregated scans.
+  const bool edit = tool_ != Tool::Navigate && e->button() == Qt::LeftButton &&
+                    session_.scanData() && (aggregate_ == 1 || tool_ != Tool::ClusterPick);
   if (!edit) {
     beginInteraction();
     return;
   }
   projectPoints();
+  if (aggregate_ > 1) {
+    stroking_ = true;
+    stroke_picked_.clear();
+    stroke_.clear();
+    stroke_ << e->position();
+    if (tool_ == Tool::Brush) markAggregated(pickBrush(e->position()));
+    render();
+    return;
+  }
   if (tool_ == Tool::ClusterPick) {
     const std::int64_t seed = nearestPoint(e->position(), 12.0);
     if (seed >= 0) {
@@ -474,7 +536,9 @@ void PointCloudView::mouseMoveEvent(QMouseEvent* e) {
   const QPoint delta = e->pos() - last_;
   last_ = e->pos();
   if (stroking_) {
-    if (tool_ == Tool::Brush) {
+    if (tool_ == Tool::Brush && aggregate_ > 1) {
+      markAggregated(pickBrush(e->position()));
+    } else if (tool_ == Tool::Brush) {
       Selection s = session_.selection();
       s.add(pickBrush(e->position()));
       session_.setSelection(s);
@@ -512,20 +576,26 @@ void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
     return;
   }
   stroking_ = false;
+  const QString tool = tool_ == Tool::Brush   ? tr("brush")
+                       : tool_ == Tool::Lasso ? tr("lasso")
+                                              : tr("rectangle");
+  QPolygonF poly = stroke_;
+  if (tool_ == Tool::Rectangle && stroke_.size() >= 2)
+    poly = QPolygonF(QRectF(stroke_.first(), e->position()).normalized());
+  if (aggregate_ > 1) {
+    if (tool_ != Tool::Brush) markAggregated(pickPolygon(poly));
+    applyAggregated(tool);
+    updateOverlay();
+    render();
+    return;
+  }
   if (tool_ == Tool::Lasso || tool_ == Tool::Rectangle) {
-    QPolygonF poly = stroke_;
-    if (tool_ == Tool::Rectangle && stroke_.size() >= 2)
-      poly = QPolygonF(QRectF(stroke_.first(), e->position()).normalized());
     Selection s;
     s.add(pickPolygon(poly));
     session_.setSelection(s);
   }
   const auto points = session_.selection().points;
-  if (!points.empty())
-    session_.applyLabel(points, session_.targetLabel(),
-                        tool_ == Tool::Brush   ? tr("brush")
-                        : tool_ == Tool::Lasso ? tr("lasso")
-                                               : tr("rectangle"));
+  if (!points.empty()) session_.applyLabel(points, session_.targetLabel(), tool);
   updateOverlay();
   render();
 }

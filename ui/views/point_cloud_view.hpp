@@ -2,8 +2,12 @@
 // The VTK 3D view: the shown scan coloured like the range image (labels, intensity, height,
 // range, the difference of two sets, a model's probability), or the last N scans aggregated in
 // the world frame in the same colours (the paper's map figures), and the sensor's trajectory.
-// The labeling tools work here too, on the points' screen positions. While the camera moves an
+// The labeling tools work here too, on the points' screen positions; on an aggregated cloud a
+// brush, lasso or rectangle labels the points of every shown scan as one undo step. While the
+// camera moves an
 // aggregated cloud is shown voxel-downsampled (at most 300k points), in full when it rests.
+#include <set>
+#include <utility>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -53,6 +57,8 @@ class PointCloudView : public VtkRenderWidget {
   bool showingLevelOfDetail() const { return lod_active_; }
   /// Widget position of a point of the shown scan (for tests driving the tools).
   QPointF widgetPosition(std::size_t point);
+  /// Widget position of point `point` of scan `scan` in the aggregated cloud (NaN: not shown).
+  QPointF aggregatedPosition(std::size_t scan, std::size_t point);
   double lastUpdateMs() const { return last_update_ms_; }
 
  protected:
@@ -73,6 +79,10 @@ class PointCloudView : public VtkRenderWidget {
   std::vector<std::uint32_t> pickBrush(const QPointF& p) const;
   std::vector<std::uint32_t> pickPolygon(const QPolygonF& poly) const;
   std::int64_t nearestPoint(const QPointF& p, double max_pixels) const;
+  /// Aggregated view: adds vertices to the stroke and shows them selected.
+  void markAggregated(const std::vector<std::uint32_t>& vertices);
+  /// Aggregated view: the stroke's points of every shown scan get the target class, one step.
+  void applyAggregated(const QString& tool);
 
   ProjectSession& session_;
   ColorMode mode_ = ColorMode::Labels;
@@ -90,6 +100,10 @@ class PointCloudView : public VtkRenderWidget {
   vtkSmartPointer<vtkActor2D> overlay_actor_;
   std::vector<std::uint32_t> vertex_point_;  ///< single-scan mode: vertex -> point index
   std::vector<std::int32_t> point_vertex_;   ///< point index -> vertex or -1 (hidden)
+  /// Aggregated mode: each vertex's scan and point, and its world position (for the tools).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> aggregate_origin_;
+  std::vector<Eigen::Vector3f> aggregate_world_;
+  std::set<std::uint32_t> stroke_picked_;
   bool lod_active_ = false;
   QTimer rest_timer_;
 

@@ -39,14 +39,24 @@ void VtkRenderWidget::showEvent(QShowEvent*) {
     window_->SetWindowId(reinterpret_cast<void*>(winId()));
     attached_ = true;
   }
-  const qreal dpr = devicePixelRatioF();
-  window_->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  syncSize();
 }
 
 void VtkRenderWidget::resizeEvent(QResizeEvent*) {
-  const qreal dpr = devicePixelRatioF();
-  window_->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  syncSize();
   if (attached_ && isVisible()) render();
+}
+
+void VtkRenderWidget::syncSize() {
+  const qreal dpr = devicePixelRatioF();
+  const int w = static_cast<int>(width() * dpr), h = static_cast<int>(height() * dpr);
+  // Before its first render VTK has a window id but no display: its X window class would resize
+  // through a null display (a resize from a dock animation right after showing crashed). Then
+  // only the size is recorded, and the first render creates the context at that size.
+  if (attached_ && !window_->GetGenericDisplayId())
+    window_->vtkWindow::SetSize(w, h);
+  else
+    window_->SetSize(w, h);
 }
 
 void VtkRenderWidget::paintEvent(QPaintEvent*) {

@@ -29,6 +29,9 @@ class VtkRenderWidget : public QWidget {
   void paintEvent(QPaintEvent*) override;
 
  private:
+  /// Gives VTK the widget's size in device pixels.
+  void syncSize();
+
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
   bool attached_ = false;
