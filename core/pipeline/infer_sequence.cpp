@@ -31,9 +31,9 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
   const nlohmann::json params = {
       {"model", model_path}, {"variant", learning::toString(info.variant)}, {"knn", options.knn}};
-  report.label_set_id =
-      project.createLabelSet(sequence_id, store::LabelSetKind::Model, "3D-MiniNet", author,
-                             params.dump(), std::nullopt, report.model_id);
+  report.label_set_id = project.createLabelSet(
+      sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),
+      author, params.dump(), std::nullopt, report.model_id);
   double seconds = 0.0;
   for (std::size_t i = 0; i < sequence->size(); ++i) {
     context.throwIfCancelled();

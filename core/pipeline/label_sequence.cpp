@@ -7,24 +7,6 @@
 #include "core/tracking/track_json.hpp"
 
 namespace dynalabel::pipeline {
-namespace {
-
-/// `base`, or "base 2", "base 3", ... : a name no set of the sequence has yet (re-running the
-/// labeller must not give a second "auto" that looks like the first).
-std::string uniqueSetName(store::Project& project, std::int64_t sequence_id,
-                          const std::string& base) {
-  const auto sets = project.labelSets(sequence_id);
-  auto taken = [&](const std::string& name) {
-    for (const auto& s : sets)
-      if (s.name == name) return true;
-    return false;
-  };
-  std::string name = base;
-  for (int k = 2; taken(name); ++k) name = base + " " + std::to_string(k);
-  return name;
-}
-
-}  // namespace
 
 LabelOutcome labelSequence(const Sequence& sequence, const occupancy::LabelerConfig& config,
                            const LabelTarget& target, const jobs::JobContext& context,
@@ -35,9 +17,10 @@ LabelOutcome labelSequence(const Sequence& sequence, const occupancy::LabelerCon
   store::Project* project = target.project;
   if (project) {
     const nlohmann::json params = {{"labeler", outcome.config.toJson()}, {"complete", false}};
+    // Re-running the labeller gives "auto 2", not a second "auto" that looks like the first.
     outcome.label_set_id = project->createLabelSet(
         target.sequence_id, store::LabelSetKind::Auto,
-        uniqueSetName(*project, target.sequence_id, "auto"), target.author, params.dump());
+        project->uniqueSetName(target.sequence_id, "auto"), target.author, params.dump());
     outcome.job_id =
         project->createJob("label", nlohmann::json({{"sequence_id", target.sequence_id},
                                                     {"label_set_id", outcome.label_set_id}})

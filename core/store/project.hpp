@@ -130,10 +130,13 @@ class Project {
                               std::optional<std::int64_t> parent = std::nullopt,
                               std::optional<std::int64_t> model = std::nullopt);
   /// A manual set that starts as a copy-on-write child of `parent`, with the parent's metrics
-  /// (its labels are the parent's until edited).
+  /// (its labels are the parent's until edited); named "manual edits of <parent>" (made unique)
+  /// unless `name` is given.
   std::int64_t createManualSet(std::int64_t parent, const std::string& author,
                                const std::string& name = {});
   std::vector<LabelSetRecord> labelSets(std::optional<std::int64_t> sequence_id = std::nullopt);
+  /// `base`, or "base 2", "base 3" ...: a name no set of the sequence has yet.
+  std::string uniqueSetName(std::int64_t sequence_id, const std::string& base);
   LabelSetRecord labelSet(std::int64_t id);
   void deleteLabelSet(std::int64_t id);
   void updateLabelSetParams(std::int64_t id, const std::string& params_json);

@@ -58,9 +58,10 @@ std::int64_t Project::createManualSet(std::int64_t parent, const std::string& au
   const LabelSetRecord p = labelSet(parent);
   const nlohmann::json params = {{"copy_of", parent}};
   Transaction t(db_);
-  const std::int64_t id = insertLabelSet(p.sequence_id, LabelSetKind::Manual,
-                                         name.empty() ? "manual edits of " + p.name : name, author,
-                                         params.dump(), parent, std::nullopt);
+  const std::int64_t id = insertLabelSet(
+      p.sequence_id, LabelSetKind::Manual,
+      name.empty() ? uniqueSetName(p.sequence_id, "manual edits of " + p.name) : name, author,
+      params.dump(), parent, std::nullopt);
   // Until it is edited the copy scores what its parent scores: the review carries over.
   Statement copy(db_,
                  "INSERT INTO metrics(pred_set, truth_set, scan, iou, precision, recall, tp, fp, "
@@ -69,6 +70,18 @@ std::int64_t Project::createManualSet(std::int64_t parent, const std::string& au
   copy.bind(1, id).bind(2, parent).run();
   t.commit();
   return id;
+}
+
+std::string Project::uniqueSetName(std::int64_t sequence_id, const std::string& base) {
+  const auto sets = labelSets(sequence_id);
+  auto taken = [&](const std::string& name) {
+    for (const auto& s : sets)
+      if (s.name == name) return true;
+    return false;
+  };
+  std::string name = base;
+  for (int k = 2; taken(name); ++k) name = base + " " + std::to_string(k);
+  return name;
 }
 
 std::vector<LabelSetRecord> Project::labelSets(std::optional<std::int64_t> sequence_id) {

@@ -179,6 +179,8 @@ TEST(Project, AManualCopyStartsWithItsParentsMetricsAndEditedScansAreRecounted) 
   s1.confusion = {1, 0, 3, 10};
   p.storeMetrics(a, truth, evaluation::summarize({s0, s1}), R"({"max_range_m":20})");
   const auto manual = p.createManualSet(a, "ann");
+  EXPECT_EQ(p.labelSet(manual).name, "manual edits of auto");
+  EXPECT_EQ(p.labelSet(p.createManualSet(a, "bob")).name, "manual edits of auto 2");  // unique
   const auto copied = p.metrics(manual, truth);
   ASSERT_EQ(copied.size(), 3u);  // two scans and the pooled summary, as the parent's
   EXPECT_DOUBLE_EQ(copied[0].iou, 0.75);
