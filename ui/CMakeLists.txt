@@ -36,6 +36,7 @@ add_library(dynalabel_ui STATIC
   dialogs/train_dialog.cpp
   demo.cpp
   main_window.cpp
+  main_window_jobs.cpp
 )
 target_include_directories(dynalabel_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(dynalabel_ui
