@@ -87,4 +87,12 @@ void flipHorizontally(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& 
   y.mul_(mask.select(-3, 0));
 }
 
+torch::Tensor wrappedCrop(const torch::Tensor& t, std::int64_t offset, std::int64_t columns) {
+  const std::int64_t width = t.size(-1);
+  offset = ((offset % width) + width) % width;
+  if (offset + columns <= width) return t.narrow(-1, offset, columns);
+  const std::int64_t head = width - offset;
+  return torch::cat({t.narrow(-1, offset, head), t.narrow(-1, 0, columns - head)}, -1);
+}
+
 }  // namespace dynalabel::learning

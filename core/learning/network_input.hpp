@@ -39,4 +39,9 @@ inline constexpr std::int64_t kIgnore = -100;
 void flipHorizontally(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target,
                       const Normalization& n);
 
+/// `columns` columns of `t` (along its last dimension) from `offset` on, wrapping around the end
+/// as a sweep does: the same values as t.roll(-offset).narrow(0, columns), without moving the
+/// whole image.
+torch::Tensor wrappedCrop(const torch::Tensor& t, std::int64_t offset, std::int64_t columns);
+
 }  // namespace dynalabel::learning

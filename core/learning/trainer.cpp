@@ -314,7 +314,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
         const std::int64_t offset = std::uniform_int_distribution<std::int64_t>(0, cols - 1)(rng);
         // A crop anywhere around the sweep (the image wraps at its ends).
         auto crop = [&](const torch::Tensor& t) {
-          return t.roll({-offset}, {-1}).narrow(-1, 0, config.crop_columns);
+          return wrappedCrop(t, offset, config.crop_columns);
         };
         torch::Tensor image = crop(s.image).to(torch::kFloat),
                       mask = crop(s.mask).to(torch::kFloat);

@@ -3,7 +3,8 @@
 // training step's forward half (graph and loss, no backward) against the whole step (backward and
 // Adam too), for crop widths 256/512/1024 at the paper's batch of 3, so where the training time
 // goes shows in one run. The baseline in the same run builds the network input alone (range image
-// projection and normalization). Weights are untrained: a pass takes as long either way.
+// projection and normalization), and the batch assembly from scans kept in memory (what a loader
+// thread could overlap). Weights are untrained: a pass takes as long either way.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -108,6 +109,56 @@ void BM_TrainStep(benchmark::State& state) {
   for (auto _ : state) step();
   cropsPerSecond(state);
 }
+
+/// The trainer's batch assembly from a scan kept in memory (half-precision image and mask, int8
+/// target, as the trainer stores them): 3 crops at random offsets around the sweep, converted
+/// and stacked. Argument: crop columns. Against BM_TrainStep this is what a loader thread could
+/// take off the training thread.
+void assembleBatches(benchmark::State& state, bool by_roll) {
+  const int columns = static_cast<int>(state.range(0));
+  const learning::Normalization normalization;
+  const auto in = learning::makeInput(crowdScan(), 64, 2048, &normalization);
+  const torch::Tensor image = in.image.to(torch::kHalf), mask = in.mask.to(torch::kHalf);
+  const torch::Tensor target = torch::zeros({64, 2048}, torch::kChar);
+  std::int64_t offset = 0;
+  for (auto _ : state) {
+    std::vector<torch::Tensor> images, masks, targets;
+    for (int b = 0; b < 3; ++b) {
+      offset = (offset + 797) % 2048;
+      auto crop = [&](const torch::Tensor& t) {
+        return by_roll ? t.roll({-offset}, {-1}).narrow(-1, 0, columns)
+                       : learning::wrappedCrop(t, offset, columns);
+      };
+      images.push_back(crop(image).to(torch::kFloat));
+      masks.push_back(crop(mask).to(torch::kFloat));
+      targets.push_back(crop(target).to(torch::kLong));
+    }
+    benchmark::DoNotOptimize(torch::stack(images).data_ptr());
+    benchmark::DoNotOptimize(torch::stack(masks).data_ptr());
+    benchmark::DoNotOptimize(torch::stack(targets).data_ptr());
+  }
+  cropsPerSecond(state);
+}
+/// The crop as the trainer takes it (the columns it needs, wrapping) and, the baseline, by
+/// rolling the whole sweep first.
+void BM_BatchAssembly(benchmark::State& state) {
+  assembleBatches(state, false);
+}
+void BM_BatchAssemblyByRoll(benchmark::State& state) {
+  assembleBatches(state, true);
+}
+BENCHMARK(BM_BatchAssembly)
+    ->Arg(256)
+    ->Arg(512)
+    ->Arg(1024)
+    ->ArgName("columns")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatchAssemblyByRoll)
+    ->Arg(256)
+    ->Arg(512)
+    ->Arg(1024)
+    ->ArgName("columns")
+    ->Unit(benchmark::kMillisecond);
 
 void trainArguments(benchmark::internal::Benchmark* b) {
   for (const auto variant : {learning::Variant::Tiny, learning::Variant::Small})

@@ -14,6 +14,15 @@
 namespace dynalabel::learning {
 namespace {
 
+TEST(NetworkInput, AWrappedCropIsTheRolledSweepsFirstColumns) {
+  const torch::Tensor t = torch::arange(2 * 3 * 16, torch::kFloat).reshape({2, 3, 16});
+  for (const std::int64_t offset : {0, 5, 12, 15, 16, 21})
+    for (const std::int64_t columns : {1, 4, 8, 16})
+      EXPECT_TRUE(torch::equal(learning::wrappedCrop(t, offset, columns),
+                               t.roll({-offset}, {-1}).narrow(-1, 0, columns)))
+          << "offset " << offset << ", " << columns << " columns";
+}
+
 TEST(MiniNet, EveryModuleHasTheExpectedShape) {
   torch::NoGradGuard no_grad;
   const torch::Tensor image = torch::randn({2, 5, 64, 512}), mask = torch::ones({2, 1, 64, 512});
