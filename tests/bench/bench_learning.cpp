@@ -3,12 +3,16 @@
 // training step's forward half (graph and loss, no backward) against the whole step (backward and
 // Adam too), for crop widths 256/512/1024 at the paper's batch of 3, so where the training time
 // goes shows in one run. The baseline in the same run builds the network input alone (range image
-// projection and normalization), and the batch assembly from scans kept in memory (what a loader
-// thread could overlap). Weights are untrained: a pass takes as long either way.
+// projection and normalization), the batch assembly from scans kept in memory (what a loader
+// thread could overlap), and a step on one core against every core, with oneDNN on and off.
+// Weights are untrained: a pass takes as long either way.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
 
+#include <ATen/Context.h>
+
+#include "core/common/parallel.hpp"
 #include "core/learning/mininet.hpp"
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
@@ -167,5 +171,39 @@ void trainArguments(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_TrainForwardOnly)->Apply(trainArguments);
 BENCHMARK(BM_TrainStep)->Apply(trainArguments);
+
+/// The small variant's step at 512 columns on 1 and on every core (the trainer uses every core),
+/// with libtorch's oneDNN (MKL-DNN) convolutions on and off. Arguments: threads (0: every core),
+/// oneDNN.
+void BM_TrainStepThreadsAndOneDnn(benchmark::State& state) {
+  const int before_threads = torch::get_num_threads();
+  const bool before_onednn = at::globalContext().userEnabledMkldnn();
+  torch::set_num_threads(resolveThreads(static_cast<int>(state.range(0))));
+  at::globalContext().setUserEnabledMkldnn(state.range(1) != 0);
+  learning::MiniNet3D net(learning::Variant::Small);
+  net->train();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(3e-4));
+  const Batch b = cropBatch(512);
+  auto step = [&] {
+    const torch::Tensor loss =
+        torch::nn::functional::cross_entropy(net->forward(b.image, b.mask), b.target);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+  };
+  step();
+  for (auto _ : state) step();
+  cropsPerSecond(state);
+  state.counters["threads"] = torch::get_num_threads();
+  torch::set_num_threads(before_threads);
+  at::globalContext().setUserEnabledMkldnn(before_onednn);
+}
+BENCHMARK(BM_TrainStepThreadsAndOneDnn)
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->ArgNames({"threads", "onednn"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
