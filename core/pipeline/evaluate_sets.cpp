@@ -29,9 +29,9 @@ std::vector<std::int64_t> MetricsRefresher::refresh(store::Project& project,
                                                     const std::vector<std::size_t>& scans) {
   std::vector<std::int64_t> updated;
   for (const std::int64_t truth : project.metricTruthSets(predicted)) {
-    const auto stored = project.metrics(predicted, truth);
-    if (stored.empty()) continue;
-    auto protocol = nlohmann::json::parse(stored.front().protocol, nullptr, false);
+    const auto stored = project.metricProtocol(predicted, truth);
+    if (!stored) continue;
+    auto protocol = nlohmann::json::parse(*stored, nullptr, false);
     if (!protocol.is_object()) protocol = nlohmann::json::object();
     const auto options = evaluation::protocolOptions(protocol);
     const std::set<Label>* travelled = nullptr;

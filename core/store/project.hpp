@@ -188,6 +188,8 @@ class Project {
   void storeMetrics(std::int64_t pred_set, std::int64_t truth_set,
                     const evaluation::SequenceMetrics& m, const std::string& protocol_json);
   std::vector<MetricRecord> metrics(std::int64_t pred_set, std::int64_t truth_set);
+  /// The protocol (JSON) the metrics of a pair were counted under; nullopt without metrics.
+  std::optional<std::string> metricProtocol(std::int64_t pred_set, std::int64_t truth_set);
   /// The sets `pred_set` has metrics against.
   std::vector<std::int64_t> metricTruthSets(std::int64_t pred_set);
   /// Replaces the metrics of the given scans and recounts the pooled summary from every scan's

@@ -57,6 +57,9 @@ std::int64_t Project::applyEdits(std::int64_t set, const std::vector<ScanEdit>& 
     if (e.new_labels.size() != 1 && e.new_labels.size() != e.indices.size())
       fail("an edit needs one new label, or one per point");
   Transaction t(db_);
+  Statement insert(db_,
+                   "INSERT INTO edits(set_id, scan, author, description, points, changes, "
+                   "group_id) VALUES (?,?,?,?,?,?,?)");
   std::int64_t group = 0;
   for (const auto& edit : edits) {
     auto labels = loadLabels(set, edit.scan);
@@ -82,12 +85,10 @@ std::int64_t Project::applyEdits(std::int64_t set, const std::vector<ScanEdit>& 
     }
     writeOwnLabels(set, edit.scan, *labels);
     const auto blob = encodeChanges(changes);
-    Statement q(db_,
-                "INSERT INTO edits(set_id, scan, author, description, points, changes, group_id) "
-                "VALUES (?,?,?,?,?,?,?)");
-    q.bind(1, set).bind(2, edit.scan).bind(3, author).bind(4, description).bind(5, changes.size());
-    q.bindBlob(6, blob.data(), blob.size());
-    q.bind(7, group ? std::optional<std::int64_t>(group) : std::nullopt).run();
+    insert.bind(1, set).bind(2, edit.scan).bind(3, author).bind(4, description);
+    insert.bind(5, changes.size()).bindBlob(6, blob.data(), blob.size());
+    insert.bind(7, group ? std::optional<std::int64_t>(group) : std::nullopt).run();
+    insert.reset();
     if (group == 0) group = db_.lastInsertId();
   }
   if (group == 0) return 0;

@@ -3,6 +3,26 @@
 #include "core/common/error.hpp"
 
 namespace dynalabel::store {
+namespace {
+
+constexpr const char* kInsertMetric =
+    "INSERT INTO metrics(pred_set, truth_set, scan, iou, precision, recall, tp, fp, fn, protocol) "
+    "VALUES (?,?,?,?,?,?,?,?,?,?)";
+
+/// One row of `metrics` through a prepared kInsertMetric (scan nullopt: the pooled summary).
+void insertMetric(Statement& q, std::int64_t pred_set, std::int64_t truth_set,
+                  std::optional<std::int64_t> scan, const evaluation::Confusion& c,
+                  const std::string& protocol_json) {
+  q.bind(1, pred_set).bind(2, truth_set).bind(3, scan).bind(4, c.iou());
+  q.bind(5, c.precision()).bind(6, c.recall());
+  q.bind(7, static_cast<std::int64_t>(c.tp))
+      .bind(8, static_cast<std::int64_t>(c.fp))
+      .bind(9, static_cast<std::int64_t>(c.fn));
+  q.bind(10, protocol_json).run();
+  q.reset();
+}
+
+}  // namespace
 
 void Project::setReview(std::int64_t sequence_id, std::size_t scan, ReviewStatus status,
                         const std::string& reviewer, const std::string& comment) {
@@ -51,25 +71,11 @@ void Project::storeMetrics(std::int64_t pred_set, std::int64_t truth_set,
   Transaction t(db_);
   Statement clear(db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ?");
   clear.bind(1, pred_set).bind(2, truth_set).run();
-  Statement q(db_,
-              "INSERT INTO metrics(pred_set, truth_set, scan, iou, precision, recall, tp, fp, fn, "
-              "protocol) "
-              "VALUES (?,?,?,?,?,?,?,?,?,?)");
-  auto insert = [&](std::optional<std::int64_t> scan, const evaluation::Confusion& c) {
-    q.bind(1, pred_set)
-        .bind(2, truth_set)
-        .bind(3, scan)
-        .bind(4, c.iou())
-        .bind(5, c.precision())
-        .bind(6, c.recall());
-    q.bind(7, static_cast<std::int64_t>(c.tp))
-        .bind(8, static_cast<std::int64_t>(c.fp))
-        .bind(9, static_cast<std::int64_t>(c.fn));
-    q.bind(10, protocol_json).run();
-    q.reset();
-  };
-  for (const auto& s : m.scans) insert(static_cast<std::int64_t>(s.scan), s.confusion);
-  insert(std::nullopt, m.pooled);
+  Statement q(db_, kInsertMetric);
+  for (const auto& s : m.scans)
+    insertMetric(q, pred_set, truth_set, static_cast<std::int64_t>(s.scan), s.confusion,
+                 protocol_json);
+  insertMetric(q, pred_set, truth_set, std::nullopt, m.pooled, protocol_json);
   t.commit();
 }
 
@@ -103,36 +109,24 @@ std::vector<std::int64_t> Project::metricTruthSets(std::int64_t pred_set) {
   return out;
 }
 
+std::optional<std::string> Project::metricProtocol(std::int64_t pred_set, std::int64_t truth_set) {
+  Statement q(db_, "SELECT protocol FROM metrics WHERE pred_set = ? AND truth_set = ? LIMIT 1");
+  q.bind(1, pred_set).bind(2, truth_set);
+  if (!q.step()) return std::nullopt;
+  return q.text(0);
+}
+
 void Project::updateScanMetrics(std::int64_t pred_set, std::int64_t truth_set,
                                 const std::vector<evaluation::ScanMetrics>& scans) {
-  std::string protocol = "{}";
-  {
-    Statement q(db_, "SELECT protocol FROM metrics WHERE pred_set = ? AND truth_set = ? LIMIT 1");
-    q.bind(1, pred_set).bind(2, truth_set);
-    if (q.step()) protocol = q.text(0);
-  }
+  const std::string protocol = metricProtocol(pred_set, truth_set).value_or("{}");
   Transaction t(db_);
   Statement clear(db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ? AND scan = ?");
-  Statement insert(db_,
-                   "INSERT INTO metrics(pred_set, truth_set, scan, iou, precision, recall, tp, fp, "
-                   "fn, protocol) VALUES (?,?,?,?,?,?,?,?,?,?)");
-  auto write = [&](std::optional<std::int64_t> scan, const evaluation::Confusion& c) {
-    insert.bind(1, pred_set)
-        .bind(2, truth_set)
-        .bind(3, scan)
-        .bind(4, c.iou())
-        .bind(5, c.precision())
-        .bind(6, c.recall());
-    insert.bind(7, static_cast<std::int64_t>(c.tp))
-        .bind(8, static_cast<std::int64_t>(c.fp))
-        .bind(9, static_cast<std::int64_t>(c.fn));
-    insert.bind(10, protocol).run();
-    insert.reset();
-  };
+  Statement insert(db_, kInsertMetric);
   for (const auto& s : scans) {
     clear.bind(1, pred_set).bind(2, truth_set).bind(3, s.scan).run();
     clear.reset();
-    write(static_cast<std::int64_t>(s.scan), s.confusion);
+    insertMetric(insert, pred_set, truth_set, static_cast<std::int64_t>(s.scan), s.confusion,
+                 protocol);
   }
   // The pooled summary is the sum of every scan's counts.
   Statement sum(db_,
@@ -148,7 +142,7 @@ void Project::updateScanMetrics(std::int64_t pred_set, std::int64_t truth_set,
   Statement clear_pooled(
       db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ? AND scan IS NULL");
   clear_pooled.bind(1, pred_set).bind(2, truth_set).run();
-  write(std::nullopt, pooled);
+  insertMetric(insert, pred_set, truth_set, std::nullopt, pooled, protocol);
   t.commit();
 }
 

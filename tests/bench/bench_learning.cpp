@@ -78,6 +78,15 @@ Batch cropBatch(int columns) {
   return b;
 }
 
+/// One training step as the trainer takes it: forward, loss, backward, Adam.
+void trainStep(learning::MiniNet3D& net, torch::optim::Adam& optimizer, const Batch& b) {
+  const torch::Tensor loss =
+      torch::nn::functional::cross_entropy(net->forward(b.image, b.mask), b.target);
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+}
+
 void cropsPerSecond(benchmark::State& state) {
   state.counters["crops_per_s"] = benchmark::Counter(3.0 * static_cast<double>(state.iterations()),
                                                      benchmark::Counter::kIsRate);
@@ -102,13 +111,7 @@ void BM_TrainStep(benchmark::State& state) {
   net->train();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(3e-4));
   const Batch b = cropBatch(static_cast<int>(state.range(1)));
-  auto step = [&] {
-    const torch::Tensor loss =
-        torch::nn::functional::cross_entropy(net->forward(b.image, b.mask), b.target);
-    optimizer.zero_grad();
-    loss.backward();
-    optimizer.step();
-  };
+  auto step = [&] { trainStep(net, optimizer, b); };
   step();  // first pass allocates and picks its kernels
   for (auto _ : state) step();
   cropsPerSecond(state);
@@ -184,13 +187,7 @@ void BM_TrainStepThreadsAndOneDnn(benchmark::State& state) {
   net->train();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(3e-4));
   const Batch b = cropBatch(512);
-  auto step = [&] {
-    const torch::Tensor loss =
-        torch::nn::functional::cross_entropy(net->forward(b.image, b.mask), b.target);
-    optimizer.zero_grad();
-    loss.backward();
-    optimizer.step();
-  };
+  auto step = [&] { trainStep(net, optimizer, b); };
   step();
   for (auto _ : state) step();
   cropsPerSecond(state);

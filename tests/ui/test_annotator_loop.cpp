@@ -24,6 +24,7 @@
 #include "core/pipeline/labeller_doubt.hpp"
 #include "core/store/project.hpp"
 #include "tests/support/test_support.hpp"
+#include "tests/ui/gui_test_support.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/class_names.hpp"
 #include "ui/dialogs/settings_dialog.hpp"
@@ -52,20 +53,7 @@ class AnnotatorLoopTest : public QObject {
 
   store::Project& project() { return window_->session().project(); }
 
-  /// A static point of the shown scan within the evaluated range, drawn in the range image.
-  std::size_t staticPoint() {
-    const auto data = window_->session().scanData();
-    const auto& labels = window_->session().labels();
-    for (std::size_t i = 0; i < data->scan.size(); ++i) {
-      const float r = data->scan.range(i);
-      if (r > 4.0f && r < 12.0f && data->world[i].z() > data->sensor.z() - 1.0f &&
-          label::classOf(labels[i]) == label::kStatic &&
-          data->image.index(data->scan.ring[i], data->scan.column[i]) ==
-              static_cast<std::int32_t>(i))
-        return i;
-    }
-    return 0;
-  }
+  std::size_t staticPoint() { return test::staticPoint(window_->session(), 12.0f); }
 
   /// Paints a short brush stroke on `point` of the shown scan in the range image.
   void brush(std::size_t point) {

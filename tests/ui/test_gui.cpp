@@ -18,6 +18,7 @@
 
 #include "core/scan/label_table.hpp"
 #include "core/scan/sequence.hpp"
+#include "tests/ui/gui_test_support.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/dialogs/train_dialog.hpp"
 #include "ui/jobs/job_runner.hpp"
@@ -47,20 +48,7 @@ class GuiTest : public QObject {
     return QDir(base).filePath(name);
   }
 
-  /// A point of the shown scan that is static now, seen in both views (near, not ground).
-  std::size_t staticPoint() {
-    const auto data = window_->session().scanData();
-    const auto& labels = window_->session().labels();
-    for (std::size_t i = 0; i < data->scan.size(); ++i) {
-      const float r = data->scan.range(i);
-      if (r > 4.0f && r < 10.0f && data->world[i].z() > data->sensor.z() - 1.0f &&
-          label::classOf(labels[i]) == label::kStatic &&
-          data->image.index(data->scan.ring[i], data->scan.column[i]) ==
-              static_cast<std::int32_t>(i))
-        return i;
-    }
-    return 0;
-  }
+  std::size_t staticPoint() { return test::staticPoint(window_->session(), 10.0f); }
 
   static double colourfulness(const QImage& image, QRect area, QColor target, int tolerance) {
     std::size_t hits = 0, total = 0;
