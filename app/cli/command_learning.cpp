@@ -33,7 +33,7 @@ std::vector<std::int64_t> parseIds(const std::string& list, const char* what) {
 
 void addTrainCommand(CLI::App& app) {
   struct Options {
-    std::string project, train_sets, val_sets, variant = "small", out;
+    std::string project, train_sets, val_sets, variant = "small", out, intensity = "scan-rank";
     learning::TrainConfig config;
     bool json = false, no_resume = false;
   };
@@ -61,6 +61,19 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--crops-per-scan", opt->config.crops_per_scan,
                   "Crops per training scan and epoch")
       ->capture_default_str();
+  cmd->add_option("--intensity", opt->intensity,
+                  "How intensity is fed: scan-rank (each return's rank in its scan: any sensor's "
+                  "units) or raw (one sensor's calibrated values)")
+      ->capture_default_str();
+  cmd->add_option("--height-jitter", opt->config.height_jitter_m,
+                  "Augmentation: sensor height varied by up to this many metres")
+      ->capture_default_str();
+  cmd->add_option("--scale-jitter", opt->config.scale_jitter,
+                  "Augmentation: scene scaled by up to this fraction")
+      ->capture_default_str();
+  cmd->add_option("--pixel-dropout", opt->config.pixel_dropout,
+                  "Augmentation: up to this fraction of the pixels emptied")
+      ->capture_default_str();
   cmd->add_option("--max-train-scans", opt->config.max_train_scans,
                   "Use at most this many training scans (0: all)");
   cmd->add_option("--threads", opt->config.threads, "Threads (0: all cores)");
@@ -71,6 +84,7 @@ void addTrainCommand(CLI::App& app) {
   cmd->callback([opt] {
     opt->config.variant = learning::parseVariant(opt->variant);
     opt->config.resume = !opt->no_resume;
+    opt->config.intensity = learning::parseIntensityEncoding(opt->intensity);
     if (!opt->config.init_from.empty())
       opt->config.init_from = learning::resolveModel(opt->config.init_from, executableDir());
     store::Project project(opt->project, store::Project::Mode::Open);

@@ -18,6 +18,7 @@ void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info) {
                                {"rows", info.rows},
                                {"columns", info.columns},
                                {"normalization", info.normalization.toJson()},
+                               {"intensity", toString(info.intensity)},
                                {"class_weights", info.class_weights},
                                {"training", info.training}};
   archive.write("dynalabel_metadata", c10::IValue(meta.dump()));
@@ -45,6 +46,10 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     info.rows = meta.at("rows").get<int>();
     info.columns = meta.at("columns").get<int>();
     info.normalization = Normalization::fromJson(meta.at("normalization"));
+    const std::string intensity = meta.value("intensity", std::string("raw"));
+    if (intensity != "raw" && intensity != "scan_rank")
+      failInFile(path, "damaged model metadata: unknown intensity encoding '" + intensity + "'");
+    info.intensity = parseIntensityEncoding(intensity);
     info.training = meta.value("training", nlohmann::json::object());
     info.class_weights = meta.value("class_weights", std::array<float, 2>{1.0f, 1.0f});
     if (!(info.class_weights[0] > 0.0f) || !(info.class_weights[1] > 0.0f))

@@ -16,6 +16,8 @@ struct ModelInfo {
   int rows = 64;
   int columns = 2048;
   Normalization normalization;
+  /// How the intensity channel was fed in training (files without the entry: raw).
+  IntensityEncoding intensity = IntensityEncoding::Raw;
   /// Class weights of the training loss (static, moving). A weighted loss trains the network to
   /// output posteriors scaled by them; dividing them out again gives calibrated probabilities.
   std::array<float, 2> class_weights{1.0f, 1.0f};

@@ -1,8 +1,14 @@
 #include "core/learning/network_input.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
 
 namespace dynalabel::learning {
 
@@ -17,9 +23,66 @@ Normalization Normalization::fromJson(const nlohmann::json& j) {
   return n;
 }
 
-NetworkInput makeInput(const Scan& scan, int rows, int cols, const Normalization* normalization) {
+std::string toString(IntensityEncoding encoding) {
+  return encoding == IntensityEncoding::ScanRank ? "scan_rank" : "raw";
+}
+
+IntensityEncoding parseIntensityEncoding(const std::string& name) {
+  if (name == "scan_rank" || name == "scan-rank") return IntensityEncoding::ScanRank;
+  if (name == "raw") return IntensityEncoding::Raw;
+  fail("unknown intensity encoding '" + name + "' (raw or scan-rank)");
+}
+
+namespace {
+
+/// A float's bits as an unsigned key in the same order (negatives flipped below positives).
+std::uint32_t orderedKey(float value) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return (bits & 0x80000000u) ? ~bits : bits | 0x80000000u;
+}
+
+/// Each shown point's intensity as its mid-rank among the shown points, in [0, 1]. A radix sort
+/// of the keys (four byte passes) instead of a comparison sort: 131k returns per scan, at every
+/// inference.
+std::vector<float> intensityRanks(const Scan& scan, const RangeImage& pixels) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> order, buffer;  // key, point
+  for (int r = 0; r < pixels.rows(); ++r)
+    for (int c = 0; c < pixels.cols(); ++c)
+      if (!pixels.empty(r, c)) {
+        const auto k = static_cast<std::uint32_t>(pixels.index(r, c));
+        order.push_back({orderedKey(scan.intensity[k]), k});
+      }
+  buffer.resize(order.size());
+  for (int shift = 0; shift < 32; shift += 8) {
+    std::array<std::size_t, 257> start{};
+    for (const auto& e : order) ++start[((e.first >> shift) & 0xffu) + 1];
+    for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+    for (const auto& e : order) buffer[start[(e.first >> shift) & 0xffu]++] = e;
+    order.swap(buffer);
+  }
+  std::vector<float> rank(scan.size(), 0.0f);
+  if (order.size() < 2) return rank;
+  const float last = static_cast<float>(order.size() - 1);
+  for (std::size_t lo = 0; lo < order.size();) {
+    std::size_t hi = lo;
+    while (hi + 1 < order.size() && order[hi + 1].first == order[lo].first) ++hi;
+    const float mid = 0.5f * static_cast<float>(lo + hi) / last;  // ties share their mean rank
+    for (std::size_t j = lo; j <= hi; ++j) rank[order[j].second] = mid;
+    lo = hi + 1;
+  }
+  return rank;
+}
+
+}  // namespace
+
+NetworkInput makeInput(const Scan& scan, int rows, int cols, IntensityEncoding intensity,
+                       const Normalization* normalization) {
   NetworkInput in;
   in.pixels = RangeImage::fromScan(scan, rows, cols);
+  const std::vector<float> ranks = intensity == IntensityEncoding::ScanRank
+                                       ? intensityRanks(scan, in.pixels)
+                                       : std::vector<float>();
   in.image = torch::zeros({5, rows, cols});
   in.mask = torch::zeros({1, rows, cols});
   auto image = in.image.accessor<float, 3>();
@@ -29,8 +92,8 @@ NetworkInput makeInput(const Scan& scan, int rows, int cols, const Normalization
       const std::int32_t i = in.pixels.index(r, c);
       if (i == RangeImage::kEmpty) continue;
       const auto k = static_cast<std::size_t>(i);
-      const float values[5] = {scan.xyz[k].x(), scan.xyz[k].y(), scan.xyz[k].z(), scan.intensity[k],
-                               in.pixels.range(r, c)};
+      const float values[5] = {scan.xyz[k].x(), scan.xyz[k].y(), scan.xyz[k].z(),
+                               ranks.empty() ? scan.intensity[k] : ranks[k], in.pixels.range(r, c)};
       for (int ch = 0; ch < 5; ++ch)
         image[ch][r][c] = normalization
                               ? (values[ch] - normalization->mean[ch]) / normalization->std[ch]
@@ -85,6 +148,29 @@ void flipHorizontally(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& 
   torch::Tensor y = image.select(-3, 1);
   y.mul_(-1.0f).sub_(2.0f * n.mean[1] / n.std[1]);
   y.mul_(mask.select(-3, 0));
+}
+
+void shiftHeight(torch::Tensor& image, const torch::Tensor& mask, float dz_m,
+                 const Normalization& n) {
+  image.select(-3, 2).add_(mask.select(-3, 0) * (dz_m / n.std[2]));
+}
+
+void scaleScene(torch::Tensor& image, const torch::Tensor& mask, float factor,
+                const Normalization& n) {
+  // raw v' = f v, so normalized v_n' = f v_n + (f - 1) m / s, where a point is.
+  const torch::Tensor valid = mask.select(-3, 0);
+  for (const int ch : {0, 1, 2, 4}) {
+    torch::Tensor v = image.select(-3, ch);
+    v.mul_(factor).add_(valid * ((factor - 1.0f) * n.mean[ch] / n.std[ch]));
+  }
+}
+
+void dropPixels(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target, double fraction) {
+  if (fraction <= 0.0) return;
+  const torch::Tensor keep = (torch::rand(mask.sizes()) >= fraction).to(mask.dtype());  // [1, H, W]
+  mask.mul_(keep);
+  image.mul_(keep);
+  target.masked_fill_(keep.select(-3, 0) < 0.5f, kIgnore);
 }
 
 torch::Tensor wrappedCrop(const torch::Tensor& t, std::int64_t offset, std::int64_t columns) {

@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/learning/intensity_encoding.hpp"
 #include "core/scan/labels.hpp"
 #include "core/scan/range_image.hpp"
 #include "core/scan/scan.hpp"
@@ -26,8 +27,10 @@ struct NetworkInput {
   RangeImage pixels;    ///< which point each pixel shows
 };
 
-/// The raw (unnormalized) channels of a scan; `normalization` is applied when given.
-NetworkInput makeInput(const Scan& scan, int rows, int cols, const Normalization* normalization);
+/// The raw (unnormalized) channels of a scan, intensity as `intensity` says; `normalization` is
+/// applied when given.
+NetworkInput makeInput(const Scan& scan, int rows, int cols, IntensityEncoding intensity,
+                       const Normalization* normalization);
 /// Per pixel: 1 moving, 0 static, -100 ignored (no point, or unlabeled).
 torch::Tensor makeTarget(const Labels& labels, const RangeImage& pixels);
 /// Mean and standard deviation of the raw channels over the valid pixels of some scans.
@@ -38,6 +41,21 @@ inline constexpr std::int64_t kIgnore = -100;
 /// Mirrors images left-right: the column order reverses, the azimuth changes sign, so y does too.
 void flipHorizontally(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target,
                       const Normalization& n);
+
+// Augmentations for what one training set does not vary enough. All work on a normalized crop
+// ([5, H, W] image, [1, H, W] mask) and leave empty pixels empty.
+
+/// Moves the sensor `dz_m` metres down (every point's z rises by dz): mounts from a hand-held
+/// 1.4 m to a car roof's 1.8 m put the ground at other heights.
+void shiftHeight(torch::Tensor& image, const torch::Tensor& mask, float dz_m,
+                 const Normalization& n);
+/// Scales the scene about the sensor by `factor` (x, y, z and range): people from 1.55 to 1.92 m
+/// tall, cars and doorways of other sizes.
+void scaleScene(torch::Tensor& image, const torch::Tensor& mask, float factor,
+                const Normalization& n);
+/// Empties each shown pixel with probability `fraction` (its target becomes ignored): the holes
+/// of rings and columns recovered from other writers' files, returns lost to dark surfaces.
+void dropPixels(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target, double fraction);
 
 /// `columns` columns of `t` (along its last dimension) from `offset` on, wrapping around the end
 /// as a sweep does: the same values as t.roll(-offset).narrow(0, columns), without moving the

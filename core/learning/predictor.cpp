@@ -22,7 +22,8 @@ std::int64_t Predictor::parameters() const {
 
 Prediction Predictor::predict(const Scan& scan) const {
   torch::NoGradGuard no_grad;
-  const NetworkInput in = makeInput(scan, info_.rows, info_.columns, &info_.normalization);
+  const NetworkInput in =
+      makeInput(scan, info_.rows, info_.columns, info_.intensity, &info_.normalization);
   const torch::Tensor prob =
       torch::softmax(calibratedLogits(net_->forward(in.image.unsqueeze(0), in.mask.unsqueeze(0)),
                                       info_.class_weights),

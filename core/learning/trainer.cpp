@@ -46,15 +46,15 @@ void keepScoredPoints(const LabelledScan& s, int rows, int cols,
 }
 
 /// Builds the network inputs of a source's scans (raw channels; normalized later).
-std::vector<Sample> loadSamples(const ScanSource& source, bool validation,
-                                const evaluation::EvalOptions& eval,
+std::vector<Sample> loadSamples(const ScanSource& source, IntensityEncoding intensity,
+                                bool validation, const evaluation::EvalOptions& eval,
                                 const jobs::JobContext& context, const std::string& stage) {
   std::vector<Sample> out;
   for (std::size_t k = 0; k < source.size; ++k) {
     context.throwIfCancelled();
     const auto s = source.read(k);
     if (!s || s->labels.size() != s->scan.size()) continue;
-    NetworkInput in = makeInput(s->scan, source.rows, source.columns, nullptr);
+    NetworkInput in = makeInput(s->scan, source.rows, source.columns, intensity, nullptr);
     torch::Tensor target = makeTarget(s->labels, in.pixels);
     target.masked_fill_(target == kIgnore, -1);
     out.push_back({in.image, in.mask, target.to(torch::kChar), {}, {}});
@@ -111,6 +111,10 @@ nlohmann::json TrainConfig::toJson() const {
           {"crops_per_scan", crops_per_scan},
           {"label_smoothing", label_smoothing},
           {"flip_probability", flip_probability},
+          {"intensity", toString(intensity)},
+          {"height_jitter_m", height_jitter_m},
+          {"scale_jitter", scale_jitter},
+          {"pixel_dropout", pixel_dropout},
           {"seed", seed},
           {"max_train_scans", max_train_scans},
           {"class_weighting", class_weighting},
@@ -169,6 +173,21 @@ std::string epochSummary(const EpochReport& e, bool no_validation, double second
   return text;
 }
 
+/// The augmentations beyond the flip, each drawn uniformly up to its configured extent.
+void augment(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target,
+             const TrainConfig& config, const Normalization& norm, std::mt19937_64& rng) {
+  auto symmetric = [&](double extent) {
+    return static_cast<float>(std::uniform_real_distribution<double>(-extent, extent)(rng));
+  };
+  if (config.height_jitter_m > 0.0)
+    shiftHeight(image, mask, symmetric(config.height_jitter_m), norm);
+  if (config.scale_jitter > 0.0)
+    scaleScene(image, mask, 1.0f + symmetric(config.scale_jitter), norm);
+  if (config.pixel_dropout > 0.0)
+    dropPixels(image, mask, target,
+               std::uniform_real_distribution<double>(0.0, config.pixel_dropout)(rng));
+}
+
 }  // namespace
 
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
@@ -205,6 +224,10 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       failInFile(config.init_from, "is a '" + toString(init_info.variant) +
                                        "' model; the training is for '" + toString(config.variant) +
                                        "'");
+    if (init_info.intensity != config.intensity)
+      failInFile(config.init_from, "was trained on " + toString(init_info.intensity) +
+                                       " intensity; fine-tuning it needs the same (--intensity " +
+                                       toString(init_info.intensity) + ")");
   }
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));
@@ -216,9 +239,9 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   protocol.min_range_m = config.val_min_range_m;
   protocol.max_range_m = config.val_max_range_m;
   std::vector<Sample> train =
-      loadSamples(train_source, false, protocol, context, "load training scans");
+      loadSamples(train_source, config.intensity, false, protocol, context, "load training scans");
   std::vector<Sample> val =
-      loadSamples(val_source, true, protocol, context, "load validation scans");
+      loadSamples(val_source, config.intensity, true, protocol, context, "load validation scans");
   if (train.empty()) fail("the training sets have no labelled scans");
   if (config.crop_columns > cols)
     fail("crop wider than the scans (" + std::to_string(cols) + " columns)");
@@ -322,6 +345,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
         target.masked_fill_(target < 0, kIgnore);
         if (std::uniform_real_distribution<double>(0, 1)(rng) < config.flip_probability)
           flipHorizontally(image, mask, target, norm);
+        augment(image, mask, target, config, norm, rng);
         images.push_back(image);
         masks.push_back(mask);
         targets.push_back(target);
@@ -378,6 +402,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   info.rows = rows;
   info.columns = cols;
   info.normalization = norm;
+  info.intensity = config.intensity;
   info.class_weights = weights;
   info.training = provenance.is_object() ? provenance : nlohmann::json::object();
   info.training.update({{"config", config.toJson()},

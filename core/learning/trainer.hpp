@@ -13,6 +13,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/jobs/job.hpp"
+#include "core/learning/intensity_encoding.hpp"
 #include "core/learning/variant.hpp"
 #include "core/scan/labels.hpp"
 #include "core/scan/scan.hpp"
@@ -34,6 +35,14 @@ struct TrainConfig {
   /// 3D-MiniNet and RangeNet++ trainings do for rare classes.
   bool class_weighting = true;
   double flip_probability = 0.5;
+  /// How intensity is fed (see IntensityEncoding); fine-tuning must use the starting model's.
+  IntensityEncoding intensity = IntensityEncoding::ScanRank;
+  // Augmentations beyond the paper's flips, for sensors and scenes the training sets do not
+  // vary: each crop is drawn with the sensor up to `height_jitter_m` higher or lower, the scene
+  // scaled by up to `scale_jitter` (a fraction), and up to `pixel_dropout` of its pixels emptied.
+  double height_jitter_m = 0.3;
+  double scale_jitter = 0.1;
+  double pixel_dropout = 0.1;
   int threads = 0;  ///< 0: all cores
   std::uint64_t seed = 1;
   bool resume = true;               ///< continue from `<model>.checkpoint` when it matches

@@ -37,17 +37,22 @@ std::string modelFile(learning::Variant variant) {
   learning::MiniNet3D net(variant);
   learning::ModelInfo info;
   info.variant = variant;
+  info.intensity = learning::IntensityEncoding::ScanRank;  // as train writes models now
   learning::saveModel(path.string(), net, info);
   return path.string();
 }
 
+/// Arg 0: raw intensity (the baseline), 1: intensity ranked within the scan.
 void BM_NetworkInput(benchmark::State& state) {
   const learning::Normalization normalization;
+  const auto intensity = state.range(0) == 0 ? learning::IntensityEncoding::Raw
+                                             : learning::IntensityEncoding::ScanRank;
+  state.SetLabel(learning::toString(intensity));
   for (auto _ : state)
     benchmark::DoNotOptimize(
-        learning::makeInput(crowdScan(), 64, 2048, &normalization).image.data_ptr());
+        learning::makeInput(crowdScan(), 64, 2048, intensity, &normalization).image.data_ptr());
 }
-BENCHMARK(BM_NetworkInput)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NetworkInput)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Inference(benchmark::State& state) {
   const auto variant = static_cast<learning::Variant>(state.range(0));
@@ -70,7 +75,8 @@ struct Batch {
 };
 Batch cropBatch(int columns) {
   const learning::Normalization normalization;
-  const auto in = learning::makeInput(crowdScan(), 64, 2048, &normalization);
+  const auto in = learning::makeInput(crowdScan(), 64, 2048, learning::IntensityEncoding::ScanRank,
+                                      &normalization);
   Batch b;
   b.image = in.image.narrow(-1, 0, columns).unsqueeze(0).repeat({3, 1, 1, 1}).contiguous();
   b.mask = in.mask.narrow(-1, 0, columns).unsqueeze(0).repeat({3, 1, 1, 1}).contiguous();
@@ -124,7 +130,8 @@ void BM_TrainStep(benchmark::State& state) {
 void assembleBatches(benchmark::State& state, bool by_roll) {
   const int columns = static_cast<int>(state.range(0));
   const learning::Normalization normalization;
-  const auto in = learning::makeInput(crowdScan(), 64, 2048, &normalization);
+  const auto in = learning::makeInput(crowdScan(), 64, 2048, learning::IntensityEncoding::ScanRank,
+                                      &normalization);
   const torch::Tensor image = in.image.to(torch::kHalf), mask = in.mask.to(torch::kHalf);
   const torch::Tensor target = torch::zeros({64, 2048}, torch::kChar);
   std::int64_t offset = 0;

@@ -110,6 +110,13 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   const auto mismatch = runCli(wrong);
   EXPECT_EQ(mismatch.exit_code, 1);
   EXPECT_NE(mismatch.err.find("is a 'tiny' model"), std::string::npos) << mismatch.err;
+  // ... and with the intensity encoding its weights expect.
+  std::vector<std::string> raw = tune;
+  raw.insert(raw.end() - 1, {"--intensity", "raw"});
+  const auto other_intensity = runCli(raw);
+  EXPECT_EQ(other_intensity.exit_code, 1);
+  EXPECT_NE(other_intensity.err.find("was trained on scan_rank intensity"), std::string::npos)
+      << other_intensity.err;
 
   // A model that does not fit is a clear error.
   test::writeText(tmp / "broken.pt", "xx");

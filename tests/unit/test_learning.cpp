@@ -68,7 +68,7 @@ Scan smallScan() {
 
 TEST(NetworkInput, EncodesChannelsMaskAndTargets) {
   const Scan s = smallScan();
-  const NetworkInput in = makeInput(s, 16, 64, nullptr);
+  const NetworkInput in = makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr);
   EXPECT_EQ(in.image.sizes(), (std::vector<std::int64_t>{5, 16, 64}));
   const int r = s.ring[7], c = s.column[7];
   EXPECT_FLOAT_EQ(in.image[0][r][c].item<float>(), s.xyz[7].x());
@@ -87,9 +87,9 @@ TEST(NetworkInput, EncodesChannelsMaskAndTargets) {
 
 TEST(NetworkInput, FlippingMirrorsColumnsNegatesYAndUndoesItself) {
   const Scan s = smallScan();
-  NetworkInput raw = makeInput(s, 16, 64, nullptr);
+  NetworkInput raw = makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr);
   const Normalization n = estimateNormalization({raw});
-  NetworkInput in = makeInput(s, 16, 64, &n);
+  NetworkInput in = makeInput(s, 16, 64, IntensityEncoding::Raw, &n);
   Labels labels(s.size(), label::make(label::kStatic));
   torch::Tensor image = in.image.clone(), mask = in.mask.clone(),
                 target = makeTarget(labels, in.pixels);
@@ -106,6 +106,77 @@ TEST(NetworkInput, FlippingMirrorsColumnsNegatesYAndUndoesItself) {
   EXPECT_TRUE(torch::equal(target, target0));
 }
 
+TEST(NetworkInput, ScanRankIntensityIsTheSameForAnyUnitOrGainAndKeepsTheOrder) {
+  Scan s = smallScan();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    s.intensity[i] = static_cast<float>((i * 37) % 101);  // shuffled values with some ties
+  s.intensity[11] = s.intensity[12] = 500.0f;             // a tie at the top
+  const NetworkInput ranked = makeInput(s, 16, 64, IntensityEncoding::ScanRank, nullptr);
+  Scan reflectance = s;  // another writer's units: 0-1 and a different gain
+  for (auto& v : reflectance.intensity) v = 0.3f * v / 1000.0f;
+  const NetworkInput same = makeInput(reflectance, 16, 64, IntensityEncoding::ScanRank, nullptr);
+  EXPECT_TRUE(torch::equal(ranked.image[3], same.image[3]));
+  const torch::Tensor shown = ranked.mask[0] > 0.5f;
+  EXPECT_GE(ranked.image[3].masked_select(shown).min().item<float>(), 0.0f);
+  EXPECT_LT(ranked.image[3].masked_select(shown).min().item<float>(), 0.01f);
+  EXPECT_LT(ranked.image[3].masked_select(shown).max().item<float>(), 1.0f);  // the tie shares
+  auto at = [&](std::size_t i) { return ranked.image[3][s.ring[i]][s.column[i]].item<float>(); };
+  EXPECT_FLOAT_EQ(at(11), at(12));
+  for (const std::size_t i : {2, 7, 20, 40})
+    for (const std::size_t j : {3, 9, 33, 60})
+      if (s.intensity[i] < s.intensity[j]) EXPECT_LT(at(i), at(j)) << i << " " << j;
+  // The other channels are the raw encoding's.
+  const NetworkInput raw = makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr);
+  EXPECT_FLOAT_EQ(raw.image[3][s.ring[7]][s.column[7]].item<float>(), s.intensity[7]);
+  EXPECT_TRUE(torch::equal(raw.image.narrow(0, 0, 3), ranked.image.narrow(0, 0, 3)));
+  EXPECT_EQ(parseIntensityEncoding(toString(IntensityEncoding::ScanRank)),
+            IntensityEncoding::ScanRank);
+  EXPECT_THROW(parseIntensityEncoding("log"), Error);
+}
+
+/// The raw value of channel `ch` at a pixel of a normalized image.
+float rawAt(const torch::Tensor& image, const Normalization& n, int ch, int r, int c) {
+  return image[ch][r][c].item<float>() * n.std[ch] + n.mean[ch];
+}
+
+TEST(NetworkInput, AugmentationsMoveTheSensorScaleTheSceneAndEmptyPixels) {
+  const Scan s = smallScan();
+  const Normalization n =
+      estimateNormalization({makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr)});
+  const NetworkInput in = makeInput(s, 16, 64, IntensityEncoding::Raw, &n);
+  const int r = s.ring[7], c = s.column[7], er = s.ring[5], ec = s.column[5];
+
+  torch::Tensor image = in.image.clone();
+  shiftHeight(image, in.mask, 0.4f, n);
+  EXPECT_NEAR(rawAt(image, n, 2, r, c), s.xyz[7].z() + 0.4f, 1e-4);
+  EXPECT_NEAR(rawAt(image, n, 0, r, c), s.xyz[7].x(), 1e-4);
+  EXPECT_EQ(image[2][er][ec].item<float>(), 0.0f);  // empty stays empty
+
+  image = in.image.clone();
+  scaleScene(image, in.mask, 1.1f, n);
+  for (int ch = 0; ch < 3; ++ch)
+    EXPECT_NEAR(rawAt(image, n, ch, r, c), 1.1f * s.xyz[7][ch], 1e-4) << ch;
+  EXPECT_NEAR(rawAt(image, n, 4, r, c), 1.1f * s.range(7), 1e-4);
+  EXPECT_NEAR(rawAt(image, n, 3, r, c), s.intensity[7], 1e-4);  // intensity unchanged
+  EXPECT_EQ(image[4][er][ec].item<float>(), 0.0f);
+
+  image = in.image.clone();
+  torch::Tensor mask = in.mask.clone();
+  torch::Tensor target = makeTarget(Labels(s.size(), label::make(label::kStatic)), in.pixels);
+  const double shown = in.mask.sum().item<double>();
+  torch::manual_seed(3);
+  dropPixels(image, mask, target, 0.3);
+  const double kept = mask.sum().item<double>();
+  EXPECT_NEAR(kept / shown, 0.7, 0.1);
+  const torch::Tensor dropped = (in.mask[0] > 0.5f).logical_and(mask[0] < 0.5f);
+  EXPECT_TRUE(image.select(0, 4).masked_select(dropped).eq(0).all().item<bool>());
+  EXPECT_TRUE(target.masked_select(dropped).eq(kIgnore).all().item<bool>());
+  EXPECT_EQ((target != kIgnore).sum().item<double>(), kept);
+  torch::Tensor untouched = in.image.clone(), untouched_mask = in.mask.clone();
+  dropPixels(untouched, untouched_mask, target, 0.0);
+  EXPECT_TRUE(torch::equal(untouched, in.image));
+}
+
 TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   test::TempDir tmp;
   MiniNet3D net(Variant::Tiny);
@@ -117,6 +188,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   info.normalization.mean = {1, 2, 3, 4, 5};
   info.training = {{"epochs", 3}};
   info.class_weights = {0.5f, 2.0f};
+  info.intensity = IntensityEncoding::ScanRank;
   const std::string path = (tmp / "m.pt").string();
   saveModel(path, net, info);
   ModelInfo back;
@@ -127,6 +199,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   EXPECT_EQ(back.normalization.mean[2], 3.0f);
   EXPECT_EQ(back.training["epochs"], 3);
   EXPECT_EQ(back.class_weights[1], 2.0f);
+  EXPECT_EQ(back.intensity, IntensityEncoding::ScanRank);
   torch::NoGradGuard no_grad;
   const torch::Tensor x = torch::randn({1, 5, 16, 64}), m = torch::ones({1, 1, 16, 64});
   EXPECT_TRUE(torch::allclose(net(x, m), loaded(x, m)));
@@ -152,6 +225,22 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
                     R"("normalization":{"mean":[0,0,0,0,0],"std":[1,1,1,1,1]}})")));
   archive.save_to((tmp / "wrong.pt").string());
   EXPECT_NE(message((tmp / "wrong.pt").string()).find("do not fit a 'small'"), std::string::npos);
+  // A file from before intensity encodings (no entry) fed raw intensity; an unknown one is damage.
+  auto withMetadata = [&](const std::string& name, const std::string& extra) {
+    torch::serialize::OutputArchive a;
+    net->save(a);
+    a.write("dynalabel_metadata",
+            c10::IValue(R"({"format":"dynalabel-3d-mininet","variant":"tiny","rows":16,)"
+                        R"("columns":64,"normalization":{"mean":[0,0,0,0,0],"std":[1,1,1,1,1]})" +
+                        extra + "}"));
+    a.save_to((tmp / name).string());
+    return (tmp / name).string();
+  };
+  ModelInfo old;
+  loadModel(withMetadata("old.pt", ""), old);
+  EXPECT_EQ(old.intensity, IntensityEncoding::Raw);
+  EXPECT_NE(message(withMetadata("odd.pt", R"(,"intensity":"log")")).find("unknown intensity"),
+            std::string::npos);
 }
 
 TEST(ModelFile, CalibrationDividesOutTheLossWeights) {
