@@ -86,6 +86,30 @@ TEST_P(ForeignWriter, ImportsAndLabelsIntoAProject) {
   EXPECT_GT(label["dynamic_points"].get<int>(), 0);
 }
 
+// The starter model reads the foreign files as it reads dynalabel's own: rings and columns
+// recovered from the points, and (kitti style) intensity in another unit, 0-1 reflectance.
+TEST_P(ForeignWriter, TheStarterModelFindsTheMovingPointsAsInDynalabelsOwnFiles) {
+  const std::string project = (dir_ / "model.dlproj").string();
+  auto starterIou = [&](const std::string& sequence, const std::string& location) {
+    const json imported = runJson({"import", sequence, "--project", project, "--location", location,
+                                   "--labels-as", "ground_truth", "--json"});
+    const json inferred =
+        runJson({"infer", "--project", project, "--sequence",
+                 std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+    return runJson({"eval", "--project", project, "--pred-set",
+                    std::to_string(inferred["label_set_id"].get<std::int64_t>()), "--gt-set",
+                    std::to_string(imported["label_set_id"].get<std::int64_t>()),
+                    "--json"})["pooled_iou"]
+        .get<double>();
+  };
+  const double original = starterIou(original_, "original");
+  const double foreign = starterIou(foreign_, "foreign");
+  std::cout << GetParam().name << " writer: starter model IoU " << foreign
+            << ", on dynalabel's own files " << original << "\n";
+  EXPECT_GT(original, 0.2);
+  EXPECT_NEAR(foreign, original, 0.1);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Styles, ForeignWriter,
     ::testing::Values(Style{"ouster", "os1-64", "elevation", "0.100 s after the last pose"},

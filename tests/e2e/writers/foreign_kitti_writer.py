@@ -6,7 +6,8 @@ sensor fired them, no-return rays left out, poses in the left-camera frame with 
 Tr. Two styles:
   ouster  scan stamp = sweep start; points column by column (all beams of a firing together)
   kitti   scan stamp = mid-sweep; points ring by ring from the top beam, each ring starting
-          where the car looks forward (as in the KITTI odometry .bin files)
+          where the car looks forward, intensity as reflectance in 0-1 (as in the KITTI
+          odometry .bin files; dynalabel's simulator writes 0-1000)
 Usage: foreign_kitti_writer.py STYLE SOURCE_SEQUENCE_DIR OUT_SEQUENCE_DIR
 Standard library only (the CI machine has no numpy).
 """
@@ -69,7 +70,8 @@ def main(style, src, dst):
         keep.sort()
         out_xyzi, out_labels = array.array("f"), array.array("I")
         for _, i in keep:
-            out_xyzi.extend(xyzi[4 * i:4 * i + 4])
+            out_xyzi.extend(xyzi[4 * i:4 * i + 3])
+            out_xyzi.append(min(1.0, xyzi[4 * i + 3] / 1000.0) if style == "kitti" else xyzi[4 * i + 3])
             out_labels.append(labels[i])
         open(os.path.join(dst, "velodyne", name + ".bin"), "wb").write(out_xyzi.tobytes())
         open(os.path.join(dst, "labels", name + ".label"), "wb").write(out_labels.tobytes())
