@@ -36,6 +36,7 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     failInFile(path, "not a model file (cannot be read as a torch archive)");
   }
   c10::IValue meta_value;
+  std::string intensity = "raw";
   if (!archive.try_read("dynalabel_metadata", meta_value) || !meta_value.isString())
     failInFile(path, "not a dynalabel 3D-MiniNet model (no metadata)");
   try {
@@ -46,15 +47,17 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     info.rows = meta.at("rows").get<int>();
     info.columns = meta.at("columns").get<int>();
     info.normalization = Normalization::fromJson(meta.at("normalization"));
-    const std::string intensity = meta.value("intensity", std::string("raw"));
-    if (intensity != "raw" && intensity != "scan_rank")
-      failInFile(path, "damaged model metadata: unknown intensity encoding '" + intensity + "'");
-    info.intensity = parseIntensityEncoding(intensity);
+    intensity = meta.value("intensity", intensity);  // files before encodings: raw
     info.training = meta.value("training", nlohmann::json::object());
     info.class_weights = meta.value("class_weights", std::array<float, 2>{1.0f, 1.0f});
     if (!(info.class_weights[0] > 0.0f) || !(info.class_weights[1] > 0.0f))
       failInFile(path, "damaged model metadata: class weights must be positive");
   } catch (const nlohmann::json::exception& e) {
+    failInFile(path, std::string("damaged model metadata: ") + e.what());
+  }
+  try {
+    info.intensity = parseIntensityEncoding(intensity);
+  } catch (const Error& e) {
     failInFile(path, std::string("damaged model metadata: ") + e.what());
   }
   MiniNet3D net(info.variant);
