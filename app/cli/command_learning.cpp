@@ -53,6 +53,10 @@ void addTrainCommand(CLI::App& app) {
                   "Learning rate of the last epoch as a fraction of the first (cosine decay; "
                   "1: constant)")
       ->capture_default_str();
+  cmd->add_option("--warmup-epochs", opt->config.warmup_epochs,
+                  "Epochs over which the learning rate rises linearly to its start (fractions "
+                  "allowed; 0: none)")
+      ->capture_default_str();
   cmd->add_option("--init-from", opt->config.init_from,
                   "Start from this model's weights (fine-tuning; same variant; 'starter': the "
                   "model that ships with dynalabel, tiny)");

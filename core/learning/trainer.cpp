@@ -119,6 +119,7 @@ nlohmann::json TrainConfig::toJson() const {
           {"max_train_scans", max_train_scans},
           {"class_weighting", class_weighting},
           {"final_learning_rate_fraction", final_learning_rate_fraction},
+          {"warmup_epochs", warmup_epochs},
           {"init_from", init_from},
           {"val_min_range_m", val_min_range_m},
           {"val_max_range_m", val_max_range_m}};
@@ -131,6 +132,16 @@ double learningRateAt(const TrainConfig& config, int epoch) {
       static_cast<double>(std::clamp(epoch, 1, config.epochs) - 1) / (config.epochs - 1);
   const double floor = config.learning_rate * config.final_learning_rate_fraction;
   return floor + 0.5 * (config.learning_rate - floor) * (1.0 + std::cos(kPi * progress));
+}
+
+double learningRateAt(const TrainConfig& config, int epoch, std::size_t step,
+                      std::size_t steps_per_epoch) {
+  const double rate = learningRateAt(config, epoch);
+  const double warmup_steps = config.warmup_epochs * static_cast<double>(steps_per_epoch);
+  // Counted over the whole run, so a resumed run continues the same ramp.
+  const double done = static_cast<double>(epoch - 1) * static_cast<double>(steps_per_epoch) +
+                      static_cast<double>(step) + 1.0;
+  return done < warmup_steps ? rate * done / warmup_steps : rate;
 }
 
 namespace {
@@ -215,6 +226,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     fail("epochs and batch must be positive, crop columns a positive multiple of 16");
   if (!(config.final_learning_rate_fraction > 0.0 && config.final_learning_rate_fraction <= 1.0))
     fail("the final learning rate fraction must be in (0, 1]");
+  if (!(config.warmup_epochs >= 0.0) || config.warmup_epochs > config.epochs)
+    fail("the warm-up must be between 0 and the number of epochs");
   // Read the starting model first: a wrong file fails before minutes of loading scans.
   ModelInfo init_info;
   std::optional<MiniNet3D> init_net;
@@ -321,14 +334,15 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       (crops + static_cast<std::size_t>(config.batch) - 1) / static_cast<std::size_t>(config.batch);
   for (int epoch = first_epoch; epoch <= config.epochs; ++epoch) {
     const auto epoch_start = std::chrono::steady_clock::now();
-    for (auto& group : optimizer.param_groups())
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(learningRateAt(config, epoch));
     std::vector<std::size_t> order(crops);
     for (std::size_t k = 0; k < crops; ++k) order[k] = k % train.size();
     std::shuffle(order.begin(), order.end(), rng);
     double loss_sum = 0.0;
     for (std::size_t step = 0; step < steps; ++step) {
       context.throwIfCancelled();
+      for (auto& group : optimizer.param_groups())
+        static_cast<torch::optim::AdamOptions&>(group.options())
+            .lr(learningRateAt(config, epoch, step, steps));
       std::vector<torch::Tensor> images, masks, targets;
       for (std::size_t b = 0; b < static_cast<std::size_t>(config.batch); ++b) {
         const std::size_t k = step * static_cast<std::size_t>(config.batch) + b;

@@ -27,6 +27,10 @@ struct TrainConfig {
   /// Learning rate of the last epoch as a fraction of `learning_rate` (cosine in between);
   /// 1 keeps it constant.
   double final_learning_rate_fraction = 0.05;
+  /// The learning rate rises linearly from near zero over this many epochs (fractions allowed)
+  /// before the cosine takes over: Adam's first steps, with its moment estimates still empty,
+  /// are large and can spoil a fresh or a fine-tuned network. 0: no warm-up.
+  double warmup_epochs = 0.0;
   int batch = 3;
   int crop_columns = 512;
   int crops_per_scan = 1;  ///< crops drawn from each training scan per epoch
@@ -98,6 +102,11 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
 /// The learning rate of `epoch` (1-based) of `config.epochs`: cosine from `learning_rate` down to
 /// `learning_rate * final_learning_rate_fraction` at the last epoch.
 double learningRateAt(const TrainConfig& config, int epoch);
+
+/// The learning rate of optimizer step `step` (0-based) of `steps_per_epoch` in `epoch`: that of
+/// the epoch, scaled down linearly during the first `config.warmup_epochs`.
+double learningRateAt(const TrainConfig& config, int epoch, std::size_t step,
+                      std::size_t steps_per_epoch);
 
 /// Trains on `train`, validates on `val` (may be empty) and writes the model to `out_model`;
 /// `provenance` (where the scans came from) is recorded in the model file beside the settings.

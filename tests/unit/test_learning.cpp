@@ -123,8 +123,11 @@ TEST(NetworkInput, ScanRankIntensityIsTheSameForAnyUnitOrGainAndKeepsTheOrder) {
   auto at = [&](std::size_t i) { return ranked.image[3][s.ring[i]][s.column[i]].item<float>(); };
   EXPECT_FLOAT_EQ(at(11), at(12));
   for (const std::size_t i : {2, 7, 20, 40})
-    for (const std::size_t j : {3, 9, 33, 60})
-      if (s.intensity[i] < s.intensity[j]) EXPECT_LT(at(i), at(j)) << i << " " << j;
+    for (const std::size_t j : {3, 9, 33, 60}) {
+      if (s.intensity[i] < s.intensity[j]) {
+        EXPECT_LT(at(i), at(j)) << i << " " << j;
+      }
+    }
   // The other channels are the raw encoding's.
   const NetworkInput raw = makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr);
   EXPECT_FLOAT_EQ(raw.image[3][s.ring[7]][s.column[7]].item<float>(), s.intensity[7]);
@@ -264,6 +267,25 @@ TEST(Trainer, LearningRateFallsAlongACosineToItsFinalFraction) {
     EXPECT_LT(learning::learningRateAt(config, e), learning::learningRateAt(config, e - 1));
   config.final_learning_rate_fraction = 1.0;
   EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 7), 1e-3);
+}
+
+TEST(Trainer, WarmUpRisesLinearlyOverItsEpochsThenFollowsTheCosine) {
+  learning::TrainConfig config;
+  config.epochs = 10;
+  config.learning_rate = 1e-3;
+  config.warmup_epochs = 1.5;
+  const std::size_t steps = 100;  // 150 warm-up steps
+  EXPECT_NEAR(learning::learningRateAt(config, 1, 0, steps), 1e-3 / 150.0, 1e-15);
+  EXPECT_NEAR(learning::learningRateAt(config, 1, 74, steps), 0.5e-3, 1e-15);
+  // In the second epoch the ramp continues towards that epoch's cosine rate.
+  EXPECT_NEAR(learning::learningRateAt(config, 2, 24, steps),
+              learning::learningRateAt(config, 2) * 125.0 / 150.0, 1e-15);
+  EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 2, 49, steps),
+                   learning::learningRateAt(config, 2));
+  EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 5, 0, steps),
+                   learning::learningRateAt(config, 5));
+  config.warmup_epochs = 0.0;
+  EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 1, 0, steps), 1e-3);
 }
 
 TEST(Predictor, LabelsEveryPointWithAProbability) {
