@@ -69,18 +69,18 @@ BENCHMARK(BM_Inference)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
-/// A batch of 3 crops of the scan's input, `columns` wide, and its (all static) targets.
+/// A batch of `size` crops of the scan's input, `columns` wide, and its (all static) targets.
 struct Batch {
   torch::Tensor image, mask, target;
 };
-Batch cropBatch(int columns) {
+Batch cropBatch(int columns, int size = 3) {
   const learning::Normalization normalization;
   const auto in = learning::makeInput(crowdScan(), 64, 2048, learning::IntensityEncoding::ScanRank,
                                       &normalization);
   Batch b;
-  b.image = in.image.narrow(-1, 0, columns).unsqueeze(0).repeat({3, 1, 1, 1}).contiguous();
-  b.mask = in.mask.narrow(-1, 0, columns).unsqueeze(0).repeat({3, 1, 1, 1}).contiguous();
-  b.target = torch::zeros({3, 64, columns}, torch::kLong);
+  b.image = in.image.narrow(-1, 0, columns).unsqueeze(0).repeat({size, 1, 1, 1}).contiguous();
+  b.mask = in.mask.narrow(-1, 0, columns).unsqueeze(0).repeat({size, 1, 1, 1}).contiguous();
+  b.target = torch::zeros({size, 64, columns}, torch::kLong);
   return b;
 }
 
@@ -181,6 +181,33 @@ void trainArguments(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_TrainForwardOnly)->Apply(trainArguments);
 BENCHMARK(BM_TrainStep)->Apply(trainArguments);
+
+/// The tiny variant's training step for the crop and batch settings scripts/sweep-training
+/// compares, as columns trained per second: at a fixed budget of columns per epoch this is the
+/// machine's half of the time to an IoU (the sweep's epochs to it are the other). Arguments:
+/// crop columns, batch.
+void BM_TrainStepCropAndBatch(benchmark::State& state) {
+  learning::MiniNet3D net(learning::Variant::Tiny);
+  net->train();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(1e-3));
+  const int columns = static_cast<int>(state.range(0)), batch = static_cast<int>(state.range(1));
+  const Batch b = cropBatch(columns, batch);
+  trainStep(net, optimizer, b);  // first pass allocates and picks its kernels
+  for (auto _ : state) trainStep(net, optimizer, b);
+  state.counters["columns_per_s"] = benchmark::Counter(
+      static_cast<double>(columns) * batch * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TrainStepCropAndBatch)
+    ->Args({512, 3})  // the paper's, the baseline
+    ->Args({512, 1})
+    ->Args({512, 8})
+    ->Args({256, 3})
+    ->Args({256, 6})
+    ->Args({256, 12})
+    ->Args({1024, 2})
+    ->ArgNames({"columns", "batch"})
+    ->Unit(benchmark::kMillisecond);
 
 /// The small variant's step at 512 columns on 1 and on every core (the trainer uses every core),
 /// with libtorch's oneDNN (MKL-DNN) convolutions on and off. Arguments: threads (0: every core),
