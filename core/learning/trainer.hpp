@@ -1,6 +1,8 @@
 #pragma once
 // Training 3D-MiniNet on labelled scans, as in the paper: cross entropy with label smoothing,
-// horizontal flips with p = 0.5, Adam at 3e-4, batch 3; crops of 64 x 512 pixels. After each
+// horizontal flips with p = 0.5, Adam, batch 3; crops of 64 x 512 pixels. The learning rate is
+// 1e-3, not the paper's 3e-4: on 2 cores it reaches a given validation IoU in about half the
+// time (scripts/sweep-training measures crop, batch, rate and warm-up against it). After each
 // epoch the moving class is validated on held-out scans by eval's protocol (the points of a
 // range window, pooled IoU); a checkpoint after each epoch makes an interrupted run resumable. The
 // learning rate falls along a cosine to a fraction of its start by the last epoch, so the last
@@ -23,7 +25,7 @@ namespace dynalabel::learning {
 struct TrainConfig {
   Variant variant = Variant::Small;
   int epochs = 35;
-  double learning_rate = 3e-4;
+  double learning_rate = 1e-3;
   /// Learning rate of the last epoch as a fraction of `learning_rate` (cosine in between);
   /// 1 keeps it constant.
   double final_learning_rate_fraction = 0.05;
