@@ -94,12 +94,20 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_EQ(set.kind, store::LabelSetKind::Model);
   EXPECT_TRUE(set.model_id.has_value());
   EXPECT_TRUE(p.loadFlags(set.id, 3).has_value());  // probabilities
-  // Fine-tuning starts from the trained weights: its first epoch's loss is below that of the
-  // first epoch from random weights.
+  // Fine-tuning starts from the trained weights (here with half an epoch of warm-up): its first
+  // epoch's loss is below that of the first epoch from random weights.
   std::vector<std::string> tune = train;
   tune[tune.size() - 2] = (tmp / "tuned.pt").string();
   tune[10] = "1";  // --epochs
   tune.insert(tune.end() - 1, {"--init-from", model});
+  std::vector<std::string> long_warmup = tune;
+  long_warmup.insert(long_warmup.end() - 1, {"--warmup-epochs", "2"});
+  const auto too_long = runCli(long_warmup);
+  EXPECT_EQ(too_long.exit_code, 1);
+  EXPECT_NE(too_long.err.find("warm-up must be between 0 and the number of epochs"),
+            std::string::npos)
+      << too_long.err;
+  tune.insert(tune.end() - 1, {"--warmup-epochs", "0.5"});
   const json tuned = runJson(tune);
   ASSERT_EQ(tuned["epochs"].size(), 1u);
   EXPECT_LT(tuned["epochs"][0]["train_loss"].get<double>(),
