@@ -1,8 +1,8 @@
 #pragma once
 // Training 3D-MiniNet on labelled scans, as in the paper: cross entropy with label smoothing,
 // horizontal flips with p = 0.5, Adam, batch 3; crops of 64 x 512 pixels. The learning rate is
-// 1e-3, not the paper's 3e-4: on 2 cores it reaches a given validation IoU in about half the
-// time (scripts/sweep-training measures crop, batch, rate and warm-up against it). After each
+// 1e-3, not the paper's 3e-4: at the same budget it reached a validation IoU of 0.70 that 3e-4
+// did not reach (scripts/sweep-training measures crop, batch, rate and warm-up). After each
 // epoch the moving class is validated on held-out scans by eval's protocol (the points of a
 // range window, pooled IoU); a checkpoint after each epoch makes an interrupted run resumable. The
 // learning rate falls along a cosine to a fraction of its start by the last epoch, so the last
@@ -31,7 +31,7 @@ struct TrainConfig {
   double final_learning_rate_fraction = 0.05;
   /// The learning rate rises linearly from near zero over this many epochs (fractions allowed)
   /// before the cosine takes over: Adam's first steps, with its moment estimates still empty,
-  /// are large and can spoil a fresh or a fine-tuned network. 0: no warm-up.
+  /// are large and may spoil a fresh or a fine-tuned network. 0: no warm-up.
   double warmup_epochs = 0.0;
   int batch = 3;
   int crop_columns = 512;
