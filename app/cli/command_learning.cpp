@@ -33,8 +33,10 @@ std::vector<std::int64_t> parseIds(const std::string& list, const char* what) {
 
 void addTrainCommand(CLI::App& app) {
   struct Options {
-    std::string project, train_sets, val_sets, variant = "small", out, intensity = "scan-rank";
     learning::TrainConfig config;
+    // The options that name a setting start from the core's defaults, not a second copy of them.
+    std::string project, train_sets, val_sets, variant = learning::toString(config.variant), out,
+                                               intensity = learning::toString(config.intensity);
     bool json = false, no_resume = false;
   };
   auto opt = std::make_shared<Options>();
