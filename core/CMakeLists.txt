@@ -21,6 +21,7 @@ add_library(dynalabel_base STATIC
   scan/sensor_model.cpp
   scan/range_image.cpp
   scan/image_coordinates.cpp
+  scan/range_residual.cpp
   scan/sweep_coverage.cpp
   io/kitti_files.cpp
   io/trajectory_io.cpp

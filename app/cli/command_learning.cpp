@@ -71,6 +71,11 @@ void addTrainCommand(CLI::App& app) {
                   "How intensity is fed: scan-rank (each return's rank in its scan: any sensor's "
                   "units) or raw (one sensor's calibrated values)")
       ->capture_default_str();
+  cmd->add_option("--residual-scans", opt->config.residual_offsets,
+                  "Compare each scan with the scans this many before it, one range residual "
+                  "channel each (comma separated, e.g. 1,2,3; the sequences need poses). Tells "
+                  "parked from driving cars, which one scan cannot; none by default")
+      ->delimiter(',');
   cmd->add_option("--height-jitter", opt->config.height_jitter_m,
                   "Augmentation: sensor height varied by up to this many metres")
       ->capture_default_str();
@@ -106,6 +111,7 @@ void addTrainCommand(CLI::App& app) {
     }
     const nlohmann::json result = {{"model", opt->out},
                                    {"variant", opt->variant},
+                                   {"residual_offsets", opt->config.residual_offsets},
                                    {"parameters", report.parameters},
                                    {"train_scans", report.train_scans},
                                    {"val_scans", report.val_scans},

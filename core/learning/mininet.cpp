@@ -34,20 +34,19 @@ MiniNetShape MiniNetShape::of(Variant v) {
   return {};
 }
 
-ProjectionModuleImpl::ProjectionModuleImpl(int c) {
-  constexpr int kPointFeatures =
-      2 * kInputChannels + 1;  // raw, relative to the group mean, distance
-  local1 = register_module("local1", Linear(kPointFeatures, 32));
+ProjectionModuleImpl::ProjectionModuleImpl(int c, int input_channels)
+    : point_features_(2 * input_channels + 1) {  // raw, relative to the group mean, distance
+  local1 = register_module("local1", Linear(point_features_, 32));
   local2 = register_module("local2", Conv2d(Conv2dOptions(32, 64, 1).bias(false)));
   local_bn = register_module("local_bn", BatchNorm2d(64));
-  spatial = register_module("spatial", Linear(kPointFeatures * kGroup * kGroup, 64));
+  spatial = register_module("spatial", Linear(point_features_ * kGroup * kGroup, 64));
   spatial_bn = register_module("spatial_bn", BatchNorm2d(64));
   context1 = register_module("context1",
-                             Conv2d(Conv2dOptions(kInputChannels, 16, 3).padding(1).dilation(1)));
+                             Conv2d(Conv2dOptions(input_channels, 16, 3).padding(1).dilation(1)));
   context2 = register_module("context2",
-                             Conv2d(Conv2dOptions(kInputChannels, 16, 3).padding(2).dilation(2)));
+                             Conv2d(Conv2dOptions(input_channels, 16, 3).padding(2).dilation(2)));
   context3 = register_module("context3",
-                             Conv2d(Conv2dOptions(kInputChannels, 16, 3).padding(3).dilation(3)));
+                             Conv2d(Conv2dOptions(input_channels, 16, 3).padding(3).dilation(3)));
   context_bn = register_module("context_bn", BatchNorm2d(48));
   const int joined = 64 + 64 + 48;
   attention1 = register_module("attention1", Linear(joined, joined / 8));
@@ -70,17 +69,18 @@ torch::Tensor ProjectionModuleImpl::forward(const torch::Tensor& image, const to
     return t.permute({0, 2, 1}).reshape({B, t.size(2), h, w});
   };
   const torch::Tensor x = groups(image), m = groups(mask);
-  const torch::Tensor mean = (x * m).sum(2, true) / m.sum(2, true).clamp_min(1.0);  // [B, G, 1, 5]
+  const torch::Tensor mean =
+      (x * m).sum(2, true) / m.sum(2, true).clamp_min(1.0);  // [B, G, 1, channels]
   const torch::Tensor relative = (x - mean) * m;
-  const torch::Tensor point =
-      torch::cat({x, relative, relative.slice(3, 0, 3).norm(2, 3, true)}, 3);  // [B, G, P, 11]
+  const torch::Tensor point = torch::cat({x, relative, relative.slice(3, 0, 3).norm(2, 3, true)},
+                                         3);  // [B, G, P, features]
   // Local: a shared per-point layer, max over the group's valid points, a group-level layer.
   const torch::Tensor l =
       torch::relu(local1(point)).masked_fill(m == 0, 0.0).amax(2);  // [B, G, 32]
   const torch::Tensor local = torch::relu(local_bn(local2(to_map(l))));
   // Spatial: the whole 4x4 group through one linear map.
   const torch::Tensor spatial_features =
-      torch::relu(spatial_bn(to_map(spatial(point.reshape({B, G, P * 11})))));
+      torch::relu(spatial_bn(to_map(spatial(point.reshape({B, G, P * point_features_})))));
   // Context: the neighbourhood of the group means at three dilations.
   const torch::Tensor means = to_map(mean.squeeze(2));
   const torch::Tensor context =
@@ -125,10 +125,12 @@ torch::Tensor DownsampleImpl::forward(const torch::Tensor& x) {
   return torch::relu(bn(pointwise(depthwise(x))));
 }
 
-MiniNet3DImpl::MiniNet3DImpl(Variant variant) : variant_(variant) {
+MiniNet3DImpl::MiniNet3DImpl(Variant variant, int input_channels)
+    : variant_(variant), input_channels_(input_channels) {
+  if (input_channels < 1) fail("3D-MiniNet needs at least one input channel");
   const MiniNetShape s = MiniNetShape::of(variant);
   const int c = s.channels;
-  projection = register_module("projection", ProjectionModule(c));
+  projection = register_module("projection", ProjectionModule(c, input_channels));
   high = register_module("high", torch::nn::Sequential());
   for (int k = 0; k < s.high_blocks; ++k) high->push_back(SeparableBlock(c, 1));
   down1 = register_module("down1", Downsample(c, c));
@@ -150,6 +152,9 @@ MiniNet3DImpl::MiniNet3DImpl(Variant variant) : variant_(variant) {
 
 torch::Tensor MiniNet3DImpl::forward(const torch::Tensor& image, const torch::Tensor& mask) {
   const auto H = image.size(2), W = image.size(3);
+  if (image.size(1) != input_channels_)
+    fail("this 3D-MiniNet takes " + std::to_string(input_channels_) + " input channels, got " +
+         std::to_string(image.size(1)));
   if (H % 16 != 0 || W % 16 != 0)
     fail("3D-MiniNet needs image sizes divisible by 16, got " + std::to_string(H) + " x " +
          std::to_string(W));

@@ -1,15 +1,15 @@
 #pragma once
 // 3D-MiniNet (Alonso et al., 2020) for two classes, static and moving, on the range image.
 //
-// The projection learning module works on non-overlapping 4 x 4 point groups of the 5-channel
-// range image (x, y, z, intensity, range): per point the raw features, the features relative to
-// the group mean and the distance to it (11 channels) feed a local branch (shared per-point MLP,
-// max over the group), a context branch (the group means at dilations 1, 2, 3) and a spatial
-// branch (a linear map of the whole 4 x 4 group); concatenated, re-weighted by channel attention
-// and reduced to C channels. The MiniNet backbone runs at group resolution (a quarter of the
-// rows and columns): depthwise-separable residual blocks, two downsamplings with dilated blocks
-// in the deepest stage, a bilinear decoder with skips, and a higher-resolution skip branch.
-// Logits, not features, are upsampled to full resolution (cheap on a CPU).
+// The projection learning module works on non-overlapping 4 x 4 point groups of the range image
+// (x, y, z, intensity, range, then any residual channels): per point the raw features, the
+// features relative to the group mean and the distance to it (2 x channels + 1) feed a local branch
+// (shared per-point MLP, max over the group), a context branch (the group means at dilations 1, 2,
+// 3) and a spatial branch (a linear map of the whole 4 x 4 group); concatenated, re-weighted by
+// channel attention and reduced to C channels. The MiniNet backbone runs at group resolution (a
+// quarter of the rows and columns): depthwise-separable residual blocks, two downsamplings with
+// dilated blocks in the deepest stage, a bilinear decoder with skips, and a higher-resolution skip
+// branch. Logits, not features, are upsampled to full resolution (cheap on a CPU).
 #include <string>
 
 #include <torch/torch.h>
@@ -26,17 +26,17 @@ struct MiniNetShape {
   static MiniNetShape of(Variant variant);
 };
 
-inline constexpr int kInputChannels = 5;  ///< x, y, z, intensity, range
-inline constexpr int kClasses = 2;        ///< static, moving
-inline constexpr int kGroup = 4;          ///< point groups are 4 x 4 pixels
+inline constexpr int kClasses = 2;  ///< static, moving
+inline constexpr int kGroup = 4;    ///< point groups are 4 x 4 pixels
 
 class ProjectionModuleImpl : public torch::nn::Module {
  public:
-  explicit ProjectionModuleImpl(int channels);
-  /// [B, 5, H, W] image and [B, 1, H, W] validity mask -> [B, C, H/4, W/4].
+  ProjectionModuleImpl(int channels, int input_channels);
+  /// [B, input channels, H, W] image and [B, 1, H, W] validity mask -> [B, C, H/4, W/4].
   torch::Tensor forward(const torch::Tensor& image, const torch::Tensor& mask);
 
  private:
+  int point_features_;
   torch::nn::Linear local1{nullptr}, spatial{nullptr};
   torch::nn::Conv2d local2{nullptr}, context1{nullptr}, context2{nullptr}, context3{nullptr},
       reduce{nullptr};
@@ -72,15 +72,18 @@ TORCH_MODULE(Downsample);
 
 class MiniNet3DImpl : public torch::nn::Module {
  public:
-  explicit MiniNet3DImpl(Variant variant);
-  /// [B, 5, H, W] normalized image, [B, 1, H, W] mask -> [B, 2, H, W] logits. H must be a
-  /// multiple of 16 and W a multiple of 16.
+  /// `input_channels`: the scan's five and its residual channels.
+  explicit MiniNet3DImpl(Variant variant, int input_channels = 5);
+  /// [B, input channels, H, W] normalized image, [B, 1, H, W] mask -> [B, 2, H, W] logits. H
+  /// must be a multiple of 16 and W a multiple of 16.
   torch::Tensor forward(const torch::Tensor& image, const torch::Tensor& mask);
   std::int64_t parameterCount();
   Variant variant() const { return variant_; }
+  int inputChannels() const { return input_channels_; }
 
  private:
   Variant variant_;
+  int input_channels_;
   ProjectionModule projection{nullptr};
   torch::nn::Sequential high{nullptr}, mid{nullptr}, deep{nullptr};
   Downsample down1{nullptr}, down2{nullptr};

@@ -19,6 +19,7 @@ void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info) {
                                {"columns", info.columns},
                                {"normalization", info.normalization.toJson()},
                                {"intensity", toString(info.intensity)},
+                               {"residual_offsets", info.residual_offsets},
                                {"class_weights", info.class_weights},
                                {"training", info.training}};
   archive.write("dynalabel_metadata", c10::IValue(meta.dump()));
@@ -46,8 +47,19 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     info.variant = parseVariant(meta.at("variant").get<std::string>());
     info.rows = meta.at("rows").get<int>();
     info.columns = meta.at("columns").get<int>();
-    info.normalization = Normalization::fromJson(meta.at("normalization"));
+    try {
+      info.normalization = Normalization::fromJson(meta.at("normalization"));
+    } catch (const Error& e) {
+      failInFile(path, std::string("damaged model metadata: ") + e.what());
+    }
     intensity = meta.value("intensity", intensity);  // files before encodings: raw
+    info.residual_offsets = meta.value("residual_offsets", std::vector<int>());
+    for (const int offset : info.residual_offsets)
+      if (offset < 1) failInFile(path, "damaged model metadata: residual offsets must be positive");
+    if (info.normalization.channels() != info.inputChannels())
+      failInFile(path, "damaged model metadata: the normalization has " +
+                           std::to_string(info.normalization.channels()) + " channels, the model " +
+                           std::to_string(info.inputChannels()));
     info.training = meta.value("training", nlohmann::json::object());
     info.class_weights = meta.value("class_weights", std::array<float, 2>{1.0f, 1.0f});
     if (!(info.class_weights[0] > 0.0f) || !(info.class_weights[1] > 0.0f))
@@ -60,7 +72,7 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
   } catch (const Error& e) {
     failInFile(path, std::string("damaged model metadata: ") + e.what());
   }
-  MiniNet3D net(info.variant);
+  MiniNet3D net(info.variant, info.inputChannels());
   try {
     net->load(archive);
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 // used again (variant, input size, normalization) and how it was trained.
 #include <array>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,10 @@ struct ModelInfo {
   Normalization normalization;
   /// How the intensity channel was fed in training (files without the entry: raw).
   IntensityEncoding intensity = IntensityEncoding::Raw;
+  /// The earlier scans each scan is compared with, as how many scans before it (one residual
+  /// channel each, see range_residual.hpp); empty: the scan alone (files without the entry).
+  std::vector<int> residual_offsets;
+  int inputChannels() const { return kScanChannels + static_cast<int>(residual_offsets.size()); }
   /// Class weights of the training loss (static, moving). A weighted loss trains the network to
   /// output posteriors scaled by them; dividing them out again gives calibrated probabilities.
   std::array<float, 2> class_weights{1.0f, 1.0f};

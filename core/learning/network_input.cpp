@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -12,14 +13,26 @@
 
 namespace dynalabel::learning {
 
+Normalization Normalization::identity(int channels) {
+  Normalization n;
+  n.mean.assign(static_cast<std::size_t>(channels), 0.0f);
+  n.std.assign(static_cast<std::size_t>(channels), 1.0f);
+  return n;
+}
+
 nlohmann::json Normalization::toJson() const {
   return {{"mean", mean}, {"std", std}};
 }
 
 Normalization Normalization::fromJson(const nlohmann::json& j) {
   Normalization n;
-  n.mean = j.at("mean").get<std::array<float, 5>>();
-  n.std = j.at("std").get<std::array<float, 5>>();
+  n.mean = j.at("mean").get<std::vector<float>>();
+  n.std = j.at("std").get<std::vector<float>>();
+  if (n.mean.size() != n.std.size() || n.mean.size() < kScanChannels)
+    fail("the normalization needs a mean and a deviation for each of at least " +
+         std::to_string(kScanChannels) + " channels");
+  for (const float s : n.std)
+    if (!(s > 0.0f)) fail("the normalization's deviations must be positive");
   return n;
 }
 
@@ -77,13 +90,19 @@ std::vector<float> intensityRanks(const Scan& scan, const RangeImage& pixels) {
 }  // namespace
 
 NetworkInput makeInput(const Scan& scan, int rows, int cols, IntensityEncoding intensity,
-                       const Normalization* normalization) {
+                       const Normalization* normalization, const RangeResiduals& residuals) {
+  const int channels = kScanChannels + static_cast<int>(residuals.size());
+  for (const auto& r : residuals)
+    if (r.size() != scan.size()) fail("a residual channel needs one value per point of the scan");
+  if (normalization && normalization->channels() != channels)
+    fail("the normalization has " + std::to_string(normalization->channels()) +
+         " channels, the input " + std::to_string(channels));
   NetworkInput in;
   in.pixels = RangeImage::fromScan(scan, rows, cols);
   const std::vector<float> ranks = intensity == IntensityEncoding::ScanRank
                                        ? intensityRanks(scan, in.pixels)
                                        : std::vector<float>();
-  in.image = torch::zeros({5, rows, cols});
+  in.image = torch::zeros({channels, rows, cols});
   in.mask = torch::zeros({1, rows, cols});
   auto image = in.image.accessor<float, 3>();
   auto mask = in.mask.accessor<float, 3>();
@@ -92,12 +111,14 @@ NetworkInput makeInput(const Scan& scan, int rows, int cols, IntensityEncoding i
       const std::int32_t i = in.pixels.index(r, c);
       if (i == RangeImage::kEmpty) continue;
       const auto k = static_cast<std::size_t>(i);
-      const float values[5] = {scan.xyz[k].x(), scan.xyz[k].y(), scan.xyz[k].z(),
-                               ranks.empty() ? scan.intensity[k] : ranks[k], in.pixels.range(r, c)};
-      for (int ch = 0; ch < 5; ++ch)
-        image[ch][r][c] = normalization
-                              ? (values[ch] - normalization->mean[ch]) / normalization->std[ch]
-                              : values[ch];
+      const float values[kScanChannels] = {scan.xyz[k].x(), scan.xyz[k].y(), scan.xyz[k].z(),
+                                           ranks.empty() ? scan.intensity[k] : ranks[k],
+                                           in.pixels.range(r, c)};
+      for (int ch = 0; ch < channels; ++ch) {
+        const float v = ch < kScanChannels ? values[ch] : residuals[ch - kScanChannels][k];
+        image[ch][r][c] =
+            normalization ? (v - normalization->mean[ch]) / normalization->std[ch] : v;
+      }
       mask[0][r][c] = 1.0f;
     }
   return in;
@@ -118,18 +139,21 @@ torch::Tensor makeTarget(const Labels& labels, const RangeImage& pixels) {
 }
 
 Normalization estimateNormalization(const std::vector<NetworkInput>& raw) {
-  Normalization n;
-  double sum[5] = {0, 0, 0, 0, 0}, sq[5] = {0, 0, 0, 0, 0}, count = 0;
+  const int channels = raw.empty() ? kScanChannels : static_cast<int>(raw.front().image.size(0));
+  Normalization n = Normalization::identity(channels);
+  std::vector<double> sum(static_cast<std::size_t>(channels), 0.0), sq = sum;
+  double count = 0;
   for (const auto& in : raw) {
+    if (in.image.size(0) != channels) fail("the images to normalize differ in their channels");
     const torch::Tensor valid = in.mask[0] > 0.5f;
     count += valid.sum().item<double>();
-    for (int ch = 0; ch < 5; ++ch) {
+    for (int ch = 0; ch < channels; ++ch) {
       const torch::Tensor v = in.image[ch].masked_select(valid).to(torch::kDouble);
       sum[ch] += v.sum().item<double>();
       sq[ch] += (v * v).sum().item<double>();
     }
   }
-  for (int ch = 0; ch < 5; ++ch) {
+  for (int ch = 0; ch < channels; ++ch) {
     if (count < 1) break;
     const double mean = sum[ch] / count;
     n.mean[ch] = static_cast<float>(mean);

@@ -1,7 +1,8 @@
 #pragma once
 // What 3D-MiniNet sees of a scan: its range image with five channels (x, y, z, intensity,
-// range, normalized), a validity mask, and the per-pixel training target.
-#include <array>
+// range, normalized) and, for a model that compares scans, one range residual channel per earlier
+// scan (see range_residual.hpp); a validity mask, and the per-pixel training target.
+#include <vector>
 
 #include <torch/torch.h>
 #include <nlohmann/json_fwd.hpp>
@@ -9,28 +10,37 @@
 #include "core/learning/intensity_encoding.hpp"
 #include "core/scan/labels.hpp"
 #include "core/scan/range_image.hpp"
+#include "core/scan/range_residual.hpp"
 #include "core/scan/scan.hpp"
 
 namespace dynalabel::learning {
 
+/// The channels every model sees; residual channels follow them.
+inline constexpr int kScanChannels = 5;
+inline constexpr int kIntensityChannel = 3, kRangeChannel = 4;
+
 /// Per-channel mean and standard deviation of the training images (stored with the model).
 struct Normalization {
-  std::array<float, 5> mean{0, 0, 0, 0, 0};
-  std::array<float, 5> std{1, 1, 1, 1, 1};
+  std::vector<float> mean = std::vector<float>(kScanChannels, 0.0f);
+  std::vector<float> std = std::vector<float>(kScanChannels, 1.0f);
+  /// No scaling, for `channels` channels.
+  static Normalization identity(int channels);
+  int channels() const { return static_cast<int>(mean.size()); }
   nlohmann::json toJson() const;
+  /// Throws Error when the lists differ in length or a deviation is not positive.
   static Normalization fromJson(const nlohmann::json& j);
 };
 
 struct NetworkInput {
-  torch::Tensor image;  ///< [5, H, W] float, normalized, 0 where empty
+  torch::Tensor image;  ///< [5 + residuals, H, W] float, normalized, 0 where empty
   torch::Tensor mask;   ///< [1, H, W] float, 1 where a point is
   RangeImage pixels;    ///< which point each pixel shows
 };
 
-/// The raw (unnormalized) channels of a scan, intensity as `intensity` says; `normalization` is
-/// applied when given.
+/// The raw (unnormalized) channels of a scan, intensity as `intensity` says, then one channel per
+/// entry of `residuals` (each one value per point); `normalization` is applied when given.
 NetworkInput makeInput(const Scan& scan, int rows, int cols, IntensityEncoding intensity,
-                       const Normalization* normalization);
+                       const Normalization* normalization, const RangeResiduals& residuals = {});
 /// Per pixel: 1 moving, 0 static, -100 ignored (no point, or unlabeled).
 torch::Tensor makeTarget(const Labels& labels, const RangeImage& pixels);
 /// Mean and standard deviation of the raw channels over the valid pixels of some scans.
@@ -43,7 +53,7 @@ void flipHorizontally(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& 
                       const Normalization& n);
 
 // Augmentations for what one training set does not vary enough. All work on a normalized crop
-// ([5, H, W] image, [1, H, W] mask) and leave empty pixels empty.
+// ([channels, H, W] image, [1, H, W] mask) and leave empty pixels empty.
 
 /// Moves the sensor `dz_m` metres down (every point's z rises by dz): mounts from a hand-held
 /// 1.4 m to a car roof's 1.8 m put the ground at other heights.

@@ -20,10 +20,13 @@ std::int64_t Predictor::parameters() const {
   return net_->parameterCount();
 }
 
-Prediction Predictor::predict(const Scan& scan) const {
+Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals) const {
+  if (residuals.size() != info_.residual_offsets.size())
+    fail("the model compares each scan with " + std::to_string(info_.residual_offsets.size()) +
+         " earlier ones; given " + std::to_string(residuals.size()));
   torch::NoGradGuard no_grad;
   const NetworkInput in =
-      makeInput(scan, info_.rows, info_.columns, info_.intensity, &info_.normalization);
+      makeInput(scan, info_.rows, info_.columns, info_.intensity, &info_.normalization, residuals);
   const torch::Tensor prob =
       torch::softmax(calibratedLogits(net_->forward(in.image.unsqueeze(0), in.mask.unsqueeze(0)),
                                       info_.class_weights),

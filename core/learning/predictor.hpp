@@ -9,6 +9,7 @@
 #include "core/learning/model_file.hpp"
 #include "core/learning/predictor_options.hpp"
 #include "core/scan/labels.hpp"
+#include "core/scan/range_residual.hpp"
 #include "core/scan/scan.hpp"
 
 namespace dynalabel::learning {
@@ -21,7 +22,9 @@ struct Prediction {
 class Predictor {
  public:
   Predictor(const std::string& model_path, PredictorOptions options = {});
-  Prediction predict(const Scan& scan) const;
+  /// `residuals`: the scan's against the earlier scans of the model's residual offsets (see
+  /// SequenceResiduals); throws Error when their number is not the model's.
+  Prediction predict(const Scan& scan, const RangeResiduals& residuals = {}) const;
   const ModelInfo& info() const { return info_; }
   std::int64_t parameters() const;
 

@@ -23,7 +23,7 @@ namespace {
 
 /// Kept compact in memory: half-precision channels, int8 targets (-1 ignored).
 struct Sample {
-  torch::Tensor image, mask, target;  ///< [5,H,W] half, [1,H,W] half, [H,W] int8
+  torch::Tensor image, mask, target;  ///< [channels,H,W] half, [1,H,W] half, [H,W] int8
   /// Validation only: the points eval's protocol scores, as their pixels and whether they move.
   std::vector<std::int32_t> scored_pixels;
   std::vector<std::uint8_t> scored_moving;
@@ -46,7 +46,7 @@ void keepScoredPoints(const LabelledScan& s, int rows, int cols,
 }
 
 /// Builds the network inputs of a source's scans (raw channels; normalized later).
-std::vector<Sample> loadSamples(const ScanSource& source, IntensityEncoding intensity,
+std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& config,
                                 bool validation, const evaluation::EvalOptions& eval,
                                 const jobs::JobContext& context, const std::string& stage) {
   std::vector<Sample> out;
@@ -54,7 +54,12 @@ std::vector<Sample> loadSamples(const ScanSource& source, IntensityEncoding inte
     context.throwIfCancelled();
     const auto s = source.read(k);
     if (!s || s->labels.size() != s->scan.size()) continue;
-    NetworkInput in = makeInput(s->scan, source.rows, source.columns, intensity, nullptr);
+    if (s->residuals.size() != config.residual_offsets.size())
+      fail("a scan to learn from comes with " + std::to_string(s->residuals.size()) +
+           " residual channels; the training compares each scan with " +
+           std::to_string(config.residual_offsets.size()) + " earlier ones");
+    NetworkInput in =
+        makeInput(s->scan, source.rows, source.columns, config.intensity, nullptr, s->residuals);
     torch::Tensor target = makeTarget(s->labels, in.pixels);
     target.masked_fill_(target == kIgnore, -1);
     out.push_back({in.image, in.mask, target.to(torch::kChar), {}, {}});
@@ -66,7 +71,8 @@ std::vector<Sample> loadSamples(const ScanSource& source, IntensityEncoding inte
 
 void normalize(std::vector<Sample>& samples, const Normalization& n) {
   for (auto& s : samples) {
-    for (int ch = 0; ch < 5; ++ch) s.image[ch].sub_(n.mean[ch]).div_(n.std[ch]).mul_(s.mask[0]);
+    for (int ch = 0; ch < n.channels(); ++ch)
+      s.image[ch].sub_(n.mean[ch]).div_(n.std[ch]).mul_(s.mask[0]);
     s.image = s.image.to(torch::kHalf);
     s.mask = s.mask.to(torch::kHalf);
   }
@@ -112,6 +118,7 @@ nlohmann::json TrainConfig::toJson() const {
           {"label_smoothing", label_smoothing},
           {"flip_probability", flip_probability},
           {"intensity", toString(intensity)},
+          {"residual_offsets", residual_offsets},
           {"height_jitter_m", height_jitter_m},
           {"scale_jitter", scale_jitter},
           {"pixel_dropout", pixel_dropout},
@@ -241,7 +248,14 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       failInFile(config.init_from, "was trained on " + toString(init_info.intensity) +
                                        " intensity; fine-tuning it needs the same (--intensity " +
                                        toString(init_info.intensity) + ")");
+    if (init_info.residual_offsets != config.residual_offsets)
+      failInFile(config.init_from, "compares each scan with " +
+                                       std::to_string(init_info.residual_offsets.size()) +
+                                       " earlier ones at other offsets; fine-tuning it needs the "
+                                       "same residual offsets");
   }
+  for (const int offset : config.residual_offsets)
+    if (offset < 1) fail("residual offsets count scans back and must be positive");
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));
   torch::manual_seed(config.seed);
@@ -252,9 +266,9 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   protocol.min_range_m = config.val_min_range_m;
   protocol.max_range_m = config.val_max_range_m;
   std::vector<Sample> train =
-      loadSamples(train_source, config.intensity, false, protocol, context, "load training scans");
+      loadSamples(train_source, config, false, protocol, context, "load training scans");
   std::vector<Sample> val =
-      loadSamples(val_source, config.intensity, true, protocol, context, "load validation scans");
+      loadSamples(val_source, config, true, protocol, context, "load validation scans");
   if (train.empty()) fail("the training sets have no labelled scans");
   if (config.crop_columns > cols)
     fail("crop wider than the scans (" + std::to_string(cols) + " columns)");
@@ -275,7 +289,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.train_scans = train.size();
   report.val_scans = val.size();
 
-  MiniNet3D net = init_net ? *init_net : MiniNet3D(config.variant);
+  const int channels = kScanChannels + static_cast<int>(config.residual_offsets.size());
+  MiniNet3D net = init_net ? *init_net : MiniNet3D(config.variant, channels);
   report.parameters = net->parameterCount();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
   const std::string checkpoint = out_model + ".checkpoint";
@@ -417,6 +432,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   info.columns = cols;
   info.normalization = norm;
   info.intensity = config.intensity;
+  info.residual_offsets = config.residual_offsets;
   info.class_weights = weights;
   info.training = provenance.is_object() ? provenance : nlohmann::json::object();
   info.training.update({{"config", config.toJson()},

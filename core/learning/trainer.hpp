@@ -18,6 +18,7 @@
 #include "core/learning/intensity_encoding.hpp"
 #include "core/learning/variant.hpp"
 #include "core/scan/labels.hpp"
+#include "core/scan/range_residual.hpp"
 #include "core/scan/scan.hpp"
 
 namespace dynalabel::learning {
@@ -43,6 +44,10 @@ struct TrainConfig {
   double flip_probability = 0.5;
   /// How intensity is fed (see IntensityEncoding); fine-tuning must use the starting model's.
   IntensityEncoding intensity = IntensityEncoding::ScanRank;
+  /// Each scan is compared with the scans this many before it, one range residual channel each
+  /// (see range_residual.hpp); empty: the network sees each scan alone, as the paper's does.
+  /// The scan sources must supply the residuals; fine-tuning must use the starting model's.
+  std::vector<int> residual_offsets;
   // Augmentations beyond the paper's flips, for sensors and scenes the training sets do not
   // vary: each crop is drawn with the sensor up to `height_jitter_m` higher or lower, the scene
   // scaled by up to `scale_jitter` (a fraction), and up to `pixel_dropout` of its pixels emptied.
@@ -83,10 +88,12 @@ struct TrainReport {
   std::string model_training;    ///< what the model file records of its training (JSON)
 };
 
-/// A scan and its labels to learn from or validate on.
+/// A scan and its labels to learn from or validate on, with its residuals against the earlier
+/// scans of TrainConfig::residual_offsets (none when it has no offsets).
 struct LabelledScan {
   Scan scan;
   Labels labels;
+  RangeResiduals residuals;
 };
 
 /// Scans read one at a time while their network inputs are built (only those stay in memory).

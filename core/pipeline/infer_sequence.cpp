@@ -6,6 +6,7 @@
 
 #include "core/common/error.hpp"
 #include "core/learning/predictor.hpp"
+#include "core/scan/range_residual.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -26,11 +27,14 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
          std::to_string(info.columns) + " range images, the sequence has " +
          std::to_string(sequence->sensor().rings) + " x " +
          std::to_string(sequence->sensor().columns));
+  SequenceResiduals residuals(*sequence, info.residual_offsets);  // fails before any set is made
   InferenceReport report;
   report.model_id =
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
-  const nlohmann::json params = {
-      {"model", model_path}, {"variant", learning::toString(info.variant)}, {"knn", options.knn}};
+  const nlohmann::json params = {{"model", model_path},
+                                 {"variant", learning::toString(info.variant)},
+                                 {"knn", options.knn},
+                                 {"residual_offsets", info.residual_offsets}};
   report.label_set_id = project.createLabelSet(
       sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),
       author, params.dump(), std::nullopt, report.model_id);
@@ -39,7 +43,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
     context.throwIfCancelled();
     const Scan scan = sequence->readScan(i);
     const auto start = std::chrono::steady_clock::now();
-    const Prediction prediction = predictor.predict(scan);
+    const Prediction prediction = predictor.predict(scan, residuals.of(i, scan));
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const Label l : prediction.labels) report.moving_points += label::isMoving(l) ? 1 : 0;
     project.storeLabels(report.label_set_id, i, prediction.labels);

@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/pipeline/job_row.hpp"
+#include "core/scan/range_residual.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 
@@ -19,10 +20,16 @@ struct ScanRef {
   std::size_t scan;
 };
 
+/// A sequence opened for training, with the residuals of its scans.
+struct OpenSequence {
+  std::unique_ptr<Sequence> sequence;
+  std::unique_ptr<SequenceResiduals> residuals;
+};
+
 }  // namespace
 
 learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
-                                   std::size_t limit) {
+                                   std::size_t limit, const std::vector<int>& residual_offsets) {
   std::vector<ScanRef> refs;
   learning::ScanSource source;
   for (auto set : sets) {
@@ -35,22 +42,31 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
     for (std::size_t k = 0; k < limit; ++k) picked.push_back(refs[k * refs.size() / limit]);
     refs = picked;
   }
-  // Sequences are opened once, on first use; the range image size is the sensor's.
-  auto open = std::make_shared<std::map<std::string, std::unique_ptr<Sequence>>>();
+  // Sequences are opened once, on first use (a sequence without the poses the residuals need
+  // fails then); the range image size is the sensor's.
+  auto open = std::make_shared<std::map<std::string, OpenSequence>>();
+  auto opened = [open, residual_offsets](const std::string& path) -> OpenSequence& {
+    OpenSequence& o = (*open)[path];
+    if (!o.sequence) {
+      o.sequence = openSequence(path);
+      o.residuals = std::make_unique<SequenceResiduals>(*o.sequence, residual_offsets);
+    }
+    return o;
+  };
   if (!refs.empty()) {
-    auto& first = (*open)[refs.front().path];
-    first = openSequence(refs.front().path);
-    source.rows = first->sensor().rings;
-    source.columns = first->sensor().columns;
+    const Sequence& first = *opened(refs.front().path).sequence;
+    source.rows = first.sensor().rings;
+    source.columns = first.sensor().columns;
   }
   source.size = refs.size();
-  source.read = [&project, refs, open](std::size_t k) -> std::optional<learning::LabelledScan> {
+  source.read = [&project, refs, opened](std::size_t k) -> std::optional<learning::LabelledScan> {
     const ScanRef& ref = refs.at(k);
-    auto& sequence = (*open)[ref.path];
-    if (!sequence) sequence = openSequence(ref.path);
     auto labels = project.loadLabels(ref.set, ref.scan);
     if (!labels) return std::nullopt;
-    return learning::LabelledScan{sequence->readScan(ref.scan), std::move(*labels)};
+    OpenSequence& o = opened(ref.path);
+    Scan scan = o.sequence->readScan(ref.scan);
+    RangeResiduals residuals = o.residuals->of(ref.scan, scan);
+    return learning::LabelledScan{std::move(scan), std::move(*labels), std::move(residuals)};
   };
   return source;
 }
@@ -66,8 +82,8 @@ learning::TrainReport trainFromProject(store::Project& project,
   project.updateJob(job, "running", 0.0, "");
   try {
     const auto report = learning::trainModel(
-        labelSetScans(project, train_sets, config.max_train_scans),
-        labelSetScans(project, val_sets, 0), config, out_model,
+        labelSetScans(project, train_sets, config.max_train_scans, config.residual_offsets),
+        labelSetScans(project, val_sets, 0, config.residual_offsets), config, out_model,
         nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}), context);
     project.registerModel(out_model, learning::toString(config.variant), report.model_training);
     project.updateJob(job, "done", 1.0, "");

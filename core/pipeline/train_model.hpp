@@ -15,9 +15,11 @@ class Project;
 
 namespace dynalabel::pipeline {
 
-/// The labelled scans of `sets`, at most `limit` of them (0: all) spread evenly over the sets.
+/// The labelled scans of `sets`, at most `limit` of them (0: all) spread evenly over the sets,
+/// each with its residuals against the scans `residual_offsets` before it in its sequence.
 learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
-                                   std::size_t limit);
+                                   std::size_t limit,
+                                   const std::vector<int>& residual_offsets = {});
 
 learning::TrainReport trainFromProject(store::Project& project,
                                        const std::vector<std::int64_t>& train_sets,

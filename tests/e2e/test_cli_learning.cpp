@@ -1,6 +1,8 @@
 // A short real training: 3D-MiniNet (tiny) on automatic labels of two simulated sequences,
 // validated and evaluated on a third one's ground truth. It must lower its loss and beat a
 // trivial predictor; inference stores a 'model' label set with probabilities.
+#include <filesystem>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -132,6 +134,96 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
       {"infer", "--project", project, "--model", (tmp / "broken.pt").string(), "--sequence", "1"});
   EXPECT_EQ(broken.exit_code, 1);
   EXPECT_NE(broken.err.find("not a model file"), std::string::npos) << broken.err;
+}
+
+// A model that compares each scan with earlier ones: trained and run on posed sequences, it
+// records its offsets, fine-tuning keeps them, and a sequence without poses is refused before
+// anything is written.
+TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
+  test::TempDir tmp;
+  const std::string project = (tmp / "p.dlproj").string();
+  const std::string train_dir = (tmp / "crowd").string(), held_out = (tmp / "held-out").string();
+  runJson({"simulate", "--out", train_dir, "--scenario", "crowd", "--scans", "30", "--seed", "41",
+           "--json"});
+  runJson({"import", train_dir, "--project", project, "--location", "crowd", "--json"});
+  const auto auto_set =
+      runJson({"label", train_dir, "--project", project, "--json"})["label_set_id"];
+  runJson({"simulate", "--out", held_out, "--scenario", "crowd", "--scans", "12", "--seed", "43",
+           "--json"});
+  const json imported = runJson({"import", held_out, "--project", project, "--location",
+                                 "elsewhere", "--labels-as", "ground_truth", "--json"});
+  const std::string truth = std::to_string(imported["label_set_id"].get<std::int64_t>());
+  const std::string model = (tmp / "residual.pt").string();
+  std::vector<std::string> train = {"train",
+                                    "--project",
+                                    project,
+                                    "--train-sets",
+                                    std::to_string(auto_set.get<std::int64_t>()),
+                                    "--val-sets",
+                                    truth,
+                                    "--variant",
+                                    "tiny",
+                                    "--epochs",
+                                    "4",
+                                    "--crops-per-scan",
+                                    "2",
+                                    "--residual-scans",
+                                    "1,3",
+                                    "--out",
+                                    model,
+                                    "--json"};
+  const json trained = runJson(train);
+  EXPECT_EQ(trained["residual_offsets"], json({1, 3}));
+  double best = 0.0;
+  for (const auto& e : trained["epochs"]) best = std::max(best, e["val_iou"].get<double>());
+  EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
+
+  const json inferred =
+      runJson({"infer", "--project", project, "--model", model, "--sequence",
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+  EXPECT_EQ(inferred["scans"], 12);
+  const json eval = runJson({"eval", "--project", project, "--pred-set",
+                             std::to_string(inferred["label_set_id"].get<std::int64_t>()),
+                             "--gt-set", truth, "--json"});
+  // Inference computes the residuals as training did: eval's IoU is the last validation's.
+  EXPECT_NEAR(trained["epochs"].back()["val_iou"].get<double>(), eval["pooled_iou"].get<double>(),
+              0.01);
+
+  // Fine-tuning needs the same offsets.
+  std::vector<std::string> tune = {"train",
+                                   "--project",
+                                   project,
+                                   "--train-sets",
+                                   std::to_string(auto_set.get<std::int64_t>()),
+                                   "--variant",
+                                   "tiny",
+                                   "--epochs",
+                                   "1",
+                                   "--init-from",
+                                   model,
+                                   "--out",
+                                   (tmp / "tuned.pt").string()};
+  const auto alone = runCli(tune);
+  EXPECT_EQ(alone.exit_code, 1);
+  EXPECT_NE(alone.err.find("needs the same residual offsets"), std::string::npos) << alone.err;
+
+  // The same held-out scans without their poses: refused, and no label set is left behind.
+  const std::string unposed = (tmp / "unposed").string();
+  std::filesystem::copy(held_out, unposed, std::filesystem::copy_options::recursive);
+  std::filesystem::remove(std::filesystem::path(unposed) / "sequences" / "00" / "poses.txt");
+  const json bare = runJson({"import", unposed, "--project", project, "--location", "bare",
+                             "--labels-as", "ground_truth", "--json"});
+  const std::size_t sets_before = store::Project(project, store::Project::Mode::ReadOnly)
+                                      .labelSets(bare["sequence_id"].get<std::int64_t>())
+                                      .size();
+  const auto refused = runCli({"infer", "--project", project, "--model", model, "--sequence",
+                               std::to_string(bare["sequence_id"].get<std::int64_t>())});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("has no poses"), std::string::npos) << refused.err;
+  EXPECT_EQ(store::Project(project, store::Project::Mode::ReadOnly)
+                .labelSets(bare["sequence_id"].get<std::int64_t>())
+                .size(),
+            sets_before);
 }
 
 }  // namespace

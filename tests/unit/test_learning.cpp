@@ -26,7 +26,7 @@ TEST(NetworkInput, AWrappedCropIsTheRolledSweepsFirstColumns) {
 TEST(MiniNet, EveryModuleHasTheExpectedShape) {
   torch::NoGradGuard no_grad;
   const torch::Tensor image = torch::randn({2, 5, 64, 512}), mask = torch::ones({2, 1, 64, 512});
-  ProjectionModule projection(96);
+  ProjectionModule projection(96, 5);
   projection->eval();
   EXPECT_EQ(projection(image, mask).sizes(), (std::vector<std::int64_t>{2, 96, 16, 128}));
   SeparableBlock block(96, 4);
@@ -83,6 +83,30 @@ TEST(NetworkInput, EncodesChannelsMaskAndTargets) {
   EXPECT_EQ(t[s.ring[8]][s.column[8]].item<std::int64_t>(), kIgnore);
   EXPECT_EQ(t[s.ring[9]][s.column[9]].item<std::int64_t>(), 0);
   EXPECT_EQ(t[0][1].item<std::int64_t>(), kIgnore);  // an empty pixel
+}
+
+TEST(NetworkInput, ResidualChannelsFollowTheScansOwnAndAreNormalizedToo) {
+  const Scan s = smallScan();
+  RangeResiduals residuals(2, std::vector<float>(s.size(), 0.0f));
+  residuals[0][7] = 0.25f;
+  residuals[1][7] = 0.75f;
+  const NetworkInput raw = makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr, residuals);
+  ASSERT_EQ(raw.image.sizes(), (std::vector<std::int64_t>{7, 16, 64}));
+  const int r = s.ring[7], c = s.column[7];
+  EXPECT_FLOAT_EQ(raw.image[4][r][c].item<float>(), s.range(7));  // the scan's channels first
+  EXPECT_FLOAT_EQ(raw.image[5][r][c].item<float>(), 0.25f);
+  EXPECT_FLOAT_EQ(raw.image[6][r][c].item<float>(), 0.75f);
+  const Normalization n = estimateNormalization({raw});
+  ASSERT_EQ(n.channels(), 7);
+  const NetworkInput normalized = makeInput(s, 16, 64, IntensityEncoding::Raw, &n, residuals);
+  EXPECT_NEAR(normalized.image[6][r][c].item<float>(), (0.75f - n.mean[6]) / n.std[6], 1e-5);
+  // A normalization for the scan alone does not fit, nor does a residual of another scan.
+  const Normalization five;
+  EXPECT_THROW(makeInput(s, 16, 64, IntensityEncoding::Raw, &five, residuals), Error);
+  EXPECT_THROW(makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr, {std::vector<float>(3)}),
+               Error);
+  EXPECT_THROW(Normalization::fromJson({{"mean", {0, 0, 0, 0, 0, 0}}, {"std", {1, 1, 1, 1, 1}}}),
+               Error);
 }
 
 TEST(NetworkInput, FlippingMirrorsColumnsNegatesYAndUndoesItself) {
@@ -242,8 +266,43 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   ModelInfo old;
   loadModel(withMetadata("old.pt", ""), old);
   EXPECT_EQ(old.intensity, IntensityEncoding::Raw);
+  EXPECT_TRUE(old.residual_offsets.empty());  // from before residuals: the scan alone
+  EXPECT_NE(message(withMetadata("short.pt", R"(,"residual_offsets":[1])")).find("normalization"),
+            std::string::npos);
   EXPECT_NE(message(withMetadata("odd.pt", R"(,"intensity":"log")")).find("unknown intensity"),
             std::string::npos);
+}
+
+TEST(ModelFile, AModelThatComparesScansKeepsItsOffsetsAndItsWiderInput) {
+  test::TempDir tmp;
+  MiniNet3D net(Variant::Tiny, 7);
+  net->eval();
+  ModelInfo info;
+  info.variant = Variant::Tiny;
+  info.rows = 16;
+  info.columns = 64;
+  info.residual_offsets = {1, 3};
+  info.normalization = Normalization::identity(7);
+  info.normalization.mean[6] = 0.5f;
+  const std::string path = (tmp / "residual.pt").string();
+  saveModel(path, net, info);
+  ModelInfo back;
+  MiniNet3D loaded = loadModel(path, back);
+  loaded->eval();
+  EXPECT_EQ(back.residual_offsets, (std::vector<int>{1, 3}));
+  EXPECT_EQ(back.inputChannels(), 7);
+  EXPECT_EQ(back.normalization.mean[6], 0.5f);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::randn({1, 7, 16, 64}), m = torch::ones({1, 1, 16, 64});
+  EXPECT_TRUE(torch::allclose(net(x, m), loaded(x, m)));
+  EXPECT_THROW(loaded(torch::randn({1, 5, 16, 64}), m), Error);  // the scan alone does not fit
+
+  // The predictor needs one residual per offset.
+  const Predictor predictor(path);
+  const Scan s = smallScan();
+  EXPECT_THROW(predictor.predict(s), Error);
+  const RangeResiduals residuals(2, std::vector<float>(s.size(), 0.1f));
+  EXPECT_EQ(predictor.predict(s, residuals).labels.size(), s.size());
 }
 
 TEST(ModelFile, CalibrationDividesOutTheLossWeights) {

@@ -1,0 +1,92 @@
+#include "core/scan/range_residual.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "core/common/error.hpp"
+#include "core/scan/deskew.hpp"
+#include "core/scan/scan.hpp"
+#include "core/scan/sensor_model.hpp"
+#include "core/scan/sequence.hpp"
+
+namespace dynalabel {
+namespace {
+
+/// The pixel of a point in the sensor frame, or -1 for the origin.
+int pixelOf(const Eigen::Vector3f& p, const SensorModel& sensor) {
+  const float r = p.norm();
+  if (!(r > 0.0f)) return -1;
+  const int ring = sensor.nearestRing(std::asin(std::clamp(p.z() / r, -1.0f, 1.0f)));
+  const int column = sensor.columnOfAzimuth(std::atan2(p.y(), p.x()));
+  return ring * sensor.columns + column;
+}
+
+}  // namespace
+
+std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
+                                  const SensorModel& sensor) {
+  // The nearest range of `previous` per pixel of the current frame (a z-buffer).
+  constexpr float kNone = std::numeric_limits<float>::infinity();
+  std::vector<float> nearest(static_cast<std::size_t>(sensor.rings) * sensor.columns, kNone);
+  const Eigen::Isometry3f to_current = (current.pose.inverse() * previous.pose).cast<float>();
+  for (std::size_t i = 0; i < previous.size(); ++i) {
+    if (!previous.hasReturn(i)) continue;
+    const Eigen::Vector3f p = to_current * previous.xyz[i];
+    const int pixel = pixelOf(p, sensor);
+    if (pixel < 0) continue;
+    float& slot = nearest[static_cast<std::size_t>(pixel)];
+    slot = std::min(slot, p.norm());
+  }
+  std::vector<float> residual(current.size(), 0.0f);
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    const int pixel = pixelOf(current.xyz[i], sensor);
+    if (pixel < 0) continue;
+    const float before = nearest[static_cast<std::size_t>(pixel)];
+    if (before == kNone) continue;
+    const float r = current.xyz[i].norm();
+    residual[i] = std::min(1.0f, std::abs(r - before) / r);
+  }
+  return residual;
+}
+
+SequenceResiduals::SequenceResiduals(const Sequence& sequence, std::vector<int> offsets)
+    : sequence_(sequence), offsets_(std::move(offsets)) {
+  for (const int offset : offsets_)
+    if (offset < 1) fail("residual offsets count scans back and must be positive");
+  if (!offsets_.empty() && sequence.trajectory().empty())
+    failInFile(sequence.info().path,
+               "has no poses; residuals against earlier scans need them (import the poses, or "
+               "use a model without residuals)");
+}
+
+Scan SequenceResiduals::deskewed(Scan scan) const {
+  deskew(scan, sequence_.trajectory());
+  return scan;
+}
+
+RangeResiduals SequenceResiduals::of(std::size_t index, const Scan& current) {
+  RangeResiduals out;
+  if (offsets_.empty()) return out;
+  Scan here = deskewed(current);
+  const std::size_t reach =
+      static_cast<std::size_t>(*std::max_element(offsets_.begin(), offsets_.end()));
+  // Forget scans no later scan needs (the map is ordered by index).
+  while (!kept_.empty() && kept_.begin()->first + reach < index) kept_.erase(kept_.begin());
+  for (const int offset : offsets_) {
+    const auto back = static_cast<std::size_t>(offset);
+    const std::size_t earlier = index >= back ? index - back : 0;
+    if (earlier == index) {
+      out.emplace_back(current.size(), 0.0f);
+      continue;
+    }
+    auto it = kept_.find(earlier);
+    if (it == kept_.end()) it = kept_.emplace(earlier, deskewed(sequence_.readScan(earlier))).first;
+    out.push_back(rangeResiduals(here, it->second, sequence_.sensor()));
+  }
+  kept_.insert_or_assign(index, std::move(here));
+  return out;
+}
+
+}  // namespace dynalabel

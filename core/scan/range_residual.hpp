@@ -1,0 +1,51 @@
+#pragma once
+// Range residuals: how far each point of a scan lies from where an earlier scan saw the scene
+// along the same beam, once both are in the current sensor frame. A static scene with good poses
+// leaves them near 0; a moving object leaves them large where it is and where it was. This is the
+// multi-scan cue of the SemanticKITTI moving-object networks (Chen et al., 2021), which a single
+// scan lacks: a parked car and a driving one look alike in one sweep.
+#include <cstddef>
+#include <map>
+#include <vector>
+
+#include "core/scan/scan.hpp"
+
+namespace dynalabel {
+
+struct SensorModel;
+class Sequence;
+
+/// Residuals against one earlier scan each, one value per point of the current scan.
+using RangeResiduals = std::vector<std::vector<float>>;
+
+/// Per point of `current`: |r - r'| / r, r' the range of the nearest point of `previous` in the
+/// same pixel. Both scans are moved into `current`'s frame by their poses and projected alike (the
+/// sensor's nearest beam elevation and the azimuth), so the ring order of a file does not matter.
+/// 0 where `previous` shows nothing in that pixel and for points without a return; at most 1 (a
+/// doubling of the range says nothing more than a move does).
+std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
+                                  const SensorModel& sensor);
+
+/// The residuals of a sequence's scans against the scans `offsets` before each. Both scans are
+/// deskewed by the sequence's trajectory first: a hand-held sensor pitches and sways within a
+/// sweep, and at grazing angles on the ground a degree of that is a tenth of the range. The
+/// earlier scans read are kept (as many as the largest offset needs), so scans taken in order are
+/// read and deskewed once.
+class SequenceResiduals {
+ public:
+  /// Throws Error naming the sequence when there are offsets and it has no poses: without them the
+  /// residuals would measure the sensor's own motion.
+  SequenceResiduals(const Sequence& sequence, std::vector<int> offsets);
+  /// Scan `index`, read already as `current`; before the first scan the first one stands in (its
+  /// residuals against itself are 0).
+  RangeResiduals of(std::size_t index, const Scan& current);
+
+ private:
+  Scan deskewed(Scan scan) const;
+
+  const Sequence& sequence_;
+  std::vector<int> offsets_;
+  std::map<std::size_t, Scan> kept_;
+};
+
+}  // namespace dynalabel

@@ -1,0 +1,126 @@
+// Range residuals against earlier scans: exact for a static scene seen from two poses, large on
+// the people who moved in between, and the sequence helper's edge cases.
+#include <algorithm>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/common/error.hpp"
+#include "core/scan/deskew.hpp"
+#include "core/scan/range_residual.hpp"
+#include "core/scan/sequence.hpp"
+#include "core/sim/lidar_simulator.hpp"
+#include "core/sim/world.hpp"
+
+namespace dynalabel {
+namespace {
+
+struct Crowd {
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::LidarSimulator> lidar;
+  sim::SimulatedScan scan(std::size_t k) const {
+    return lidar->simulate(k, 0.1 * static_cast<double>(k + 1));
+  }
+};
+
+Crowd crowd(sim::Scenario scenario = sim::Scenario::Crowd) {
+  Crowd c;
+  c.world = sim::buildTown({scenario, 11, 3.0, {}});
+  c.lidar =
+      std::make_unique<sim::LidarSimulator>(*c.world, SensorModel::os1_64(), sim::LidarNoise{}, 11);
+  return c;
+}
+
+double fractionAbove(const std::vector<float>& values, float threshold) {
+  if (values.empty()) return 0.0;
+  const auto n =
+      std::count_if(values.begin(), values.end(), [&](float v) { return v > threshold; });
+  return static_cast<double>(n) / static_cast<double>(values.size());
+}
+
+TEST(RangeResidual, TheSameSceneFromAnotherPoseLeavesNoResidual) {
+  const Scan current = crowd(sim::Scenario::Static).scan(4).scan;
+  // The same points, described from a sensor 0.8 m aside and turned by 0.3 rad: moved back by
+  // the poses they coincide again, so only pixels two points share keep a residual.
+  Scan elsewhere = current;
+  elsewhere.pose = current.pose * poseFromXyzRpy(0.8, -0.3, 0.1, 0.02, 0.0, 0.3);
+  const Eigen::Isometry3f into = (elsewhere.pose.inverse() * current.pose).cast<float>();
+  for (auto& p : elsewhere.xyz) p = into * p;
+  const std::vector<float> residual = rangeResiduals(current, elsewhere, SensorModel::os1_64());
+  ASSERT_EQ(residual.size(), current.size());
+  EXPECT_LT(fractionAbove(residual, 1e-4f), 0.01);
+  // Without the poses' motion the same points are far off: the residual sees the sensor move.
+  Scan unmoved = elsewhere;
+  unmoved.pose = current.pose;
+  EXPECT_GT(fractionAbove(rangeResiduals(current, unmoved, SensorModel::os1_64()), 0.05f), 0.3);
+}
+
+TEST(SequenceResiduals, PeopleWhoMovedStandOutOfTheStaticScene) {
+  const Crowd c = crowd();
+  std::vector<Scan> scans;
+  for (std::size_t k = 0; k <= 10; ++k) scans.push_back(c.scan(k).scan);
+  const Labels labels = c.scan(10).labels;
+  const InMemorySequence sequence(SensorModel::os1_64(), scans);
+  SequenceResiduals residuals(sequence, {3});
+  const std::vector<float> residual = residuals.of(10, scans[10]).at(0);
+  std::vector<float> moving, still;
+  for (std::size_t i = 0; i < residual.size(); ++i)
+    (label::isMoving(labels[i]) ? moving : still).push_back(residual[i]);
+  ASSERT_GT(moving.size(), 500u);
+  for (const float r : residual) ASSERT_TRUE(r >= 0.0f && r <= 1.0f);
+  // In 0.3 s a walker moves about 0.4 m, as much as a body is wide: across the beams most of
+  // the body leaves its pixels, along them the range changes by a few per cent only. The carried
+  // sensor moves, pitches and sways too; the poses and the deskewing by them take that out.
+  EXPECT_GT(fractionAbove(moving, 0.1f), 0.3);
+  EXPECT_GT(fractionAbove(moving, 0.1f), 8.0 * fractionAbove(still, 0.1f));
+  EXPECT_LT(fractionAbove(still, 0.1f), 0.05);
+  // Not deskewed, the sway within each sweep is left on the static scene.
+  EXPECT_GT(fractionAbove(rangeResiduals(scans[10], scans[7], sequence.sensor()), 0.1f),
+            2.0 * fractionAbove(still, 0.1f));
+}
+
+/// A sequence that knows no poses (as a folder of PCD files without a trajectory).
+class WithoutPoses : public InMemorySequence {
+ public:
+  using InMemorySequence::InMemorySequence;
+  const Trajectory& trajectory() const override { return none_; }
+
+ private:
+  Trajectory none_;
+};
+
+TEST(SequenceResiduals, ComparesWithEarlierScansAndTheFirstWithItself) {
+  const Crowd c = crowd();
+  std::vector<Scan> scans;
+  for (std::size_t k = 0; k < 4; ++k) scans.push_back(c.scan(k).scan);
+  const InMemorySequence sequence(SensorModel::os1_64(), scans);
+  SequenceResiduals residuals(sequence, {1, 2});
+  const RangeResiduals first = residuals.of(0, scans[0]);
+  ASSERT_EQ(first.size(), 2u);
+  EXPECT_EQ(*std::max_element(first[0].begin(), first[0].end()), 0.0f);
+  std::vector<Scan> deskewed = scans;
+  for (Scan& s : deskewed) deskew(s, sequence.trajectory());
+  const RangeResiduals second = residuals.of(1, scans[1]);  // scan 0 for both offsets
+  EXPECT_EQ(second[0], rangeResiduals(deskewed[1], deskewed[0], sequence.sensor()));
+  EXPECT_EQ(second[1], second[0]);
+  const RangeResiduals last = residuals.of(3, scans[3]);
+  EXPECT_EQ(last[0], rangeResiduals(deskewed[3], deskewed[2], sequence.sensor()));
+  EXPECT_EQ(last[1], rangeResiduals(deskewed[3], deskewed[1], sequence.sensor()));
+  // Out of order (training draws scans spread over a set) gives the same.
+  SequenceResiduals fresh(sequence, {1, 2});
+  EXPECT_EQ(fresh.of(3, scans[3]), last);
+
+  EXPECT_TRUE(SequenceResiduals(sequence, {}).of(2, scans[2]).empty());
+  EXPECT_THROW(SequenceResiduals(sequence, {0}), Error);
+  const WithoutPoses unposed(SensorModel::os1_64(), scans);
+  EXPECT_NO_THROW(SequenceResiduals(unposed, {}));  // a single-scan model needs none
+  try {
+    SequenceResiduals(unposed, {1});
+    ADD_FAILURE() << "residuals without poses";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has no poses"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace dynalabel
