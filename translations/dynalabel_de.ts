@@ -1556,6 +1556,18 @@
         <source>Start from</source>
         <translation>Ausgehend von</translation>
     </message>
+    <message>
+        <source>Compare each scan with earlier ones</source>
+        <translation>Jeden Scan mit früheren vergleichen</translation>
+    </message>
+    <message>
+        <source>Adds the range residuals against earlier scans (aligned by the poses) to the network&apos;s input: it then tells parked from driving cars and standing from walking people, which one scan cannot. The sequences need poses.</source>
+        <translation>Gibt dem Netz zusätzlich die Entfernungsresiduen gegenüber früheren Scans (über die Posen ausgerichtet): So unterscheidet es parkende von fahrenden Autos und stehende von gehenden Menschen, was ein einzelner Scan nicht kann. Die Sequenzen brauchen Posen.</translation>
+    </message>
+    <message>
+        <source>Input</source>
+        <translation>Eingabe</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::TrajectoryDock</name>

@@ -23,6 +23,11 @@
 
 namespace dynalabel::learning {
 
+/// The earlier scans a model that compares scans is given when nobody says which (the GUI's
+/// choice): the one before, for cars that move a metre per scan, and the third and fifth before,
+/// for people who move a body's width in 0.3-0.5 s.
+inline const std::vector<int> kComparedScanOffsets{1, 3, 5};
+
 struct TrainConfig {
   Variant variant = Variant::Small;
   int epochs = 35;

@@ -2,6 +2,7 @@
 // the demo with its background labeler, painting in both views, undo/redo, reopening the
 // project, review actions, the aggregated view's level of detail, switching language, and
 // screenshots checked for content.
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QHeaderView>
@@ -309,6 +310,7 @@ class GuiTest : public QObject {
     dialog.findChild<QLineEdit*>("initFrom")->setText(model);
     const learning::TrainConfig tune = dialog.config();
     QCOMPARE(QString::fromStdString(tune.init_from), model);
+    QVERIFY(tune.residual_offsets.empty());  // a scan alone unless asked
     QVERIFY(trainTiny(tune, dir_.filePath("models/tiny-tuned.pt")));
     const std::int64_t shown_before = window_->session().shownSet();
     QVERIFY(window_->runInference(model) > 0);
@@ -334,6 +336,21 @@ class GuiTest : public QObject {
     for (int row = 0; row < 40; ++row) QVERIFY(table->item(row, 5) != nullptr);
     QVERIFY(table->item(0, 5)->data(Qt::UserRole).toDouble() >=
             table->item(39, 5)->data(Qt::UserRole).toDouble());
+    window_->session().setShownSet(shown_before);
+    window_->session().setCompareSet(std::nullopt);
+    // Comparing scans: the dialog's choice reaches the training, and the model's inference
+    // computes the same residuals.
+    TrainDialog comparing(window_->session());
+    comparing.findChild<QCheckBox*>("compareScans")->setChecked(true);
+    const learning::TrainConfig residual = comparing.config();
+    QCOMPARE(residual.residual_offsets, learning::kComparedScanOffsets);
+    const QString residual_model = dir_.filePath("models/tiny-residual.pt");
+    QVERIFY(trainTiny(residual, residual_model));
+    QVERIFY(window_->runInference(residual_model) > 0);
+    window_->jobs().waitForAll();
+    const std::int64_t residual_set = window_->session().shownSet();
+    QVERIFY(residual_set != model_set && residual_set != shown_before);
+    QVERIFY(window_->session().project().loadLabels(residual_set, 39).has_value());
     window_->session().setShownSet(shown_before);
     window_->session().setCompareSet(std::nullopt);
   }

@@ -1,5 +1,6 @@
 #include "ui/dialogs/train_dialog.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDialogButtonBox>
@@ -72,6 +73,13 @@ TrainDialog::TrainDialog(ProjectSession& session, QWidget* parent) : QDialog(par
   epochs_->setRange(1, 500);
   epochs_->setValue(learning::TrainConfig{}.epochs);
   form->addRow(tr("Epochs"), epochs_);
+  compare_scans_ = new QCheckBox(tr("Compare each scan with earlier ones"), this);
+  compare_scans_->setObjectName("compareScans");
+  compare_scans_->setToolTip(
+      tr("Adds the range residuals against earlier scans (aligned by the poses) to the network's "
+         "input: it then tells parked from driving cars and standing from walking people, "
+         "which one scan cannot. The sequences need poses."));
+  form->addRow(tr("Input"), compare_scans_);
   auto* start_row = new QHBoxLayout;
   init_from_ = new QLineEdit(this);
   init_from_->setObjectName("initFrom");
@@ -118,6 +126,7 @@ learning::TrainConfig TrainDialog::config() const {
   c.variant = learning::parseVariant(variant_->currentData().toString().toStdString());
   c.epochs = epochs_->value();
   c.init_from = init_from_->text().trimmed().toStdString();
+  if (compare_scans_->isChecked()) c.residual_offsets = learning::kComparedScanOffsets;
   return c;
 }
 
