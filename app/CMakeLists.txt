@@ -23,6 +23,7 @@ dynalabel_set_warnings(dynalabel-cli)
 install(TARGETS dynalabel-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
 # The starter model (scripts/train-starter-model), found beside the installed executable.
 install(FILES ${PROJECT_SOURCE_DIR}/models/starter-tiny.pt
+              ${PROJECT_SOURCE_DIR}/models/starter-tiny-compare.pt
         DESTINATION ${CMAKE_INSTALL_DATADIR}/dynalabel/models COMPONENT cli)
 
 if(DYNALABEL_BUILD_GUI)

@@ -61,7 +61,8 @@ void addTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--init-from", opt->config.init_from,
                   "Start from this model's weights (fine-tuning; same variant; 'starter': the "
-                  "model that ships with dynalabel, tiny)");
+                  "model that ships with dynalabel, tiny, the one that compares scans with "
+                  "--residual-scans 1,3,5)");
   cmd->add_option("--crop", opt->config.crop_columns, "Training crop width in columns")
       ->capture_default_str();
   cmd->add_option("--crops-per-scan", opt->config.crops_per_scan,
@@ -97,7 +98,8 @@ void addTrainCommand(CLI::App& app) {
     opt->config.resume = !opt->no_resume;
     opt->config.intensity = learning::parseIntensityEncoding(opt->intensity);
     if (!opt->config.init_from.empty())
-      opt->config.init_from = learning::resolveModel(opt->config.init_from, executableDir());
+      opt->config.init_from = learning::resolveModel(opt->config.init_from, executableDir(),
+                                                     !opt->config.residual_offsets.empty());
     store::Project project(opt->project, store::Project::Mode::Open);
     learning::TrainReport report;
     {
@@ -143,7 +145,8 @@ void addInferCommand(CLI::App& app) {
       "infer", "Run a trained 3D-MiniNet on a sequence into a 'model' label set");
   cmd->add_option("--project", opt->project, "Project file")->required();
   cmd->add_option("--model", opt->model,
-                  "Model file from 'train' (default: the starter model that ships with dynalabel)")
+                  "Model file from 'train' (default: a starter model that ships with dynalabel, "
+                  "the one that compares scans where the sequence has poses)")
       ->capture_default_str();
   cmd->add_option("--sequence", opt->sequence, "Sequence id in the project")->required();
   cmd->add_flag("--knn", opt->predictor.knn, "k-NN post-processing on the 3D points");
@@ -151,14 +154,19 @@ void addInferCommand(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
     store::Project project(opt->project, store::Project::Mode::Open);
+    // The starter that compares scans where the sequence has the poses it needs.
+    const bool has_poses =
+        opt->model == learning::kStarterModelName &&
+        !openSequence(project.sequence(opt->sequence).path)->trajectory().empty();
+    const std::string model = learning::resolveModel(opt->model, executableDir(), has_poses);
     pipeline::InferenceReport report;
     {
       ProgressPrinter progress(opt->json);
-      report = pipeline::inferSequence(project, opt->sequence,
-                                       learning::resolveModel(opt->model, executableDir()),
-                                       opt->predictor, "dynalabel-cli", progress.context());
+      report = pipeline::inferSequence(project, opt->sequence, model, opt->predictor,
+                                       "dynalabel-cli", progress.context());
     }
     const nlohmann::json result = {{"label_set_id", report.label_set_id},
+                                   {"model", model},
                                    {"model_id", report.model_id},
                                    {"scans", report.scans},
                                    {"moving_points", report.moving_points},

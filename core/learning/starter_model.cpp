@@ -7,10 +7,12 @@
 
 namespace dynalabel::learning {
 
-std::filesystem::path findStarterModel(const std::filesystem::path& executable_dir) {
-  constexpr const char* kFile = "starter-tiny.pt";
+std::filesystem::path findStarterModel(const std::filesystem::path& executable_dir,
+                                       bool compares_scans) {
+  const char* const kFile = compares_scans ? "starter-tiny-compare.pt" : "starter-tiny.pt";
   std::vector<std::filesystem::path> places;
-  if (const char* env = std::getenv("DYNALABEL_STARTER_MODEL")) places.emplace_back(env);
+  if (const char* env = std::getenv("DYNALABEL_STARTER_MODELS"))
+    places.push_back(std::filesystem::path(env) / kFile);
   places.push_back(executable_dir / ".." / "share" / "dynalabel" / "models" / kFile);
   places.push_back(std::filesystem::path(DYNALABEL_SOURCE_MODELS) / kFile);
   std::string tried;
@@ -21,8 +23,10 @@ std::filesystem::path findStarterModel(const std::filesystem::path& executable_d
   fail("the starter model is not installed (looked in " + tried + ")");
 }
 
-std::string resolveModel(const std::string& name, const std::filesystem::path& executable_dir) {
-  return name == kStarterModelName ? findStarterModel(executable_dir).string() : name;
+std::string resolveModel(const std::string& name, const std::filesystem::path& executable_dir,
+                         bool compares_scans) {
+  return name == kStarterModelName ? findStarterModel(executable_dir, compares_scans).string()
+                                   : name;
 }
 
 }  // namespace dynalabel::learning

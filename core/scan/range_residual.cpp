@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/common/error.hpp"
+#include "core/common/parallel.hpp"
 #include "core/scan/deskew.hpp"
 #include "core/scan/scan.hpp"
 #include "core/scan/sensor_model.hpp"
@@ -23,10 +24,16 @@ int pixelOf(const Eigen::Vector3f& p, const SensorModel& sensor) {
   return ring * sensor.columns + column;
 }
 
-}  // namespace
+/// The pixel of each point of `scan` (-1 without a return).
+std::vector<int> pixelsOf(const Scan& scan, const SensorModel& sensor) {
+  std::vector<int> pixels(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) pixels[i] = pixelOf(scan.xyz[i], sensor);
+  return pixels;
+}
 
-std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
-                                  const SensorModel& sensor) {
+/// rangeResiduals with the current scan's pixels computed once for all earlier scans.
+std::vector<float> residualsAgainst(const Scan& current, const std::vector<int>& current_pixels,
+                                    const Scan& previous, const SensorModel& sensor) {
   // The nearest range of `previous` per pixel of the current frame (a z-buffer).
   constexpr float kNone = std::numeric_limits<float>::infinity();
   std::vector<float> nearest(static_cast<std::size_t>(sensor.rings) * sensor.columns, kNone);
@@ -41,14 +48,20 @@ std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
   }
   std::vector<float> residual(current.size(), 0.0f);
   for (std::size_t i = 0; i < current.size(); ++i) {
-    const int pixel = pixelOf(current.xyz[i], sensor);
-    if (pixel < 0) continue;
-    const float before = nearest[static_cast<std::size_t>(pixel)];
+    if (current_pixels[i] < 0) continue;
+    const float before = nearest[static_cast<std::size_t>(current_pixels[i])];
     if (before == kNone) continue;
     const float r = current.xyz[i].norm();
     residual[i] = std::min(1.0f, std::abs(r - before) / r);
   }
   return residual;
+}
+
+}  // namespace
+
+std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
+                                  const SensorModel& sensor) {
+  return residualsAgainst(current, pixelsOf(current, sensor), previous, sensor);
 }
 
 SequenceResiduals::SequenceResiduals(const Sequence& sequence, std::vector<int> offsets)
@@ -74,17 +87,25 @@ RangeResiduals SequenceResiduals::of(std::size_t index, const Scan& current) {
       static_cast<std::size_t>(*std::max_element(offsets_.begin(), offsets_.end()));
   // Forget scans no later scan needs (the map is ordered by index).
   while (!kept_.empty() && kept_.begin()->first + reach < index) kept_.erase(kept_.begin());
+  std::vector<const Scan*> earlier_scans;
   for (const int offset : offsets_) {
     const auto back = static_cast<std::size_t>(offset);
     const std::size_t earlier = index >= back ? index - back : 0;
     if (earlier == index) {
-      out.emplace_back(current.size(), 0.0f);
+      earlier_scans.push_back(nullptr);  // the first scan: no residual
       continue;
     }
     auto it = kept_.find(earlier);
     if (it == kept_.end()) it = kept_.emplace(earlier, deskewed(sequence_.readScan(earlier))).first;
-    out.push_back(rangeResiduals(here, it->second, sequence_.sensor()));
+    earlier_scans.push_back(&it->second);
   }
+  const std::vector<int> pixels = pixelsOf(here, sequence_.sensor());
+  out.resize(offsets_.size());
+  parallelFor(offsets_.size(), 0, [&](std::size_t k) {
+    out[k] = earlier_scans[k]
+                 ? residualsAgainst(here, pixels, *earlier_scans[k], sequence_.sensor())
+                 : std::vector<float>(here.size(), 0.0f);
+  });
   kept_.insert_or_assign(index, std::move(here));
   return out;
 }

@@ -5,7 +5,9 @@
 // goes shows in one run. The baseline in the same run builds the network input alone (range image
 // projection and normalization), the batch assembly from scans kept in memory (what a loader
 // thread could overlap), and a step on one core against every core, with oneDNN on and off.
-// Weights are untrained: a pass takes as long either way.
+// A model that compares scans: the residuals against 1, 3 or 8 earlier scans (deskewing included)
+// and its wider network input, against the scan alone. Weights are untrained: a pass takes as
+// long either way.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -16,6 +18,8 @@
 #include "core/learning/mininet.hpp"
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
+#include "core/scan/range_residual.hpp"
+#include "core/scan/sequence.hpp"
 #include "core/sim/lidar_simulator.hpp"
 #include "core/sim/world.hpp"
 
@@ -31,13 +35,35 @@ const Scan& crowdScan() {
   return scan;
 }
 
-std::string modelFile(learning::Variant variant) {
+/// Nine scans of a crowd, in memory, with the sensor's poses.
+const InMemorySequence& crowdSequence() {
+  static const InMemorySequence sequence = [] {
+    const auto world = sim::buildTown({sim::Scenario::Crowd, 1, 10.0, {}});
+    const sim::LidarSimulator lidar(*world, SensorModel::os1_64(), sim::LidarNoise{}, 1);
+    std::vector<Scan> scans;
+    for (std::size_t k = 0; k < 9; ++k)
+      scans.push_back(lidar.simulate(k, 0.1 * static_cast<double>(k + 1)).scan);
+    return InMemorySequence(SensorModel::os1_64(), std::move(scans));
+  }();
+  return sequence;
+}
+
+std::vector<int> firstOffsets(std::int64_t count) {
+  std::vector<int> offsets;
+  for (int k = 1; k <= count; ++k) offsets.push_back(k);
+  return offsets;
+}
+
+std::string modelFile(learning::Variant variant, const std::vector<int>& residual_offsets = {}) {
   const auto path = std::filesystem::temp_directory_path() /
-                    ("dynalabel-bench-" + learning::toString(variant) + ".pt");
-  learning::MiniNet3D net(variant);
+                    ("dynalabel-bench-" + learning::toString(variant) + "-" +
+                     std::to_string(residual_offsets.size()) + ".pt");
   learning::ModelInfo info;
   info.variant = variant;
   info.intensity = learning::IntensityEncoding::ScanRank;  // as train writes models now
+  info.residual_offsets = residual_offsets;
+  info.normalization = learning::Normalization::identity(info.inputChannels());
+  learning::MiniNet3D net(variant, info.inputChannels());
   learning::saveModel(path.string(), net, info);
   return path.string();
 }
@@ -66,6 +92,44 @@ BENCHMARK(BM_Inference)
     ->Arg(static_cast<int>(learning::Variant::Tiny))
     ->Arg(static_cast<int>(learning::Variant::Small))
     ->Arg(static_cast<int>(learning::Variant::Full))
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+/// Arg: how many earlier scans the last scan of the crowd is compared with (residuals of scans
+/// taken in order, as infer does: each earlier scan read and deskewed once, kept).
+void BM_SequenceResiduals(benchmark::State& state) {
+  const InMemorySequence& sequence = crowdSequence();
+  const std::vector<int> offsets = firstOffsets(state.range(0));
+  const std::size_t last = sequence.size() - 1;
+  const Scan current = sequence.readScan(last);
+  for (auto _ : state) {
+    state.PauseTiming();
+    SequenceResiduals residuals(sequence, offsets);
+    for (std::size_t k = 0; k < last; ++k) residuals.of(k, sequence.readScan(k));  // kept
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(residuals.of(last, current).data());
+  }
+}
+BENCHMARK(BM_SequenceResiduals)->Arg(1)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond);
+
+/// The small network given the scan and Arg residual channels (computed beforehand; 0: the scan
+/// alone, the baseline).
+void BM_InferenceComparingScans(benchmark::State& state) {
+  const std::vector<int> offsets = firstOffsets(state.range(0));
+  const learning::Predictor predictor(modelFile(learning::Variant::Small, offsets));
+  const InMemorySequence& sequence = crowdSequence();
+  const std::size_t last = sequence.size() - 1;
+  const Scan current = sequence.readScan(last);
+  SequenceResiduals history(sequence, offsets);
+  const RangeResiduals residuals = history.of(last, current);
+  predictor.predict(current, residuals);  // first pass allocates
+  for (auto _ : state)
+    benchmark::DoNotOptimize(predictor.predict(current, residuals).labels.data());
+}
+BENCHMARK(BM_InferenceComparingScans)
+    ->Arg(0)
+    ->Arg(3)
+    ->Arg(8)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
