@@ -13,8 +13,10 @@ dpkg-deb -x "$deb" "$root/fs"
 version=$("$root/fs/usr/bin/dynalabel-cli" --version)
 echo "$version"
 [[ "$version" == dynalabel-cli* ]]
-# The starter model ships beside the executable, and infer finds it there.
-[ -f "$root/fs/usr/share/dynalabel/models/starter-tiny.pt" ] || { echo "no starter model in $deb"; exit 1; }
+# Both starter models ship beside the executable, and infer finds them there.
+for model in starter-tiny.pt starter-tiny-compare.pt; do
+  [ -f "$root/fs/usr/share/dynalabel/models/$model" ] || { echo "no $model in $deb"; exit 1; }
+done
 gui=$(ls -t dynalabel_*.deb 2>/dev/null | head -1 || true)
 if [ -n "$gui" ]; then
   contents=$(dpkg-deb -c "$gui")
