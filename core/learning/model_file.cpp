@@ -54,8 +54,11 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     }
     intensity = meta.value("intensity", intensity);  // files before encodings: raw
     info.residual_offsets = meta.value("residual_offsets", std::vector<int>());
-    for (const int offset : info.residual_offsets)
-      if (offset < 1) failInFile(path, "damaged model metadata: residual offsets must be positive");
+    try {
+      checkResidualOffsets(info.residual_offsets);
+    } catch (const Error& e) {
+      failInFile(path, std::string("damaged model metadata: ") + e.what());
+    }
     if (info.normalization.channels() != info.inputChannels())
       failInFile(path, "damaged model metadata: the normalization has " +
                            std::to_string(info.normalization.channels()) + " channels, the model " +

@@ -22,7 +22,7 @@ struct ModelInfo {
   /// The earlier scans each scan is compared with, as how many scans before it (one residual
   /// channel each, see range_residual.hpp); empty: the scan alone (files without the entry).
   std::vector<int> residual_offsets;
-  int inputChannels() const { return kScanChannels + static_cast<int>(residual_offsets.size()); }
+  int inputChannels() const { return learning::inputChannels(residual_offsets.size()); }
   /// Class weights of the training loss (static, moving). A weighted loss trains the network to
   /// output posteriors scaled by them; dividing them out again gives calibrated probabilities.
   std::array<float, 2> class_weights{1.0f, 1.0f};

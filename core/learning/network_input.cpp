@@ -91,7 +91,7 @@ std::vector<float> intensityRanks(const Scan& scan, const RangeImage& pixels) {
 
 NetworkInput makeInput(const Scan& scan, int rows, int cols, IntensityEncoding intensity,
                        const Normalization* normalization, const RangeResiduals& residuals) {
-  const int channels = kScanChannels + static_cast<int>(residuals.size());
+  const int channels = inputChannels(residuals.size());
   for (const auto& r : residuals)
     if (r.size() != scan.size()) fail("a residual channel needs one value per point of the scan");
   if (normalization && normalization->channels() != channels)

@@ -17,7 +17,10 @@ namespace dynalabel::learning {
 
 /// The channels every model sees; residual channels follow them.
 inline constexpr int kScanChannels = 5;
-inline constexpr int kIntensityChannel = 3, kRangeChannel = 4;
+/// The scan's channels and one per residual.
+inline int inputChannels(std::size_t residuals) {
+  return kScanChannels + static_cast<int>(residuals);
+}
 
 /// Per-channel mean and standard deviation of the training images (stored with the model).
 struct Normalization {

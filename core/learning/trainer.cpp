@@ -254,8 +254,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                                        " earlier ones at other offsets; fine-tuning it needs the "
                                        "same residual offsets");
   }
-  for (const int offset : config.residual_offsets)
-    if (offset < 1) fail("residual offsets count scans back and must be positive");
+  checkResidualOffsets(config.residual_offsets);
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));
   torch::manual_seed(config.seed);
@@ -289,8 +288,9 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.train_scans = train.size();
   report.val_scans = val.size();
 
-  const int channels = kScanChannels + static_cast<int>(config.residual_offsets.size());
-  MiniNet3D net = init_net ? *init_net : MiniNet3D(config.variant, channels);
+  MiniNet3D net = init_net
+                      ? *init_net
+                      : MiniNet3D(config.variant, inputChannels(config.residual_offsets.size()));
   report.parameters = net->parameterCount();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
   const std::string checkpoint = out_model + ".checkpoint";

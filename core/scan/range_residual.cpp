@@ -64,10 +64,14 @@ std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
   return residualsAgainst(current, pixelsOf(current, sensor), previous, sensor);
 }
 
+void checkResidualOffsets(const std::vector<int>& offsets) {
+  for (const int offset : offsets)
+    if (offset < 1) fail("residual offsets count scans back and must be positive");
+}
+
 SequenceResiduals::SequenceResiduals(const Sequence& sequence, std::vector<int> offsets)
     : sequence_(sequence), offsets_(std::move(offsets)) {
-  for (const int offset : offsets_)
-    if (offset < 1) fail("residual offsets count scans back and must be positive");
+  checkResidualOffsets(offsets_);
   if (!offsets_.empty() && sequence.trajectory().empty())
     failInFile(sequence.info().path,
                "has no poses; residuals against earlier scans need them (import the poses, or "

@@ -18,6 +18,9 @@ class Sequence;
 /// Residuals against one earlier scan each, one value per point of the current scan.
 using RangeResiduals = std::vector<std::vector<float>>;
 
+/// Throws Error unless every offset counts at least one scan back.
+void checkResidualOffsets(const std::vector<int>& offsets);
+
 /// Per point of `current`: |r - r'| / r, r' the range of the nearest point of `previous` in the
 /// same pixel. Both scans are moved into `current`'s frame by their poses and projected alike (the
 /// sensor's nearest beam elevation and the azimuth), so the ring order of a file does not matter.

@@ -15,22 +15,34 @@ using nlohmann::json;
 using test::runCli;
 using test::runJson;
 
+/// Simulates `scans` of `scenario` into tmp/scenario, imports and labels it: the label set id.
+std::int64_t simulateAndLabel(const test::TempDir& tmp, const std::string& project,
+                              const std::string& scenario, const std::string& seed,
+                              const std::string& scans) {
+  const std::string dir = (tmp / scenario).string();
+  runJson({"simulate", "--out", dir, "--scenario", scenario, "--scans", scans, "--seed", seed,
+           "--json"});
+  runJson({"import", dir, "--project", project, "--location", scenario, "--json"});
+  return runJson({"label", dir, "--project", project, "--json"})["label_set_id"];
+}
+
+/// Simulates a crowd into `dir` and imports it with its ground truth (location "elsewhere").
+json simulateGroundTruth(const std::string& dir, const std::string& project,
+                         const std::string& scans, const std::string& seed) {
+  runJson({"simulate", "--out", dir, "--scenario", "crowd", "--scans", scans, "--seed", seed,
+           "--json"});
+  return runJson({"import", dir, "--project", project, "--location", "elsewhere", "--labels-as",
+                  "ground_truth", "--json"});
+}
+
 TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   test::TempDir tmp;
   const std::string project = (tmp / "p.dlproj").string();
   std::vector<std::int64_t> auto_sets;
-  for (const auto& [scenario, seed] : {std::pair{"crowd", "31"}, std::pair{"mixed", "32"}}) {
-    const std::string dir = (tmp / scenario).string();
-    runJson({"simulate", "--out", dir, "--scenario", scenario, "--scans", "30", "--seed", seed,
-             "--json"});
-    runJson({"import", dir, "--project", project, "--location", scenario, "--json"});
-    auto_sets.push_back(runJson({"label", dir, "--project", project, "--json"})["label_set_id"]);
-  }
+  for (const auto& [scenario, seed] : {std::pair{"crowd", "31"}, std::pair{"mixed", "32"}})
+    auto_sets.push_back(simulateAndLabel(tmp, project, scenario, seed, "30"));
   const std::string held_out = (tmp / "held-out").string();
-  runJson({"simulate", "--out", held_out, "--scenario", "crowd", "--scans", "15", "--seed", "33",
-           "--json"});
-  const json imported = runJson({"import", held_out, "--project", project, "--location",
-                                 "elsewhere", "--labels-as", "ground_truth", "--json"});
+  const json imported = simulateGroundTruth(held_out, project, "15", "33");
   const std::string truth = std::to_string(imported["label_set_id"].get<std::int64_t>());
   const std::string model = (tmp / "tiny.pt").string();
   const std::vector<std::string> train = {
@@ -142,23 +154,16 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
 TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   test::TempDir tmp;
   const std::string project = (tmp / "p.dlproj").string();
-  const std::string train_dir = (tmp / "crowd").string(), held_out = (tmp / "held-out").string();
-  runJson({"simulate", "--out", train_dir, "--scenario", "crowd", "--scans", "30", "--seed", "41",
-           "--json"});
-  runJson({"import", train_dir, "--project", project, "--location", "crowd", "--json"});
-  const auto auto_set =
-      runJson({"label", train_dir, "--project", project, "--json"})["label_set_id"];
-  runJson({"simulate", "--out", held_out, "--scenario", "crowd", "--scans", "12", "--seed", "43",
-           "--json"});
-  const json imported = runJson({"import", held_out, "--project", project, "--location",
-                                 "elsewhere", "--labels-as", "ground_truth", "--json"});
+  const std::int64_t auto_set = simulateAndLabel(tmp, project, "crowd", "41", "30");
+  const std::string held_out = (tmp / "held-out").string();
+  const json imported = simulateGroundTruth(held_out, project, "12", "43");
   const std::string truth = std::to_string(imported["label_set_id"].get<std::int64_t>());
   const std::string model = (tmp / "residual.pt").string();
   std::vector<std::string> train = {"train",
                                     "--project",
                                     project,
                                     "--train-sets",
-                                    std::to_string(auto_set.get<std::int64_t>()),
+                                    std::to_string(auto_set),
                                     "--val-sets",
                                     truth,
                                     "--variant",
@@ -194,7 +199,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                    "--project",
                                    project,
                                    "--train-sets",
-                                   std::to_string(auto_set.get<std::int64_t>()),
+                                   std::to_string(auto_set),
                                    "--variant",
                                    "tiny",
                                    "--epochs",
