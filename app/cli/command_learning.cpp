@@ -154,15 +154,14 @@ void addInferCommand(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
     store::Project project(opt->project, store::Project::Mode::Open);
+    const auto sequence = openSequence(project.sequence(opt->sequence).path);
     // The starter that compares scans where the sequence has the poses it needs.
-    const bool has_poses =
-        opt->model == learning::kStarterModelName &&
-        !openSequence(project.sequence(opt->sequence).path)->trajectory().empty();
-    const std::string model = learning::resolveModel(opt->model, executableDir(), has_poses);
+    const std::string model =
+        learning::resolveModel(opt->model, executableDir(), !sequence->trajectory().empty());
     pipeline::InferenceReport report;
     {
       ProgressPrinter progress(opt->json);
-      report = pipeline::inferSequence(project, opt->sequence, model, opt->predictor,
+      report = pipeline::inferSequence(project, opt->sequence, *sequence, model, opt->predictor,
                                        "dynalabel-cli", progress.context());
     }
     const nlohmann::json result = {{"label_set_id", report.label_set_id},

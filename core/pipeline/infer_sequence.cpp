@@ -20,14 +20,21 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                               const learning::PredictorOptions& options, const std::string& author,
                               const jobs::JobContext& context) {
   const auto sequence = openSequence(project.sequence(sequence_id).path);
+  return inferSequence(project, sequence_id, *sequence, model_path, options, author, context);
+}
+
+InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
+                              const Sequence& sequence, const std::string& model_path,
+                              const learning::PredictorOptions& options, const std::string& author,
+                              const jobs::JobContext& context) {
   const Predictor predictor(model_path, options);
   const ModelInfo& info = predictor.info();
-  if (info.rows != sequence->sensor().rings || info.columns != sequence->sensor().columns)
+  if (info.rows != sequence.sensor().rings || info.columns != sequence.sensor().columns)
     fail(model_path + ": trained on " + std::to_string(info.rows) + " x " +
          std::to_string(info.columns) + " range images, the sequence has " +
-         std::to_string(sequence->sensor().rings) + " x " +
-         std::to_string(sequence->sensor().columns));
-  SequenceResiduals residuals(*sequence, info.residual_offsets);  // fails before any set is made
+         std::to_string(sequence.sensor().rings) + " x " +
+         std::to_string(sequence.sensor().columns));
+  SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
   InferenceReport report;
   report.model_id =
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
@@ -39,9 +46,9 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
       sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),
       author, params.dump(), std::nullopt, report.model_id);
   double seconds = 0.0;
-  for (std::size_t i = 0; i < sequence->size(); ++i) {
+  for (std::size_t i = 0; i < sequence.size(); ++i) {
     context.throwIfCancelled();
-    const Scan scan = sequence->readScan(i);
+    const Scan scan = sequence.readScan(i);
     const auto start = std::chrono::steady_clock::now();
     const Prediction prediction = predictor.predict(scan, residuals.of(i, scan));
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -49,7 +56,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
     project.storeLabels(report.label_set_id, i, prediction.labels);
     project.storeFlags(report.label_set_id, i, prediction.probability);
     ++report.scans;
-    context.report("infer", i + 1, sequence->size());
+    context.report("infer", i + 1, sequence.size());
   }
   report.network_seconds_per_scan =
       report.scans ? seconds / static_cast<double>(report.scans) : 0.0;

@@ -6,6 +6,9 @@
 #include "core/jobs/job.hpp"
 #include "core/learning/predictor_options.hpp"
 
+namespace dynalabel {
+class Sequence;
+}
 namespace dynalabel::store {
 class Project;
 }
@@ -20,9 +23,17 @@ struct InferenceReport {
   double network_seconds_per_scan = 0.0;  ///< the network and its pre/post-processing
 };
 
-/// Throws Error when the model does not fit the sequence's range image size.
+/// Throws Error when the model does not fit the sequence's range image size, or compares scans
+/// and the sequence has no poses (before any label set is created).
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                               const std::string& model_path,
+                              const learning::PredictorOptions& options, const std::string& author,
+                              const jobs::JobContext& context = {});
+
+/// The same on the sequence already opened from the project's sequence `sequence_id` (a caller
+/// that looked at it to choose the model does not read it twice).
+InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
+                              const Sequence& sequence, const std::string& model_path,
                               const learning::PredictorOptions& options, const std::string& author,
                               const jobs::JobContext& context = {});
 
