@@ -111,6 +111,7 @@ add_library(dynalabel_learning STATIC
   learning/network_input.cpp
   learning/model_file.cpp
   learning/trainer.cpp
+  learning/batchnorm_statistics.cpp
   learning/predictor.cpp
   learning/starter_model.cpp
 )

@@ -86,6 +86,10 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--pixel-dropout", opt->config.pixel_dropout,
                   "Augmentation: up to this fraction of the pixels emptied")
       ->capture_default_str();
+  cmd->add_option("--batchnorm-crops", opt->config.batchnorm_crops,
+                  "Training crops the batch normalizations' statistics are averaged over after "
+                  "each epoch (0: their moving average)")
+      ->capture_default_str();
   cmd->add_option("--max-train-scans", opt->config.max_train_scans,
                   "Use at most this many training scans (0: all)");
   cmd->add_option("--threads", opt->config.threads, "Threads (0: all cores)");

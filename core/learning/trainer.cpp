@@ -13,6 +13,7 @@
 #include "core/common/error.hpp"
 #include "core/common/parallel.hpp"
 #include "core/evaluation/segmentation_metrics.hpp"
+#include "core/learning/batchnorm_statistics.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
 
@@ -122,6 +123,7 @@ nlohmann::json TrainConfig::toJson() const {
           {"height_jitter_m", height_jitter_m},
           {"scale_jitter", scale_jitter},
           {"pixel_dropout", pixel_dropout},
+          {"batchnorm_crops", batchnorm_crops},
           {"seed", seed},
           {"max_train_scans", max_train_scans},
           {"class_weighting", class_weighting},
@@ -206,6 +208,33 @@ void augment(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target,
                std::uniform_real_distribution<double>(0.0, config.pixel_dropout)(rng));
 }
 
+struct Batch {
+  torch::Tensor images, masks, targets;
+};
+
+/// One training crop of each picked scan, anywhere around the sweep (the image wraps at its
+/// ends), flipped and augmented as configured.
+Batch drawBatch(const std::vector<Sample>& train, const std::vector<std::size_t>& picks,
+                const TrainConfig& config, const Normalization& norm, std::mt19937_64& rng) {
+  std::vector<torch::Tensor> images, masks, targets;
+  for (const std::size_t k : picks) {
+    const Sample& s = train[k];
+    const std::int64_t offset =
+        std::uniform_int_distribution<std::int64_t>(0, s.image.size(-1) - 1)(rng);
+    auto crop = [&](const torch::Tensor& t) { return wrappedCrop(t, offset, config.crop_columns); };
+    torch::Tensor image = crop(s.image).to(torch::kFloat), mask = crop(s.mask).to(torch::kFloat);
+    torch::Tensor target = crop(s.target).to(torch::kLong);
+    target.masked_fill_(target < 0, kIgnore);
+    if (std::uniform_real_distribution<double>(0, 1)(rng) < config.flip_probability)
+      flipHorizontally(image, mask, target, norm);
+    augment(image, mask, target, config, norm, rng);
+    images.push_back(image);
+    masks.push_back(mask);
+    targets.push_back(target);
+  }
+  return {torch::stack(images), torch::stack(masks), torch::stack(targets)};
+}
+
 }  // namespace
 
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
@@ -233,6 +262,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     fail("epochs and batch must be positive, crop columns a positive multiple of 16");
   if (!(config.final_learning_rate_fraction > 0.0 && config.final_learning_rate_fraction <= 1.0))
     fail("the final learning rate fraction must be in (0, 1]");
+  if (config.batchnorm_crops < 0) fail("the batch normalization crops must not be negative");
   if (!(config.warmup_epochs >= 0.0) || config.warmup_epochs > config.epochs)
     fail("the warm-up must be between 0 and the number of epochs");
   // Read the starting model first: a wrong file fails before minutes of loading scans.
@@ -358,29 +388,13 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       for (auto& group : optimizer.param_groups())
         static_cast<torch::optim::AdamOptions&>(group.options())
             .lr(learningRateAt(config, epoch, step, steps));
-      std::vector<torch::Tensor> images, masks, targets;
-      for (std::size_t b = 0; b < static_cast<std::size_t>(config.batch); ++b) {
-        const std::size_t k = step * static_cast<std::size_t>(config.batch) + b;
-        if (k >= crops) break;
-        const Sample& s = train[order[k]];
-        const std::int64_t offset = std::uniform_int_distribution<std::int64_t>(0, cols - 1)(rng);
-        // A crop anywhere around the sweep (the image wraps at its ends).
-        auto crop = [&](const torch::Tensor& t) {
-          return wrappedCrop(t, offset, config.crop_columns);
-        };
-        torch::Tensor image = crop(s.image).to(torch::kFloat),
-                      mask = crop(s.mask).to(torch::kFloat);
-        torch::Tensor target = crop(s.target).to(torch::kLong);
-        target.masked_fill_(target < 0, kIgnore);
-        if (std::uniform_real_distribution<double>(0, 1)(rng) < config.flip_probability)
-          flipHorizontally(image, mask, target, norm);
-        augment(image, mask, target, config, norm, rng);
-        images.push_back(image);
-        masks.push_back(mask);
-        targets.push_back(target);
-      }
-      const torch::Tensor logits = net->forward(torch::stack(images), torch::stack(masks));
-      const torch::Tensor loss = F::cross_entropy(logits, torch::stack(targets),
+      std::vector<std::size_t> picks;
+      for (std::size_t k = step * static_cast<std::size_t>(config.batch);
+           k < std::min(crops, (step + 1) * static_cast<std::size_t>(config.batch)); ++k)
+        picks.push_back(order[k]);
+      const Batch batch = drawBatch(train, picks, config, norm, rng);
+      const torch::Tensor logits = net->forward(batch.images, batch.masks);
+      const torch::Tensor loss = F::cross_entropy(logits, batch.targets,
                                                   F::CrossEntropyFuncOptions()
                                                       .ignore_index(kIgnore)
                                                       .label_smoothing(config.label_smoothing)
@@ -396,6 +410,17 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     EpochReport e;
     e.epoch = epoch;
     e.train_loss = loss_sum / static_cast<double>(steps);
+    // Its own random crops, so the training's draws (and weights) are the same without it.
+    std::mt19937_64 recalibration_rng(config.seed + static_cast<std::uint64_t>(epoch));
+    const int recalibration_batches = (config.batchnorm_crops + config.batch - 1) / config.batch;
+    recalibrateBatchNorm(*net, recalibration_batches, [&] {
+      std::vector<std::size_t> picks;
+      for (int b = 0; b < config.batch; ++b)
+        picks.push_back(
+            std::uniform_int_distribution<std::size_t>(0, train.size() - 1)(recalibration_rng));
+      const Batch batch = drawBatch(train, picks, config, norm, recalibration_rng);
+      net->forward(batch.images, batch.masks);
+    });
     if (!val.empty()) {
       const evaluation::Confusion c = validate(net, val, weights);
       e.val_iou = c.iou();

@@ -140,6 +140,30 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NE(other_intensity.err.find("was trained on scan_rank intensity"), std::string::npos)
       << other_intensity.err;
 
+  // Recomputing the batch normalizations' statistics after each epoch draws its own crops: the
+  // training's draws and weights stay as they are, so its losses are those of a run without it.
+  std::vector<std::string> short_run = train;
+  short_run[10] = "2";  // --epochs
+  short_run[12] = "1";  // --crops-per-scan
+  short_run.insert(short_run.end() - 1, "--no-resume");
+  std::vector<json> losses;
+  for (const char* crops : {"0", "30"}) {
+    std::vector<std::string> run_with = short_run;
+    run_with[16] = (tmp / (std::string("bn") + crops + ".pt")).string();  // --out
+    run_with.insert(run_with.end() - 1, {"--batchnorm-crops", crops});
+    losses.push_back(runJson(run_with)["epochs"]);
+  }
+  ASSERT_EQ(losses[0].size(), 2u);
+  ASSERT_EQ(losses[1].size(), 2u);
+  for (std::size_t e = 0; e < 2; ++e)
+    EXPECT_NEAR(losses[1][e]["train_loss"].get<double>(), losses[0][e]["train_loss"].get<double>(),
+                1e-4 * losses[0][e]["train_loss"].get<double>())
+        << "epoch " << e + 1;
+  std::vector<std::string> negative = short_run;
+  negative.insert(negative.end() - 1, {"--batchnorm-crops", "-1"});
+  EXPECT_NE(runCli(negative).err.find("batch normalization crops must not be negative"),
+            std::string::npos);
+
   // A model that does not fit is a clear error.
   test::writeText(tmp / "broken.pt", "xx");
   const auto broken = runCli(

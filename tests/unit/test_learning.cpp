@@ -1,9 +1,11 @@
 // 3D-MiniNet: module shapes, parameter counts, input encoding, flips, model files.
 #include <filesystem>
 
+#include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
 
 #include "core/common/error.hpp"
+#include "core/learning/batchnorm_statistics.hpp"
 #include "core/learning/mininet.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
@@ -345,6 +347,48 @@ TEST(Trainer, WarmUpRisesLinearlyOverItsEpochsThenFollowsTheCosine) {
                    learning::learningRateAt(config, 5));
   config.warmup_epochs = 0.0;
   EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 1, 0, steps), 1e-3);
+}
+
+TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
+  torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
+                            torch::nn::BatchNorm2d(2));
+  auto* norm = net[1]->as<torch::nn::BatchNorm2dImpl>();
+  net->eval();
+  const torch::Tensor weights_before = net[0]->as<torch::nn::Conv2dImpl>()->weight.clone();
+  torch::manual_seed(3);
+  std::vector<torch::Tensor> batches;
+  for (int b = 0; b < 5; ++b) batches.push_back(torch::randn({3, 1, 4, 8}) * (b + 1) + 2.0 * b);
+  std::size_t next = 0;
+  at::Generator generator = at::detail::getDefaultCPUGenerator();
+  const torch::Tensor generator_state = generator.get_state();
+  const torch::Tensor drawn_next = torch::rand({4});
+  generator.set_state(generator_state);
+  recalibrateBatchNorm(*net, 5, [&] { net->forward(batches[next++] + 0.0 * torch::rand({1})); });
+  ASSERT_EQ(next, 5u);
+  // What the batches drew from torch's generator is not missing from the draws that follow.
+  EXPECT_TRUE(torch::equal(torch::rand({4}), drawn_next));
+  // The mean and the unbiased variance of each batch's features, averaged with equal weights.
+  torch::Tensor mean = torch::zeros({2}), variance = torch::zeros({2});
+  {
+    torch::NoGradGuard no_gradients;
+    for (const auto& batch : batches) {
+      const torch::Tensor features = net[0]->as<torch::nn::Conv2dImpl>()->forward(batch);
+      mean += features.mean({0, 2, 3}) / 5.0;
+      variance += features.transpose(0, 1).reshape({2, -1}).var(1) / 5.0;
+    }
+  }
+  EXPECT_TRUE(torch::allclose(norm->running_mean, mean, 1e-5, 1e-5)) << norm->running_mean;
+  EXPECT_TRUE(torch::allclose(norm->running_var, variance, 1e-4, 1e-5)) << norm->running_var;
+  // With libtorch's moving average (momentum 0.1) the last batches would weigh most.
+  EXPECT_EQ(norm->options.momentum(), c10::optional<double>(0.1));
+  EXPECT_FALSE(net->is_training());
+  EXPECT_TRUE(torch::equal(net[0]->as<torch::nn::Conv2dImpl>()->weight, weights_before));
+  // A forward pass that fails leaves the momentum and the mode as they were.
+  net->train();
+  EXPECT_THROW(recalibrateBatchNorm(*net, 2, [] { throw std::runtime_error("stop"); }),
+               std::runtime_error);
+  EXPECT_EQ(norm->options.momentum(), c10::optional<double>(0.1));
+  EXPECT_TRUE(net->is_training());
 }
 
 TEST(Predictor, LabelsEveryPointWithAProbability) {
