@@ -6,9 +6,8 @@
 // epoch the moving class is validated on held-out scans by eval's protocol (the points of a
 // range window, pooled IoU); a checkpoint after each epoch makes an interrupted run resumable. The
 // learning rate falls along a cosine to a fraction of its start by the last epoch, so the last
-// epoch's weights are not one noisy step of many; and before each validation the batch
-// normalizations' statistics are averaged over fresh training crops, so they are not those of
-// the last few batches either.
+// epoch's weights are not one noisy step of many; for short runs the batch normalizations'
+// statistics can be averaged over fresh training crops before each validation instead.
 #include <functional>
 #include <optional>
 #include <string>
@@ -63,8 +62,10 @@ struct TrainConfig {
   double pixel_dropout = 0.1;
   /// After each epoch, before it is validated and saved, the batch normalizations' statistics are
   /// averaged over this many fresh training crops (see batchnorm_statistics.hpp) instead of being
-  /// the last few batches' moving average. 0: the moving average, as libtorch keeps it.
-  int batchnorm_crops = 96;
+  /// the last few batches' moving average. 0: the moving average, as libtorch keeps it. Measured:
+  /// it helps runs of a few dozen steps (a moving average that still remembers its start); over
+  /// the starter recipe's 28 epochs of 300 steps the models scored 0.00-0.03 lower with it.
+  int batchnorm_crops = 0;
   int threads = 0;  ///< 0: all cores
   std::uint64_t seed = 1;
   bool resume = true;               ///< continue from `<model>.checkpoint` when it matches
