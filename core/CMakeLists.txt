@@ -112,6 +112,7 @@ add_library(dynalabel_learning STATIC
   learning/model_file.cpp
   learning/trainer.cpp
   learning/batchnorm_statistics.cpp
+  learning/weight_average.cpp
   learning/predictor.cpp
   learning/starter_model.cpp
 )

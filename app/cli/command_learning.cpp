@@ -88,7 +88,11 @@ void addTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--batchnorm-crops", opt->config.batchnorm_crops,
                   "Training crops the batch normalizations' statistics are averaged over after "
-                  "each epoch (0: their moving average)")
+                  "each epoch, rounded up to whole batches (0: their moving average)")
+      ->capture_default_str();
+  cmd->add_option("--average-last-epochs", opt->config.average_last_epochs,
+                  "Write the mean of the weights after each of the last this many epochs, its "
+                  "batch normalizations' statistics recomputed (0: the last epoch's weights)")
       ->capture_default_str();
   cmd->add_option("--max-train-scans", opt->config.max_train_scans,
                   "Use at most this many training scans (0: all)");
@@ -115,16 +119,17 @@ void addTrainCommand(CLI::App& app) {
                                                            : parseIds(opt->val_sets, "--val-sets"),
                                      opt->config, opt->out, progress.context());
     }
-    const nlohmann::json result = {{"model", opt->out},
-                                   {"variant", opt->variant},
-                                   {"residual_offsets", opt->config.residual_offsets},
-                                   {"parameters", report.parameters},
-                                   {"train_scans", report.train_scans},
-                                   {"val_scans", report.val_scans},
-                                   {"resumed_from_epoch", report.resumed_from_epoch},
-                                   {"trivial_val_iou", report.trivial_val_iou},
-                                   {"seconds", report.seconds},
-                                   {"epochs", learning::epochsToJson(report.epochs)}};
+    nlohmann::json result = {{"model", opt->out},
+                             {"variant", opt->variant},
+                             {"residual_offsets", opt->config.residual_offsets},
+                             {"parameters", report.parameters},
+                             {"train_scans", report.train_scans},
+                             {"val_scans", report.val_scans},
+                             {"resumed_from_epoch", report.resumed_from_epoch},
+                             {"trivial_val_iou", report.trivial_val_iou},
+                             {"seconds", report.seconds},
+                             {"epochs", learning::epochsToJson(report.epochs)}};
+    if (report.average.epochs > 0) result["average"] = learning::averageToJson(report.average);
     if (opt->json) {
       printJson(result);
       return;
@@ -134,6 +139,9 @@ void addTrainCommand(CLI::App& app) {
     for (const auto& e : report.epochs)
       std::cerr << "  epoch " << e.epoch << ": loss " << e.train_loss << ", validation IoU "
                 << e.val_iou << " after " << e.elapsed_seconds / 60.0 << " min\n";
+    if (report.average.epochs > 0)
+      std::cerr << "  written: the mean of the last " << report.average.epochs
+                << " epochs' weights, validation IoU " << report.average.val_iou << "\n";
   });
 }
 

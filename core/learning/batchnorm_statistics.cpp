@@ -40,13 +40,18 @@ class RestoreOnExit {
 
 }  // namespace
 
-void recalibrateBatchNorm(torch::nn::Module& net, int batches,
+void recalibrateBatchNorm(torch::nn::Module& net, int batches, std::uint64_t seed,
                           const std::function<void()>& forward_batch) {
   std::vector<torch::nn::BatchNorm2dImpl*> norms;
   for (const auto& module : net.modules(/*include_self=*/false))
     if (auto* norm = module->as<torch::nn::BatchNorm2dImpl>()) norms.push_back(norm);
   if (norms.empty() || batches <= 0) return;
   RestoreOnExit restore(net, norms);
+  {
+    at::Generator generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    generator.set_current_seed(seed);
+  }
   for (auto* norm : norms) {
     norm->options.momentum(c10::nullopt);  // libtorch then averages the batches cumulatively
     norm->reset_running_stats();

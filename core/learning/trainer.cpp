@@ -16,6 +16,7 @@
 #include "core/learning/batchnorm_statistics.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
+#include "core/learning/weight_average.hpp"
 
 namespace dynalabel::learning {
 namespace F = torch::nn::functional;
@@ -124,6 +125,7 @@ nlohmann::json TrainConfig::toJson() const {
           {"scale_jitter", scale_jitter},
           {"pixel_dropout", pixel_dropout},
           {"batchnorm_crops", batchnorm_crops},
+          {"average_last_epochs", average_last_epochs},
           {"seed", seed},
           {"max_train_scans", max_train_scans},
           {"class_weighting", class_weighting},
@@ -237,6 +239,13 @@ Batch drawBatch(const std::vector<Sample>& train, const std::vector<std::size_t>
 
 }  // namespace
 
+nlohmann::json averageToJson(const AverageReport& average) {
+  return {{"epochs", average.epochs},
+          {"val_iou", average.val_iou},
+          {"val_precision", average.val_precision},
+          {"val_recall", average.val_recall}};
+}
+
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& e : epochs)
@@ -263,6 +272,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   if (!(config.final_learning_rate_fraction > 0.0 && config.final_learning_rate_fraction <= 1.0))
     fail("the final learning rate fraction must be in (0, 1]");
   if (config.batchnorm_crops < 0) fail("the batch normalization crops must not be negative");
+  if (config.average_last_epochs < 0 || config.average_last_epochs > config.epochs)
+    fail("the epochs to average must be between 0 and the number of epochs");
   if (!(config.warmup_epochs >= 0.0) || config.warmup_epochs > config.epochs)
     fail("the warm-up must be between 0 and the number of epochs");
   // Read the starting model first: a wrong file fails before minutes of loading scans.
@@ -324,6 +335,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.parameters = net->parameterCount();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
   const std::string checkpoint = out_model + ".checkpoint";
+  WeightAverage average;
   int first_epoch = 1;
   if (config.resume && std::filesystem::exists(checkpoint)) {
     try {
@@ -339,6 +351,12 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
         c10::IValue epoch;
         archive.read("epoch", epoch);
         first_epoch = static_cast<int>(epoch.toInt()) + 1;
+        // Kept only where it covers this run's last epochs so far: the epoch count may have
+        // changed since, and with it which epochs are the last.
+        average.load(archive, "average", *net);
+        const int averaged_so_far = std::clamp(
+            first_epoch - 1 - (config.epochs - config.average_last_epochs), 0, first_epoch - 1);
+        if (average.count() != averaged_so_far) average = WeightAverage();
         report.resumed_from_epoch = first_epoch - 1;
         // The epochs before the interruption (older checkpoints carry none).
         c10::IValue history;
@@ -348,6 +366,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       }
     } catch (const std::exception&) {
       first_epoch = 1;  // an unreadable checkpoint: start over
+      average = WeightAverage();
     }
   }
   // A trivial predictor for comparison: everything moving.
@@ -377,6 +396,21 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       train.size() * static_cast<std::size_t>(std::max(1, config.crops_per_scan));
   const std::size_t steps =
       (crops + static_cast<std::size_t>(config.batch) - 1) / static_cast<std::size_t>(config.batch);
+  // The batch normalizations' statistics over `batches` fresh batches, drawn with random
+  // generators of their own: the training's draws (and weights) are those of a run without it,
+  // and a resumed run computes the same statistics.
+  const auto recalibrate = [&](int batches, std::uint64_t seed) {
+    std::mt19937_64 recalibration_rng(seed);
+    recalibrateBatchNorm(*net, batches, seed, [&] {
+      context.throwIfCancelled();
+      std::vector<std::size_t> picks;
+      for (int b = 0; b < config.batch; ++b)
+        picks.push_back(
+            std::uniform_int_distribution<std::size_t>(0, train.size() - 1)(recalibration_rng));
+      const Batch batch = drawBatch(train, picks, config, norm, recalibration_rng);
+      net->forward(batch.images, batch.masks);
+    });
+  };
   for (int epoch = first_epoch; epoch <= config.epochs; ++epoch) {
     const auto epoch_start = std::chrono::steady_clock::now();
     std::vector<std::size_t> order(crops);
@@ -410,17 +444,10 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     EpochReport e;
     e.epoch = epoch;
     e.train_loss = loss_sum / static_cast<double>(steps);
-    // Its own random crops, so the training's draws (and weights) are the same without it.
-    std::mt19937_64 recalibration_rng(config.seed + static_cast<std::uint64_t>(epoch));
-    const int recalibration_batches = (config.batchnorm_crops + config.batch - 1) / config.batch;
-    recalibrateBatchNorm(*net, recalibration_batches, [&] {
-      std::vector<std::size_t> picks;
-      for (int b = 0; b < config.batch; ++b)
-        picks.push_back(
-            std::uniform_int_distribution<std::size_t>(0, train.size() - 1)(recalibration_rng));
-      const Batch batch = drawBatch(train, picks, config, norm, recalibration_rng);
-      net->forward(batch.images, batch.masks);
-    });
+    if (epoch > config.epochs - config.average_last_epochs) average.add(*net);
+    if (config.batchnorm_crops > 0)  // whole batches: the crops rounded up to a multiple
+      recalibrate((config.batchnorm_crops + config.batch - 1) / config.batch,
+                  config.seed + static_cast<std::uint64_t>(epoch));
     if (!val.empty()) {
       const evaluation::Confusion c = validate(net, val, weights);
       e.val_iou = c.iou();
@@ -446,8 +473,22 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     archive.write("config", c10::IValue(config.toJson().dump()));
     archive.write("epoch", c10::IValue(static_cast<std::int64_t>(epoch)));
     archive.write("history", c10::IValue(epochsToJson(report.epochs).dump()));
+    average.save(archive, "average");
     archive.save_to(checkpoint + ".tmp");
     std::filesystem::rename(checkpoint + ".tmp", checkpoint);
+  }
+  if (average.count() > 0) {
+    // The mean weights with statistics of their own, over as many crops as an epoch has.
+    average.copyTo(*net);
+    recalibrate(static_cast<int>(steps),
+                config.seed + static_cast<std::uint64_t>(config.epochs) + 1);
+    report.average.epochs = static_cast<int>(average.count());
+    if (!val.empty()) {
+      const evaluation::Confusion c = validate(net, val, weights);
+      report.average.val_iou = c.iou();
+      report.average.val_precision = c.precision();
+      report.average.val_recall = c.recall();
+    }
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -467,6 +508,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                         {"parameters", report.parameters},
                         {"seconds", report.seconds},
                         {"trivial_val_iou", report.trivial_val_iou}});
+  if (report.average.epochs > 0) info.training["average"] = averageToJson(report.average);
   saveModel(out_model, net, info);
   report.model_training = info.training.dump();
   return report;

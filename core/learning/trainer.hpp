@@ -6,8 +6,9 @@
 // epoch the moving class is validated on held-out scans by eval's protocol (the points of a
 // range window, pooled IoU); a checkpoint after each epoch makes an interrupted run resumable. The
 // learning rate falls along a cosine to a fraction of its start by the last epoch, so the last
-// epoch's weights are not one noisy step of many; for short runs the batch normalizations'
-// statistics can be averaged over fresh training crops before each validation instead.
+// epoch's weights are not one noisy step of many; the weights of the last epochs can also be
+// averaged. For short runs the batch normalizations' statistics can be averaged over fresh
+// training crops before each validation.
 #include <functional>
 #include <optional>
 #include <string>
@@ -66,6 +67,10 @@ struct TrainConfig {
   /// it helps runs of a few dozen steps (a moving average that still remembers its start); over
   /// the starter recipe's 28 epochs of 300 steps the models scored 0.00-0.03 lower with it.
   int batchnorm_crops = 0;
+  /// The model written is the mean of the weights after each of the last this many epochs (see
+  /// weight_average.hpp), its batch normalizations' statistics recomputed over an epoch's worth of
+  /// fresh crops; 0: the last epoch's weights.
+  int average_last_epochs = 0;
   int threads = 0;  ///< 0: all cores
   std::uint64_t seed = 1;
   bool resume = true;               ///< continue from `<model>.checkpoint` when it matches
@@ -87,6 +92,12 @@ struct EpochReport {
   double elapsed_seconds = 0.0;  ///< since the run started (loading included): the learning curve
 };
 
+/// The model of averaged weights, validated like an epoch.
+struct AverageReport {
+  int epochs = 0;  ///< 0: no average was taken
+  double val_iou = 0.0, val_precision = 0.0, val_recall = 0.0;
+};
+
 /// The progress stage reported once per epoch, its message the epoch's summary.
 inline constexpr const char* kEpochStage = "epoch done";
 
@@ -97,6 +108,7 @@ struct TrainReport {
   double seconds = 0.0;
   int resumed_from_epoch = 0;
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
+  AverageReport average;         ///< what was written when weights were averaged
   std::string model_training;    ///< what the model file records of its training (JSON)
 };
 
@@ -119,6 +131,9 @@ struct ScanSource {
 /// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds,
 /// elapsed_seconds.
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
+
+/// epochs, val_iou, val_precision, val_recall.
+nlohmann::json averageToJson(const AverageReport& average);
 
 /// The learning rate of `epoch` (1-based) of `config.epochs`: cosine from `learning_rate` down to
 /// `learning_rate * final_learning_rate_fraction` at the last epoch.

@@ -164,6 +164,43 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NE(runCli(negative).err.find("batch normalization crops must not be negative"),
             std::string::npos);
 
+  // Averaging the last epochs' weights does not change the training either; the model written
+  // is the average, validated once more, and a resumed run finds the same average in its
+  // checkpoint.
+  std::vector<std::string> averaged = train;
+  averaged[10] = "2";                             // --epochs
+  averaged[12] = "1";                             // --crops-per-scan
+  averaged[16] = (tmp / "averaged.pt").string();  // --out
+  averaged.insert(averaged.end() - 1, {"--average-last-epochs", "2"});
+  const json average_run = runJson(averaged);
+  ASSERT_EQ(average_run["epochs"].size(), 2u);
+  for (std::size_t e = 0; e < 2; ++e)
+    EXPECT_NEAR(average_run["epochs"][e]["train_loss"].get<double>(),
+                losses[0][e]["train_loss"].get<double>(),
+                1e-4 * losses[0][e]["train_loss"].get<double>());
+  ASSERT_TRUE(average_run.contains("average")) << average_run.dump();
+  EXPECT_EQ(average_run["average"]["epochs"], 2);
+  const double average_iou = average_run["average"]["val_iou"].get<double>();
+  EXPECT_GE(average_iou, 0.0);
+  EXPECT_LE(average_iou, 1.0);
+  // The file written is the averaged model: eval of its labels is the average's validation.
+  const json average_labels =
+      runJson({"infer", "--project", project, "--model", averaged[16], "--sequence",
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+  const json average_eval =
+      runJson({"eval", "--project", project, "--pred-set",
+               std::to_string(average_labels["label_set_id"].get<std::int64_t>()), "--gt-set",
+               truth, "--json"});
+  EXPECT_NEAR(average_eval["pooled_iou"].get<double>(), average_iou, 0.01);
+  const json resumed_average = runJson(averaged);
+  EXPECT_EQ(resumed_average["resumed_from_epoch"], 2);
+  EXPECT_EQ(resumed_average["average"]["epochs"], 2);
+  EXPECT_NEAR(resumed_average["average"]["val_iou"].get<double>(), average_iou, 1e-9);
+  std::vector<std::string> too_many = short_run;
+  too_many.insert(too_many.end() - 1, {"--average-last-epochs", "3"});
+  EXPECT_NE(runCli(too_many).err.find("epochs to average must be between 0 and the number"),
+            std::string::npos);
+
   // A model that does not fit is a clear error.
   test::writeText(tmp / "broken.pt", "xx");
   const auto broken = runCli(

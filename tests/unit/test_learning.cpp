@@ -1,5 +1,6 @@
 // 3D-MiniNet: module shapes, parameter counts, input encoding, flips, model files.
 #include <filesystem>
+#include <sstream>
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
 #include "core/learning/trainer.hpp"
+#include "core/learning/weight_average.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace dynalabel::learning {
@@ -363,7 +365,8 @@ TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
   const torch::Tensor generator_state = generator.get_state();
   const torch::Tensor drawn_next = torch::rand({4});
   generator.set_state(generator_state);
-  recalibrateBatchNorm(*net, 5, [&] { net->forward(batches[next++] + 0.0 * torch::rand({1})); });
+  recalibrateBatchNorm(*net, 5, 11,
+                       [&] { net->forward(batches[next++] + 0.0 * torch::rand({1})); });
   ASSERT_EQ(next, 5u);
   // What the batches drew from torch's generator is not missing from the draws that follow.
   EXPECT_TRUE(torch::equal(torch::rand({4}), drawn_next));
@@ -385,10 +388,72 @@ TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
   EXPECT_TRUE(torch::equal(net[0]->as<torch::nn::Conv2dImpl>()->weight, weights_before));
   // A forward pass that fails leaves the momentum and the mode as they were.
   net->train();
-  EXPECT_THROW(recalibrateBatchNorm(*net, 2, [] { throw std::runtime_error("stop"); }),
+  EXPECT_THROW(recalibrateBatchNorm(*net, 2, 11, [] { throw std::runtime_error("stop"); }),
                std::runtime_error);
   EXPECT_EQ(norm->options.momentum(), c10::optional<double>(0.1));
   EXPECT_TRUE(net->is_training());
+  // Batches drawn from torch's generator give the same statistics for the same seed, whatever
+  // was drawn before (a resumed training has drawn nothing), and others for another seed.
+  const auto statistics = [&](std::uint64_t seed) {
+    recalibrateBatchNorm(*net, 3, seed, [&] { net->forward(torch::rand({3, 1, 4, 8})); });
+    return norm->running_mean.clone();
+  };
+  const torch::Tensor first = statistics(5);
+  torch::rand({100});
+  EXPECT_TRUE(torch::equal(statistics(5), first));
+  EXPECT_FALSE(torch::equal(statistics(6), first));
+}
+
+TEST(WeightAverage, IsTheMeanOfTheAddedWeightsAndSurvivesACheckpoint) {
+  const auto network = [](float value) {
+    torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
+                              torch::nn::BatchNorm2d(2));
+    torch::NoGradGuard no_gradients;
+    for (auto& p : net->parameters()) p.fill_(value);
+    for (auto& b : net->buffers()) b.fill_(value);
+    return net;
+  };
+  WeightAverage average;
+  EXPECT_EQ(average.count(), 0);
+  for (float value : {1.0f, 2.0f, 6.0f}) average.add(*network(value));
+  EXPECT_EQ(average.count(), 3);
+  torch::nn::Sequential target = network(-1.0f);
+  average.copyTo(*target);
+  for (const auto& p : target->parameters())
+    EXPECT_TRUE(torch::allclose(p, torch::full_like(p, 3.0f))) << p;
+  // The batch normalizations' statistics are not weights: they are recomputed, not averaged.
+  auto* norm = target[1]->as<torch::nn::BatchNorm2dImpl>();
+  EXPECT_TRUE(torch::equal(norm->running_mean, torch::full({2}, -1.0f)));
+
+  // A resumed training goes on adding to the mean it left off with.
+  torch::serialize::OutputArchive out;
+  average.save(out, "average");
+  std::stringstream stored;
+  out.save_to(stored);
+  torch::serialize::InputArchive in;
+  in.load_from(stored);
+  WeightAverage resumed;
+  ASSERT_TRUE(resumed.load(in, "average", *target));
+  EXPECT_EQ(resumed.count(), 3);
+  resumed.add(*network(7.0f));
+  resumed.copyTo(*target);
+  for (const auto& p : target->parameters())
+    EXPECT_TRUE(torch::allclose(p, torch::full_like(p, 4.0f))) << p;
+  // A checkpoint without an average (written before any epoch was averaged, or by an older
+  // version) gives none; a network of another shape is refused.
+  torch::serialize::OutputArchive none;
+  none.write("epoch", c10::IValue(std::int64_t{1}));
+  std::stringstream empty;
+  none.save_to(empty);
+  torch::serialize::InputArchive without;
+  without.load_from(empty);
+  EXPECT_FALSE(resumed.load(without, "average", *target));
+  EXPECT_EQ(resumed.count(), 0);
+  WeightAverage other;
+  other.add(*network(1.0f));
+  torch::nn::Sequential wider(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 3, 1)));
+  EXPECT_THROW(other.copyTo(*wider), std::invalid_argument);
+  EXPECT_THROW(other.add(*wider), std::invalid_argument);
 }
 
 TEST(Predictor, LabelsEveryPointWithAProbability) {
