@@ -69,7 +69,9 @@ struct TrainConfig {
   int batchnorm_crops = 0;
   /// The model written is the mean of the weights after each of the last this many epochs (see
   /// weight_average.hpp), its batch normalizations' statistics recomputed over an epoch's worth of
-  /// fresh crops; 0: the last epoch's weights.
+  /// fresh crops; 0: the last epoch's weights. Measured over the starter recipe (7 of 28): the
+  /// mean validated in the middle of its epochs, not above them, and scored within 0.015 of the
+  /// last epoch's weights on held-out sequences.
   int average_last_epochs = 0;
   int threads = 0;  ///< 0: all cores
   std::uint64_t seed = 1;

@@ -1,10 +1,10 @@
 #pragma once
 // The mean of a network's weights over the last epochs of a training ("stochastic weight
 // averaging", Izmailov et al. 2018). Late in a training the weights still move from one side of a
-// wide minimum to another with each epoch's last batches; their mean lies nearer its middle and
-// scores like the better epochs rather than like whichever epoch came last. The batch
-// normalizations' statistics belong to no epoch's weights then and must be recomputed for the
-// mean (batchnorm_statistics.hpp).
+// wide minimum to another with each epoch's last batches; their mean lies nearer its middle, so
+// the model written does not depend on which epoch came last. The batch normalizations'
+// statistics belong to no epoch's weights then and must be recomputed for the mean
+// (batchnorm_statistics.hpp).
 #include <cstdint>
 #include <string>
 #include <vector>
