@@ -36,7 +36,7 @@ void addTrainCommand(CLI::App& app) {
     learning::TrainConfig config;
     // The options that name a setting start from the core's defaults, not a second copy of them.
     std::string project, train_sets, val_sets, variant = learning::toString(config.variant), out,
-                                               intensity = learning::toString(config.intensity);
+                                               intensity;  // empty: see TrainConfig::intensity
     bool json = false, no_resume = false;
   };
   auto opt = std::make_shared<Options>();
@@ -70,8 +70,9 @@ void addTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--intensity", opt->intensity,
                   "How intensity is fed: scan-rank (each return's rank in its scan: any sensor's "
-                  "units) or raw (one sensor's calibrated values)")
-      ->capture_default_str();
+                  "units), raw (one sensor's calibrated values) or none (not at all: for "
+                  "training on simulated scans, whose reflectances are made up). Default: "
+                  "scan-rank, or the starting model's with --init-from");
   cmd->add_option("--residual-scans", opt->config.residual_offsets,
                   "Compare each scan with the scans this many before it, one range residual "
                   "channel each (comma separated, e.g. 1,2,3; the sequences need poses). Tells "
@@ -104,7 +105,8 @@ void addTrainCommand(CLI::App& app) {
   cmd->callback([opt] {
     opt->config.variant = learning::parseVariant(opt->variant);
     opt->config.resume = !opt->no_resume;
-    opt->config.intensity = learning::parseIntensityEncoding(opt->intensity);
+    if (!opt->intensity.empty())
+      opt->config.intensity = learning::parseIntensityEncoding(opt->intensity);
     if (!opt->config.init_from.empty())
       opt->config.init_from = learning::resolveModel(opt->config.init_from, executableDir(),
                                                      !opt->config.residual_offsets.empty());
@@ -122,6 +124,7 @@ void addTrainCommand(CLI::App& app) {
     nlohmann::json result = {{"model", opt->out},
                              {"variant", opt->variant},
                              {"residual_offsets", opt->config.residual_offsets},
+                             {"intensity", learning::toString(report.intensity)},
                              {"parameters", report.parameters},
                              {"train_scans", report.train_scans},
                              {"val_scans", report.val_scans},

@@ -10,8 +10,11 @@ namespace dynalabel::learning {
 /// gains, so a network that learnt raw values sees another sensor's scans as all dark or all
 /// bright. `ScanRank` feeds each return's rank among the scan's returns (0 dimmest, 1 brightest,
 /// ties share their mean rank): the same for any unit, gain or monotonic calibration. `Raw` is
-/// what models before it were trained on (their files name no encoding).
-enum class IntensityEncoding { Raw, ScanRank };
+/// what models before it were trained on (their files name no encoding). `None` feeds 0 for every
+/// return, for models trained on simulated scans: a simulator's reflectances are made up (a
+/// ground of one dim material, people of a few), and what a network learns from their ranks does
+/// not hold on real scans (one trained on them called most of a real KITTI clip's road moving).
+enum class IntensityEncoding { Raw, ScanRank, None };
 std::string toString(IntensityEncoding encoding);
 IntensityEncoding parseIntensityEncoding(const std::string& name);
 

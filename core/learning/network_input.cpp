@@ -37,13 +37,22 @@ Normalization Normalization::fromJson(const nlohmann::json& j) {
 }
 
 std::string toString(IntensityEncoding encoding) {
-  return encoding == IntensityEncoding::ScanRank ? "scan_rank" : "raw";
+  switch (encoding) {
+    case IntensityEncoding::ScanRank:
+      return "scan_rank";
+    case IntensityEncoding::None:
+      return "none";
+    case IntensityEncoding::Raw:
+      break;
+  }
+  return "raw";
 }
 
 IntensityEncoding parseIntensityEncoding(const std::string& name) {
   if (name == "scan_rank" || name == "scan-rank") return IntensityEncoding::ScanRank;
   if (name == "raw") return IntensityEncoding::Raw;
-  fail("unknown intensity encoding '" + name + "' (raw or scan-rank)");
+  if (name == "none") return IntensityEncoding::None;
+  fail("unknown intensity encoding '" + name + "' (scan-rank, raw or none)");
 }
 
 namespace {
@@ -111,9 +120,13 @@ NetworkInput makeInput(const Scan& scan, int rows, int cols, IntensityEncoding i
       const std::int32_t i = in.pixels.index(r, c);
       if (i == RangeImage::kEmpty) continue;
       const auto k = static_cast<std::size_t>(i);
+      float shown_intensity = 0.0f;  // IntensityEncoding::None
+      if (intensity == IntensityEncoding::ScanRank)
+        shown_intensity = ranks[k];
+      else if (intensity == IntensityEncoding::Raw)
+        shown_intensity = scan.intensity[k];
       const float values[kScanChannels] = {scan.xyz[k].x(), scan.xyz[k].y(), scan.xyz[k].z(),
-                                           ranks.empty() ? scan.intensity[k] : ranks[k],
-                                           in.pixels.range(r, c)};
+                                           shown_intensity, in.pixels.range(r, c)};
       for (int ch = 0; ch < channels; ++ch) {
         const float v = ch < kScanChannels ? values[ch] : residuals[ch - kScanChannels][k];
         image[ch][r][c] =

@@ -61,7 +61,7 @@ std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& con
            " residual channels; the training compares each scan with " +
            std::to_string(config.residual_offsets.size()) + " earlier ones");
     NetworkInput in =
-        makeInput(s->scan, source.rows, source.columns, config.intensity, nullptr, s->residuals);
+        makeInput(s->scan, source.rows, source.columns, *config.intensity, nullptr, s->residuals);
     torch::Tensor target = makeTarget(s->labels, in.pixels);
     target.masked_fill_(target == kIgnore, -1);
     out.push_back({in.image, in.mask, target.to(torch::kChar), {}, {}});
@@ -119,7 +119,7 @@ nlohmann::json TrainConfig::toJson() const {
           {"crops_per_scan", crops_per_scan},
           {"label_smoothing", label_smoothing},
           {"flip_probability", flip_probability},
-          {"intensity", toString(intensity)},
+          {"intensity", toString(intensity.value_or(IntensityEncoding::ScanRank))},
           {"residual_offsets", residual_offsets},
           {"height_jitter_m", height_jitter_m},
           {"scale_jitter", scale_jitter},
@@ -260,8 +260,9 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
 }
 
 TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_source,
-                       const TrainConfig& config, const std::string& out_model,
+                       const TrainConfig& requested, const std::string& out_model,
                        const nlohmann::json& provenance, const jobs::JobContext& context) {
+  TrainConfig config = requested;  // with the intensity encoding settled below
   if (train_source.size == 0) fail("no scans to train on");
   if (val_source.size > 0 &&
       (val_source.rows != train_source.rows || val_source.columns != train_source.columns))
@@ -285,7 +286,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       failInFile(config.init_from, "is a '" + toString(init_info.variant) +
                                        "' model; the training is for '" + toString(config.variant) +
                                        "'");
-    if (init_info.intensity != config.intensity)
+    if (requested.intensity && *requested.intensity != init_info.intensity)
       failInFile(config.init_from, "was trained on " + toString(init_info.intensity) +
                                        " intensity; fine-tuning it needs the same (--intensity " +
                                        toString(init_info.intensity) + ")");
@@ -295,12 +296,15 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                                        " earlier ones at other offsets; fine-tuning it needs the "
                                        "same residual offsets");
   }
+  if (!config.intensity)
+    config.intensity = init_net ? init_info.intensity : IntensityEncoding::ScanRank;
   checkResidualOffsets(config.residual_offsets);
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));
   torch::manual_seed(config.seed);
   const auto start = std::chrono::steady_clock::now();
   TrainReport report;
+  report.intensity = *config.intensity;
   const int rows = train_source.rows, cols = train_source.columns;
   evaluation::EvalOptions protocol;
   protocol.min_range_m = config.val_min_range_m;
@@ -497,7 +501,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   info.rows = rows;
   info.columns = cols;
   info.normalization = norm;
-  info.intensity = config.intensity;
+  info.intensity = *config.intensity;
   info.residual_offsets = config.residual_offsets;
   info.class_weights = weights;
   info.training = provenance.is_object() ? provenance : nlohmann::json::object();

@@ -49,8 +49,10 @@ struct TrainConfig {
   /// 3D-MiniNet and RangeNet++ trainings do for rare classes.
   bool class_weighting = true;
   double flip_probability = 0.5;
-  /// How intensity is fed (see IntensityEncoding); fine-tuning must use the starting model's.
-  IntensityEncoding intensity = IntensityEncoding::ScanRank;
+  /// How intensity is fed (see IntensityEncoding). Unset: as the starting model was fed it when
+  /// fine-tuning (a starter trained on simulated scans feeds none), else as scan ranks. Fine-tuning
+  /// refuses another encoding than the starting model's.
+  std::optional<IntensityEncoding> intensity;
   /// Each scan is compared with the scans this many before it, one range residual channel each
   /// (see range_residual.hpp); empty: the network sees each scan alone, as the paper's does.
   /// The scan sources must supply the residuals; fine-tuning must use the starting model's.
@@ -110,8 +112,9 @@ struct TrainReport {
   double seconds = 0.0;
   int resumed_from_epoch = 0;
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
-  AverageReport average;         ///< what was written when weights were averaged
-  std::string model_training;    ///< what the model file records of its training (JSON)
+  IntensityEncoding intensity = IntensityEncoding::ScanRank;  ///< as the training fed it
+  AverageReport average;       ///< what was written when weights were averaged
+  std::string model_training;  ///< what the model file records of its training (JSON)
 };
 
 /// A scan and its labels to learn from or validate on, with its residuals against the earlier

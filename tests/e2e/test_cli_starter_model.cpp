@@ -2,12 +2,13 @@
 // with earlier ones, models/starter-tiny-compare.pt, the outputs of scripts/train-starter-model):
 // small, found by `infer` without --model (the comparing one where the sequence has poses),
 // better than the trivial predictor on a simulated sequence their recipe never saw, and a start
-// for fine-tuning.
+// for fine-tuning that keeps their input encoding.
 #include <filesystem>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/learning/model_file.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace dynalabel {
@@ -78,6 +79,13 @@ TEST(StarterModel, ShipsSmallAndBeatsTheTrivialPredictorOnANewSequence) {
     if (compare) tune.insert(tune.end() - 1, {"--residual-scans", "1,3,5"});
     const json tuned = runJson(tune);
     EXPECT_EQ(tuned["epochs"].size(), 1u);
+    // Without --intensity the training feeds intensity as the starter was fed it.
+    learning::ModelInfo starter;
+    learning::loadModel((std::filesystem::path(DYNALABEL_SOURCE_DIR) / "models" /
+                         (compare ? "starter-tiny-compare.pt" : "starter-tiny.pt"))
+                            .string(),
+                        starter);
+    EXPECT_EQ(tuned["intensity"], learning::toString(starter.intensity));
   }
 }
 

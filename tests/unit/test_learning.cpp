@@ -165,6 +165,27 @@ TEST(NetworkInput, ScanRankIntensityIsTheSameForAnyUnitOrGainAndKeepsTheOrder) {
   EXPECT_THROW(parseIntensityEncoding("log"), Error);
 }
 
+TEST(NetworkInput, NoIntensityFeedsZeroWhateverTheReturnsSayAndKeepsTheOtherChannels) {
+  Scan s = smallScan();
+  for (std::size_t i = 0; i < s.size(); ++i) s.intensity[i] = static_cast<float>((i * 37) % 101);
+  Scan brighter = s;
+  for (auto& v : brighter.intensity) v = 1000.0f - v;  // another order of the materials
+  const NetworkInput none = makeInput(s, 16, 64, IntensityEncoding::None, nullptr);
+  const NetworkInput other = makeInput(brighter, 16, 64, IntensityEncoding::None, nullptr);
+  EXPECT_TRUE(torch::equal(none.image, other.image));
+  EXPECT_EQ(none.image[3].abs().max().item<float>(), 0.0f);
+  const NetworkInput raw = makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr);
+  EXPECT_TRUE(torch::equal(raw.image.narrow(0, 0, 3), none.image.narrow(0, 0, 3)));
+  EXPECT_TRUE(torch::equal(raw.image[4], none.image[4]));
+  EXPECT_TRUE(torch::equal(raw.mask, none.mask));  // the returns are still shown
+  // A constant channel normalizes to 0, not to a division by a zero deviation.
+  const Normalization n = estimateNormalization({none});
+  EXPECT_GT(n.std[3], 0.0f);
+  const NetworkInput normalized = makeInput(s, 16, 64, IntensityEncoding::None, &n);
+  EXPECT_EQ(normalized.image[3].abs().max().item<float>(), 0.0f);
+  EXPECT_EQ(parseIntensityEncoding(toString(IntensityEncoding::None)), IntensityEncoding::None);
+}
+
 /// The raw value of channel `ch` at a pixel of a normalized image.
 float rawAt(const torch::Tensor& image, const Normalization& n, int ch, int r, int c) {
   return image[ch][r][c].item<float>() * n.std[ch] + n.mean[ch];
