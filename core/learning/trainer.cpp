@@ -108,6 +108,12 @@ evaluation::Confusion validate(MiniNet3D& net, const std::vector<Sample>& sample
   return c;
 }
 
+/// The encoding a training feeds, also before it has read the starting model (a job's record).
+std::string intensityName(const TrainConfig& config) {
+  if (config.intensity) return toString(*config.intensity);
+  return config.init_from.empty() ? toString(IntensityEncoding::ScanRank) : "the starting model's";
+}
+
 }  // namespace
 
 nlohmann::json TrainConfig::toJson() const {
@@ -119,7 +125,7 @@ nlohmann::json TrainConfig::toJson() const {
           {"crops_per_scan", crops_per_scan},
           {"label_smoothing", label_smoothing},
           {"flip_probability", flip_probability},
-          {"intensity", toString(intensity.value_or(IntensityEncoding::ScanRank))},
+          {"intensity", intensityName(*this)},
           {"residual_offsets", residual_offsets},
           {"height_jitter_m", height_jitter_m},
           {"scale_jitter", scale_jitter},

@@ -372,6 +372,15 @@ TEST(Trainer, WarmUpRisesLinearlyOverItsEpochsThenFollowsTheCosine) {
   EXPECT_DOUBLE_EQ(learning::learningRateAt(config, 1, 0, steps), 1e-3);
 }
 
+TEST(Trainer, ARecordedConfigNamesTheIntensityEncodingEvenBeforeItIsSettled) {
+  learning::TrainConfig config;  // a fresh training feeds ranks
+  EXPECT_EQ(config.toJson()["intensity"], "scan_rank");
+  config.init_from = "starter.pt";  // a fine-tuning feeds what the starting model was fed
+  EXPECT_EQ(config.toJson()["intensity"], "the starting model's");
+  config.intensity = learning::IntensityEncoding::None;
+  EXPECT_EQ(config.toJson()["intensity"], "none");
+}
+
 TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
   torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
                             torch::nn::BatchNorm2d(2));
