@@ -253,10 +253,12 @@ void SemanticKittiWriter::writeScan(std::size_t index, const Scan& scan, const L
            std::to_string(scan.size()) + " points");
     writeFileAtomically(dir_ / "labels" / (name + ".label"), labels->data(), labels->size() * 4);
   }
+  const std::lock_guard<std::mutex> lock(poses_mutex_);
   poses_.push_back({index, {scan.stamp_ns, scan.pose}});
 }
 
 void SemanticKittiWriter::finish() {
+  const std::lock_guard<std::mutex> lock(poses_mutex_);
   std::sort(poses_.begin(), poses_.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Pose> poses;

@@ -4,6 +4,7 @@
 // point_info/*.bin (exact ring, column and time per point) and dynalabel.json (sensor name).
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ class SemanticKittiWriter {
   SemanticKittiWriter(std::filesystem::path dir, std::string sensor, Options options);
 
   /// Writes scan `index` (file name %06d). Labels are optional; their count must match.
+  /// Safe to call from several threads at once for different indices.
   void writeScan(std::size_t index, const Scan& scan, const Labels* labels);
   /// Writes poses.txt (identity calibration), times.txt, calib.txt and dynalabel.json for the
   /// scans written so far, in index order.
@@ -37,6 +39,7 @@ class SemanticKittiWriter {
   std::filesystem::path dir_;
   std::string sensor_;
   Options options_;
+  std::mutex poses_mutex_;  ///< guards poses_ (writeScan runs on worker threads)
   std::vector<std::pair<std::size_t, StampedPose>> poses_;
 };
 

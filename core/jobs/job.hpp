@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace dynalabel::jobs {
@@ -33,8 +34,11 @@ class JobContext {
   using ProgressCallback = std::function<void(const Progress&)>;
   JobContext() = default;
   JobContext(ProgressCallback on_progress, CancelToken cancel)
-      : on_progress_(std::move(on_progress)), cancel_(std::move(cancel)) {}
+      : on_progress_(std::move(on_progress)),
+        cancel_(std::move(cancel)),
+        progress_mutex_(std::make_shared<std::mutex>()) {}
 
+  /// May be called from several worker threads; the callback never runs twice at once.
   void report(const std::string& stage, std::size_t done, std::size_t total,
               const std::string& message = {}) const;
   bool cancelled() const { return cancel_.cancelled(); }
@@ -45,6 +49,7 @@ class JobContext {
  private:
   ProgressCallback on_progress_;
   CancelToken cancel_;
+  std::shared_ptr<std::mutex> progress_mutex_;  ///< shared by copies: one callback at a time
 };
 
 }  // namespace dynalabel::jobs

@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/file_util.hpp"
+#include "core/common/parallel.hpp"
 #include "core/io/kitti_files.hpp"
 #include "core/io/semantic_kitti.hpp"
 #include "core/scan/sequence.hpp"
@@ -68,6 +69,26 @@ TEST(SemanticKitti, RoundTripKeepsPointsLabelsPosesTimesAndImageCoordinates) {
   const auto labels = seq->readLabels(2);
   ASSERT_TRUE(labels);
   EXPECT_EQ((*labels)[3], label::make(251, 3));
+}
+
+// The simulator writes the scans of a batch from its worker threads at once.
+TEST(SemanticKitti, ScansWrittenFromSeveralThreadsAtOnceKeepEveryPoseInOrder) {
+  TempDir tmp;
+  const fs::path dir = tmp / "sequences" / "00";
+  constexpr std::size_t kScans = 600;
+  {
+    io::SemanticKittiWriter writer(dir, "os1-64", {});
+    parallelFor(kScans, 4, [&](std::size_t i) {
+      Scan s = test::makeTestScan(2, i);
+      s.pose = poseFromXyzRpy(static_cast<double>(i), 0.0, 0.0, 0.0, 0.0, 0.0);
+      writer.writeScan(i, s, nullptr);
+    });
+    writer.finish();
+  }
+  const auto seq = openSequence(dir.string());
+  ASSERT_EQ(seq->size(), kScans);
+  for (std::size_t i = 0; i < kScans; ++i)
+    ASSERT_DOUBLE_EQ(seq->readScan(i).pose.translation().x(), static_cast<double>(i)) << i;
 }
 
 TEST(SemanticKitti, TruncatedScanNamesFileAndOffset) {
