@@ -141,10 +141,10 @@ void addTrainCommand(CLI::App& app) {
               << report.train_scans << " training scans, " << report.seconds << " s\n";
     for (const auto& e : report.epochs)
       std::cerr << "  epoch " << e.epoch << ": loss " << e.train_loss << ", validation IoU "
-                << e.val_iou << " after " << e.elapsed_seconds / 60.0 << " min\n";
+                << e.val.iou << " after " << e.elapsed_seconds / 60.0 << " min\n";
     if (report.average.epochs > 0)
       std::cerr << "  written: the mean of the last " << report.average.epochs
-                << " epochs' weights, validation IoU " << report.average.val_iou << "\n";
+                << " epochs' weights, validation IoU " << report.average.val.iou << "\n";
   });
 }
 

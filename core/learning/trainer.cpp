@@ -111,7 +111,7 @@ evaluation::Confusion validate(MiniNet3D& net, const std::vector<Sample>& sample
 /// The encoding a training feeds, also before it has read the starting model (a job's record).
 std::string intensityName(const TrainConfig& config) {
   if (config.intensity) return toString(*config.intensity);
-  return config.init_from.empty() ? toString(IntensityEncoding::ScanRank) : "the starting model's";
+  return config.init_from.empty() ? toString(kFreshTrainingIntensity) : "the starting model's";
 }
 
 }  // namespace
@@ -163,13 +163,26 @@ double learningRateAt(const TrainConfig& config, int epoch, std::size_t step,
 
 namespace {
 
+ValidationScore scoreOf(const evaluation::Confusion& c) {
+  return {c.iou(), c.precision(), c.recall()};
+}
+
+// The keys of the run's JSON (train --json, checkpoints' history, the model file).
+void addScore(nlohmann::json& j, const ValidationScore& s) {
+  j["val_iou"] = s.iou;
+  j["val_precision"] = s.precision;
+  j["val_recall"] = s.recall;
+}
+
+ValidationScore scoreFromJson(const nlohmann::json& j) {
+  return {j.value("val_iou", 0.0), j.value("val_precision", 0.0), j.value("val_recall", 0.0)};
+}
+
 EpochReport epochFromJson(const nlohmann::json& j) {
   EpochReport e;
   e.epoch = j.value("epoch", 0);
   e.train_loss = j.value("train_loss", 0.0);
-  e.val_iou = j.value("val_iou", 0.0);
-  e.val_precision = j.value("val_precision", 0.0);
-  e.val_recall = j.value("val_recall", 0.0);
+  e.val = scoreFromJson(j);
   e.seconds = j.value("seconds", 0.0);
   e.elapsed_seconds = j.value("elapsed_seconds", 0.0);
   return e;
@@ -195,7 +208,7 @@ std::string fixed(double value, int digits) {
 /// "loss 0.412, validation IoU 0.63, 41 s per epoch, 8.9 min left" (what a user watches).
 std::string epochSummary(const EpochReport& e, bool no_validation, double seconds_left) {
   std::string text = "loss " + fixed(e.train_loss, 4);
-  text += no_validation ? ", no validation set" : ", validation IoU " + fixed(e.val_iou, 3);
+  text += no_validation ? ", no validation set" : ", validation IoU " + fixed(e.val.iou, 3);
   text +=
       ", " + fixed(e.seconds, 0) + " s per epoch, " + fixed(seconds_left / 60.0, 1) + " min left";
   return text;
@@ -246,22 +259,21 @@ Batch drawBatch(const std::vector<Sample>& train, const std::vector<std::size_t>
 }  // namespace
 
 nlohmann::json averageToJson(const AverageReport& average) {
-  return {{"epochs", average.epochs},
-          {"val_iou", average.val_iou},
-          {"val_precision", average.val_precision},
-          {"val_recall", average.val_recall}};
+  nlohmann::json out = {{"epochs", average.epochs}};
+  addScore(out, average.val);
+  return out;
 }
 
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& e : epochs)
-    out.push_back({{"epoch", e.epoch},
-                   {"train_loss", e.train_loss},
-                   {"val_iou", e.val_iou},
-                   {"val_precision", e.val_precision},
-                   {"val_recall", e.val_recall},
-                   {"seconds", e.seconds},
-                   {"elapsed_seconds", e.elapsed_seconds}});
+  for (const auto& e : epochs) {
+    nlohmann::json epoch = {{"epoch", e.epoch},
+                            {"train_loss", e.train_loss},
+                            {"seconds", e.seconds},
+                            {"elapsed_seconds", e.elapsed_seconds}};
+    addScore(epoch, e.val);
+    out.push_back(std::move(epoch));
+  }
   return out;
 }
 
@@ -303,7 +315,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                                        "same residual offsets");
   }
   if (!config.intensity)
-    config.intensity = init_net ? init_info.intensity : IntensityEncoding::ScanRank;
+    config.intensity = init_net ? init_info.intensity : kFreshTrainingIntensity;
   checkResidualOffsets(config.residual_offsets);
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));
@@ -458,12 +470,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     if (config.batchnorm_crops > 0)  // whole batches: the crops rounded up to a multiple
       recalibrate((config.batchnorm_crops + config.batch - 1) / config.batch,
                   config.seed + static_cast<std::uint64_t>(epoch));
-    if (!val.empty()) {
-      const evaluation::Confusion c = validate(net, val, weights);
-      e.val_iou = c.iou();
-      e.val_precision = c.precision();
-      e.val_recall = c.recall();
-    }
+    if (!val.empty()) e.val = scoreOf(validate(net, val, weights));
     e.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
     const double run_seconds =
@@ -493,12 +500,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     recalibrate(static_cast<int>(steps),
                 config.seed + static_cast<std::uint64_t>(config.epochs) + 1);
     report.average.epochs = static_cast<int>(average.count());
-    if (!val.empty()) {
-      const evaluation::Confusion c = validate(net, val, weights);
-      report.average.val_iou = c.iou();
-      report.average.val_precision = c.precision();
-      report.average.val_recall = c.recall();
-    }
+    if (!val.empty()) report.average.val = scoreOf(validate(net, val, weights));
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

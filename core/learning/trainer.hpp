@@ -30,6 +30,10 @@ namespace dynalabel::learning {
 /// for people who move a body's width in 0.3-0.5 s.
 inline const std::vector<int> kComparedScanOffsets{1, 3, 5};
 
+/// The intensity encoding of a fresh training (not fine-tuning) when TrainConfig::intensity is
+/// unset: ranks work for any sensor's units, the right default for a user's own recordings.
+inline constexpr IntensityEncoding kFreshTrainingIntensity = IntensityEncoding::ScanRank;
+
 struct TrainConfig {
   Variant variant = Variant::Small;
   int epochs = 35;
@@ -50,7 +54,8 @@ struct TrainConfig {
   bool class_weighting = true;
   double flip_probability = 0.5;
   /// How intensity is fed (see IntensityEncoding). Unset: as the starting model was fed it when
-  /// fine-tuning (a starter trained on simulated scans feeds none), else as scan ranks. Fine-tuning
+  /// fine-tuning (a starter trained on simulated scans feeds none), else kFreshTrainingIntensity.
+  /// Fine-tuning
   /// refuses another encoding than the starting model's.
   std::optional<IntensityEncoding> intensity;
   /// Each scan is compared with the scans this many before it, one range residual channel each
@@ -87,11 +92,15 @@ struct TrainConfig {
   nlohmann::json toJson() const;
 };
 
+/// The moving class on the validation scans, pooled over their points in the range window.
+struct ValidationScore {
+  double iou = 0.0, precision = 0.0, recall = 0.0;
+};
+
 struct EpochReport {
   int epoch = 0;
   double train_loss = 0.0;
-  double val_iou = 0.0;  ///< pooled over the validation points in the range window
-  double val_precision = 0.0, val_recall = 0.0;
+  ValidationScore val;
   double seconds = 0.0;          ///< this epoch, validation included
   double elapsed_seconds = 0.0;  ///< since the run started (loading included): the learning curve
 };
@@ -99,7 +108,7 @@ struct EpochReport {
 /// The model of averaged weights, validated like an epoch.
 struct AverageReport {
   int epochs = 0;  ///< 0: no average was taken
-  double val_iou = 0.0, val_precision = 0.0, val_recall = 0.0;
+  ValidationScore val;
 };
 
 /// The progress stage reported once per epoch, its message the epoch's summary.

@@ -64,7 +64,7 @@ JobRunner::Work trainJob(const QString& project_path, std::vector<std::int64_t> 
                                        "model %1: validation IoU %2 (eval's protocol, %3-%4 m) "
                                        "after %5 epochs")
         .arg(model_path)
-        .arg(report.epochs.back().val_iou, 0, 'f', 3)
+        .arg(report.epochs.back().val.iou, 0, 'f', 3)
         .arg(config.val_min_range_m)
         .arg(config.val_max_range_m)
         .arg(report.epochs.size());
