@@ -1568,6 +1568,26 @@
         <source>Input</source>
         <translation>Eingabe</translation>
     </message>
+    <message>
+        <source>automatic (the starting model&apos;s, else ranks within each scan)</source>
+        <translation>automatisch (wie im Ausgangsmodell, sonst Rang innerhalb jedes Scans)</translation>
+    </message>
+    <message>
+        <source>ranks within each scan (any sensor&apos;s units)</source>
+        <translation>Rang innerhalb jedes Scans (für die Einheiten jedes Sensors)</translation>
+    </message>
+    <message>
+        <source>none (for training on simulated scans)</source>
+        <translation>keine (für das Training auf simulierten Scans)</translation>
+    </message>
+    <message>
+        <source>A simulator&apos;s reflectances are made up: a network that learnt them calls real ground moving. Train on simulated scans without intensity. Fine-tuning must feed intensity as the starting model was fed it.</source>
+        <translation>Die Reflektivitäten eines Simulators sind erfunden: Ein Netz, das sie gelernt hat, hält echten Boden für bewegt. Auf simulierten Scans ohne Intensität trainieren. Beim Feintuning muss die Intensität so zugeführt werden wie beim Ausgangsmodell.</translation>
+    </message>
+    <message>
+        <source>Intensity</source>
+        <translation>Intensität</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::TrajectoryDock</name>

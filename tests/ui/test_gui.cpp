@@ -16,6 +16,7 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+#include <nlohmann/json.hpp>
 
 #include "core/scan/label_table.hpp"
 #include "core/scan/sequence.hpp"
@@ -311,7 +312,18 @@ class GuiTest : public QObject {
     const learning::TrainConfig tune = dialog.config();
     QCOMPARE(QString::fromStdString(tune.init_from), model);
     QVERIFY(tune.residual_offsets.empty());  // a scan alone unless asked
+    QVERIFY(!tune.intensity);                // as the starting model was fed it
     QVERIFY(trainTiny(tune, dir_.filePath("models/tiny-tuned.pt")));
+    // Training on simulated scans without intensity: the choice reaches the job's record.
+    TrainDialog simulated(window_->session());
+    auto* intensity = simulated.findChild<QComboBox*>("intensity");
+    intensity->setCurrentIndex(intensity->findData(QString("none")));
+    QVERIFY(simulated.config().intensity == learning::IntensityEncoding::None);
+    QVERIFY(trainTiny(simulated.config(), dir_.filePath("models/tiny-no-intensity.pt")));
+    std::string last_training;  // jobs come in the order they started
+    for (const auto& job : window_->session().project().jobs())
+      if (job.kind == "train") last_training = job.params;
+    QCOMPARE(nlohmann::json::parse(last_training).value("intensity", ""), std::string("none"));
     const std::int64_t shown_before = window_->session().shownSet();
     QVERIFY(window_->runInference(model) > 0);
     window_->jobs().waitForAll();

@@ -80,6 +80,19 @@ TrainDialog::TrainDialog(ProjectSession& session, QWidget* parent) : QDialog(par
          "input: it then tells parked from driving cars and standing from walking people, "
          "which one scan cannot. The sequences need poses."));
   form->addRow(tr("Input"), compare_scans_);
+  intensity_ = new QComboBox(this);
+  intensity_->setObjectName("intensity");
+  intensity_->addItem(tr("automatic (the starting model's, else ranks within each scan)"),
+                      QString());
+  intensity_->addItem(tr("ranks within each scan (any sensor's units)"),
+                      QString::fromStdString(toString(learning::IntensityEncoding::ScanRank)));
+  intensity_->addItem(tr("none (for training on simulated scans)"),
+                      QString::fromStdString(toString(learning::IntensityEncoding::None)));
+  intensity_->setToolTip(
+      tr("A simulator's reflectances are made up: a network that learnt them calls real ground "
+         "moving. Train on simulated scans without intensity. Fine-tuning must feed intensity "
+         "as the starting model was fed it."));
+  form->addRow(tr("Intensity"), intensity_);
   auto* start_row = new QHBoxLayout;
   init_from_ = new QLineEdit(this);
   init_from_->setObjectName("initFrom");
@@ -127,6 +140,8 @@ learning::TrainConfig TrainDialog::config() const {
   c.epochs = epochs_->value();
   c.init_from = init_from_->text().trimmed().toStdString();
   if (compare_scans_->isChecked()) c.residual_offsets = learning::kComparedScanOffsets;
+  const QString intensity = intensity_->currentData().toString();
+  if (!intensity.isEmpty()) c.intensity = learning::parseIntensityEncoding(intensity.toStdString());
   return c;
 }
 
