@@ -133,6 +133,7 @@ void addTrainCommand(CLI::App& app) {
                              {"seconds", report.seconds},
                              {"epochs", learning::epochsToJson(report.epochs)}};
     if (report.average.epochs > 0) result["average"] = learning::averageToJson(report.average);
+    result["moving_threshold"] = learning::thresholdToJson(report);
     if (opt->json) {
       printJson(result);
       return;
@@ -145,6 +146,10 @@ void addTrainCommand(CLI::App& app) {
     if (report.average.epochs > 0)
       std::cerr << "  written: the mean of the last " << report.average.epochs
                 << " epochs' weights, validation IoU " << report.average.val.iou << "\n";
+    std::cerr << "  moving above probability " << report.moving_threshold;
+    if (report.val_scans > 0)
+      std::cerr << " (validation IoU " << report.threshold_val.iou << " there)";
+    std::cerr << "\n";
   });
 }
 
@@ -153,6 +158,7 @@ void addInferCommand(CLI::App& app) {
     std::string project, model = learning::kStarterModelName;
     std::int64_t sequence = 0;
     learning::PredictorOptions predictor;
+    float threshold = 0.0f;  ///< 0: the model's
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
@@ -165,6 +171,10 @@ void addInferCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sequence", opt->sequence, "Sequence id in the project")->required();
   cmd->add_flag("--knn", opt->predictor.knn, "k-NN post-processing on the 3D points");
+  cmd->add_option("--threshold", opt->threshold,
+                  "A point is moving above this moving probability (lower: more found, more "
+                  "false alarms; default: the model's own, chosen on its validation scans)")
+      ->check(CLI::Range(0.01f, 0.99f));
   cmd->add_option("--threads", opt->predictor.threads, "Threads (0: all cores)");
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
@@ -173,6 +183,7 @@ void addInferCommand(CLI::App& app) {
     // The starter that compares scans where the sequence has the poses it needs.
     const std::string model =
         learning::resolveModel(opt->model, executableDir(), !sequence->trajectory().empty());
+    if (opt->threshold > 0.0f) opt->predictor.moving_threshold = opt->threshold;
     pipeline::InferenceReport report;
     {
       ProgressPrinter progress(opt->json);
@@ -184,6 +195,7 @@ void addInferCommand(CLI::App& app) {
                                    {"model_id", report.model_id},
                                    {"scans", report.scans},
                                    {"moving_points", report.moving_points},
+                                   {"moving_threshold", report.moving_threshold},
                                    {"seconds_per_scan", report.network_seconds_per_scan}};
     if (opt->json)
       printJson(result);

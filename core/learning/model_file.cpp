@@ -21,6 +21,7 @@ void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info) {
                                {"intensity", toString(info.intensity)},
                                {"residual_offsets", info.residual_offsets},
                                {"class_weights", info.class_weights},
+                               {"moving_threshold", info.moving_threshold},
                                {"training", info.training}};
   archive.write("dynalabel_metadata", c10::IValue(meta.dump()));
   const std::string tmp = path + ".tmp";
@@ -67,6 +68,9 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     info.class_weights = meta.value("class_weights", std::array<float, 2>{1.0f, 1.0f});
     if (!(info.class_weights[0] > 0.0f) || !(info.class_weights[1] > 0.0f))
       failInFile(path, "damaged model metadata: class weights must be positive");
+    info.moving_threshold = meta.value("moving_threshold", 0.5f);
+    if (!(info.moving_threshold > 0.0f && info.moving_threshold < 1.0f))
+      failInFile(path, "damaged model metadata: the moving threshold must lie between 0 and 1");
   } catch (const nlohmann::json::exception& e) {
     failInFile(path, std::string("damaged model metadata: ") + e.what());
   }

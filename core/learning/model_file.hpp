@@ -26,6 +26,9 @@ struct ModelInfo {
   /// Class weights of the training loss (static, moving). A weighted loss trains the network to
   /// output posteriors scaled by them; dividing them out again gives calibrated probabilities.
   std::array<float, 2> class_weights{1.0f, 1.0f};
+  /// Moving above this calibrated probability (see staticUpTo): the threshold that scored best on
+  /// the training's validation scans; 0.5 for files trained without validation or before it.
+  float moving_threshold = 0.5f;
   nlohmann::json training = nlohmann::json::object();  ///< sets, parameters, metrics
 };
 

@@ -37,6 +37,8 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
   out.labels.assign(scan.size(), label::make(label::kUnlabeled));
   out.probability.assign(scan.size(), 0);
   const RangeImage& px = in.pixels;
+  const float threshold = options_.moving_threshold.value_or(info_.moving_threshold);
+  const int static_up_to = staticUpTo(threshold);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.hasReturn(i) || scan.ring[i] >= info_.rows || scan.column[i] >= info_.columns)
       continue;
@@ -62,18 +64,19 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
         int votes = 0;
         float sum = 0.0f;
         for (std::size_t j = 0; j < k; ++j) {
-          votes += near[j].second > 0.5f ? 1 : 0;
+          votes += near[j].second > threshold ? 1 : 0;
           sum += near[j].second;
         }
-        moving = 2 * votes > static_cast<int>(k) ? std::max(0.5f, sum / static_cast<float>(k))
-                                                 : std::min(0.5f, sum / static_cast<float>(k));
+        const float mean = sum / static_cast<float>(k);
+        moving = 2 * votes > static_cast<int>(k)
+                     ? std::max(mean, static_cast<float>(static_up_to + 1) / 255.0f)
+                     : std::min(mean, static_cast<float>(static_up_to) / 255.0f);
       }
     }
-    // Decide on the stored (quantized) probability so labels and probabilities never disagree.
     const auto quantized =
         static_cast<std::uint8_t>(std::lround(std::clamp(moving, 0.0f, 1.0f) * 255.0f));
     out.probability[i] = quantized;
-    out.labels[i] = label::make(quantized > 127 ? label::kMoving : label::kStatic);
+    out.labels[i] = label::make(quantized > static_up_to ? label::kMoving : label::kStatic);
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,7 @@
 #include "core/learning/batchnorm_statistics.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
+#include "core/learning/predictor_options.hpp"
 #include "core/learning/weight_average.hpp"
 
 namespace dynalabel::learning {
@@ -81,31 +83,65 @@ void normalize(std::vector<Sample>& samples, const Normalization& n) {
 }
 
 /// Pooled confusion of the moving class over the validation scans' scored points.
-evaluation::Confusion validate(MiniNet3D& net, const std::vector<Sample>& samples,
-                               const std::array<float, 2>& class_weights) {
+ValidationScore scoreOf(const evaluation::Confusion& c) {
+  return {c.iou(), c.precision(), c.recall()};
+}
+
+/// The moving class on the validation samples at each of `thresholds` (see staticUpTo).
+std::vector<evaluation::Confusion> validate(MiniNet3D& net, const std::vector<Sample>& samples,
+                                            const std::array<float, 2>& class_weights,
+                                            const std::vector<float>& thresholds) {
   torch::NoGradGuard no_grad;
   net->eval();
-  evaluation::Confusion c;
+  std::vector<int> static_up_to;
+  for (const float t : thresholds) static_up_to.push_back(staticUpTo(t));
+  std::vector<evaluation::Confusion> out(thresholds.size());
   for (const auto& s : samples) {
     const torch::Tensor logits =
         net->forward(s.floatImage().unsqueeze(0), s.floatMask().unsqueeze(0));
-    const torch::Tensor pred =
-        calibratedLogits(logits, class_weights).argmax(1).squeeze(0).flatten().to(torch::kByte);
-    const auto moving = pred.accessor<std::uint8_t, 1>();
+    const torch::Tensor stored = torch::softmax(calibratedLogits(logits, class_weights), 1)[0][1]
+                                     .flatten()
+                                     .mul(255.0f)
+                                     .round()
+                                     .to(torch::kInt);
+    const auto probability = stored.accessor<std::int32_t, 1>();
     for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
-      const bool p = moving[s.scored_pixels[k]] != 0, t = s.scored_moving[k] != 0;
-      if (p && t)
-        ++c.tp;
-      else if (p)
-        ++c.fp;
-      else if (t)
-        ++c.fn;
-      else
-        ++c.tn;
+      const bool truth = s.scored_moving[k] != 0;
+      const int q = probability[s.scored_pixels[k]];
+      for (std::size_t t = 0; t < thresholds.size(); ++t) {
+        const bool moving = q > static_up_to[t];
+        evaluation::Confusion& c = out[t];
+        if (moving && truth)
+          ++c.tp;
+        else if (moving)
+          ++c.fp;
+        else if (truth)
+          ++c.fn;
+        else
+          ++c.tn;
+      }
     }
   }
   net->train();
-  return c;
+  return out;
+}
+
+/// The threshold of `candidates` whose validation IoU is highest; of equals, the one nearest
+/// `usual` (the threshold the run validated its epochs at).
+std::pair<float, ValidationScore> bestThreshold(MiniNet3D& net, const std::vector<Sample>& val,
+                                                const std::array<float, 2>& class_weights,
+                                                float usual) {
+  std::vector<float> candidates;
+  for (int k = 0; k <= 12; ++k) candidates.push_back(0.2f + 0.05f * static_cast<float>(k));
+  const auto scores = validate(net, val, class_weights, candidates);
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < candidates.size(); ++k) {
+    const double gain = scores[k].iou() - scores[best].iou();
+    if (gain > 1e-9 ||
+        (gain > -1e-9 && std::abs(candidates[k] - usual) < std::abs(candidates[best] - usual)))
+      best = k;
+  }
+  return {candidates[best], scoreOf(scores[best])};
 }
 
 /// The encoding a training feeds, also before it has read the starting model (a job's record).
@@ -162,10 +198,6 @@ double learningRateAt(const TrainConfig& config, int epoch, std::size_t step,
 }
 
 namespace {
-
-ValidationScore scoreOf(const evaluation::Confusion& c) {
-  return {c.iou(), c.precision(), c.recall()};
-}
 
 // The keys of the run's JSON (train --json, checkpoints' history, the model file).
 void addScore(nlohmann::json& j, const ValidationScore& s) {
@@ -264,6 +296,12 @@ nlohmann::json averageToJson(const AverageReport& average) {
   return out;
 }
 
+nlohmann::json thresholdToJson(const TrainReport& report) {
+  nlohmann::json out = {{"value", report.moving_threshold}};
+  if (report.val_scans > 0) addScore(out, report.threshold_val);
+  return out;
+}
+
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& e : epochs) {
@@ -323,6 +361,9 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   const auto start = std::chrono::steady_clock::now();
   TrainReport report;
   report.intensity = *config.intensity;
+  // Epochs are validated at the threshold the run starts from (the starting model's when
+  // fine-tuning); the model written gets the one its validation scans score best at.
+  const float epoch_threshold = init_net ? init_info.moving_threshold : 0.5f;
   const int rows = train_source.rows, cols = train_source.columns;
   evaluation::EvalOptions protocol;
   protocol.min_range_m = config.val_min_range_m;
@@ -470,7 +511,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     if (config.batchnorm_crops > 0)  // whole batches: the crops rounded up to a multiple
       recalibrate((config.batchnorm_crops + config.batch - 1) / config.batch,
                   config.seed + static_cast<std::uint64_t>(epoch));
-    if (!val.empty()) e.val = scoreOf(validate(net, val, weights));
+    if (!val.empty()) e.val = scoreOf(validate(net, val, weights, {epoch_threshold})[0]);
     e.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
     const double run_seconds =
@@ -500,11 +541,18 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     recalibrate(static_cast<int>(steps),
                 config.seed + static_cast<std::uint64_t>(config.epochs) + 1);
     report.average.epochs = static_cast<int>(average.count());
-    if (!val.empty()) report.average.val = scoreOf(validate(net, val, weights));
+    if (!val.empty())
+      report.average.val = scoreOf(validate(net, val, weights, {epoch_threshold})[0]);
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  report.moving_threshold = epoch_threshold;
+  if (!val.empty())
+    std::tie(report.moving_threshold, report.threshold_val) =
+        bestThreshold(net, val, weights, epoch_threshold);
+
   ModelInfo info;
+  info.moving_threshold = report.moving_threshold;
   info.variant = config.variant;
   info.rows = rows;
   info.columns = cols;
@@ -521,6 +569,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                         {"seconds", report.seconds},
                         {"trivial_val_iou", report.trivial_val_iou}});
   if (report.average.epochs > 0) info.training["average"] = averageToJson(report.average);
+  info.training["moving_threshold"] = thresholdToJson(report);
   saveModel(out_model, net, info);
   report.model_training = info.training.dump();
   return report;

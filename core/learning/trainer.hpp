@@ -122,7 +122,12 @@ struct TrainReport {
   int resumed_from_epoch = 0;
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
   IntensityEncoding intensity = IntensityEncoding::ScanRank;  ///< as the training fed it
-  AverageReport average;       ///< what was written when weights were averaged
+  AverageReport average;  ///< what was written when weights were averaged
+  /// The written model's operating point (see ModelInfo::moving_threshold): of 0.20, 0.25, ...
+  /// 0.80 the one its validation scans score best at (with none: the starting model's, or 0.5),
+  /// and their score there.
+  float moving_threshold = 0.5f;
+  ValidationScore threshold_val;
   std::string model_training;  ///< what the model file records of its training (JSON)
 };
 
@@ -148,6 +153,9 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
 
 /// epochs, val_iou, val_precision, val_recall.
 nlohmann::json averageToJson(const AverageReport& average);
+
+/// value (the moving threshold), and with validation val_iou, val_precision, val_recall there.
+nlohmann::json thresholdToJson(const TrainReport& report);
 
 /// The learning rate of `epoch` (1-based) of `config.epochs`: cosine from `learning_rate` down to
 /// `learning_rate * final_learning_rate_fraction` at the last epoch.

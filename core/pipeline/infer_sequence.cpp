@@ -36,11 +36,13 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
          std::to_string(sequence.sensor().columns));
   SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
   InferenceReport report;
+  report.moving_threshold = options.moving_threshold.value_or(info.moving_threshold);
   report.model_id =
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
   const nlohmann::json params = {{"model", model_path},
                                  {"variant", learning::toString(info.variant)},
                                  {"knn", options.knn},
+                                 {"moving_threshold", report.moving_threshold},
                                  {"residual_offsets", info.residual_offsets}};
   report.label_set_id = project.createLabelSet(
       sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),

@@ -20,6 +20,7 @@ struct InferenceReport {
   std::int64_t model_id = 0;
   std::size_t scans = 0;
   std::size_t moving_points = 0;
+  float moving_threshold = 0.5f;          ///< the operating point the labels were decided at
   double network_seconds_per_scan = 0.0;  ///< the network and its pre/post-processing
 };
 

@@ -99,10 +99,26 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
                              "--gt-set", truth, "--json"});
   EXPECT_GT(eval["pooled_iou"].get<double>(), trained["trivial_val_iou"].get<double>());
-  // Validation counts what eval counts (the same points, 0.5-20 m, pooled): the last epoch's
-  // validation IoU is eval's IoU of the model on the validation set, up to the probability
-  // rounding the stored labels go through.
-  EXPECT_NEAR(epochs.back()["val_iou"].get<double>(), eval["pooled_iou"].get<double>(), 0.01);
+  // The model decides at the threshold its validation scans scored best at: of a grid that
+  // holds 0.5, where the epochs were validated, so it scores no lower than the last epoch.
+  const json& threshold = trained["moving_threshold"];
+  EXPECT_GE(threshold["value"].get<double>(), 0.2 - 1e-6);
+  EXPECT_LE(threshold["value"].get<double>(), 0.8 + 1e-6);
+  EXPECT_GE(threshold["val_iou"].get<double>(), epochs.back()["val_iou"].get<double>());
+  EXPECT_EQ(inferred["moving_threshold"], threshold["value"]);
+  // Validation counts what eval counts (the same points, 0.5-20 m, pooled, decided on the
+  // probability as stored): at the model's threshold and at 0.5, where the epochs were validated.
+  EXPECT_NEAR(threshold["val_iou"].get<double>(), eval["pooled_iou"].get<double>(), 0.002);
+  const json at_half = runJson({"infer", "--project", project, "--model", model, "--sequence",
+                                std::to_string(imported["sequence_id"].get<std::int64_t>()),
+                                "--threshold", "0.5", "--json"});
+  EXPECT_EQ(at_half["moving_threshold"], 0.5);
+  EXPECT_NEAR(epochs.back()["val_iou"].get<double>(),
+              runJson({"eval", "--project", project, "--pred-set",
+                       std::to_string(at_half["label_set_id"].get<std::int64_t>()), "--gt-set",
+                       truth, "--json"})["pooled_iou"]
+                  .get<double>(),
+              0.002);
   store::Project p(project, store::Project::Mode::ReadOnly);
   const auto set = p.labelSet(inferred["label_set_id"]);
   EXPECT_EQ(set.kind, store::LabelSetKind::Model);
@@ -183,7 +199,8 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   const double average_iou = average_run["average"]["val_iou"].get<double>();
   EXPECT_GE(average_iou, 0.0);
   EXPECT_LE(average_iou, 1.0);
-  // The file written is the averaged model: eval of its labels is the average's validation.
+  // The file written is the averaged model: eval of its labels is the average's validation at
+  // the threshold chosen for it, and no lower than at 0.5.
   const json average_labels =
       runJson({"infer", "--project", project, "--model", averaged[16], "--sequence",
                std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
@@ -191,7 +208,9 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
       runJson({"eval", "--project", project, "--pred-set",
                std::to_string(average_labels["label_set_id"].get<std::int64_t>()), "--gt-set",
                truth, "--json"});
-  EXPECT_NEAR(average_eval["pooled_iou"].get<double>(), average_iou, 0.01);
+  EXPECT_NEAR(average_eval["pooled_iou"].get<double>(),
+              average_run["moving_threshold"]["val_iou"].get<double>(), 0.002);
+  EXPECT_GE(average_run["moving_threshold"]["val_iou"].get<double>(), average_iou);
   const json resumed_average = runJson(averaged);
   EXPECT_EQ(resumed_average["resumed_from_epoch"], 2);
   EXPECT_EQ(resumed_average["average"]["epochs"], 2);
@@ -251,9 +270,10 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   const json eval = runJson({"eval", "--project", project, "--pred-set",
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
                              "--gt-set", truth, "--json"});
-  // Inference computes the residuals as training did: eval's IoU is the last validation's.
-  EXPECT_NEAR(trained["epochs"].back()["val_iou"].get<double>(), eval["pooled_iou"].get<double>(),
-              0.01);
+  // Inference computes the residuals as training did: eval's IoU is the validation's at the
+  // model's threshold.
+  EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
+              eval["pooled_iou"].get<double>(), 0.002);
 
   // Fine-tuning needs the same offsets.
   std::vector<std::string> tune = {"train",

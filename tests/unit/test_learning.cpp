@@ -241,6 +241,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   info.training = {{"epochs", 3}};
   info.class_weights = {0.5f, 2.0f};
   info.intensity = IntensityEncoding::ScanRank;
+  info.moving_threshold = 0.35f;
   const std::string path = (tmp / "m.pt").string();
   saveModel(path, net, info);
   ModelInfo back;
@@ -252,6 +253,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   EXPECT_EQ(back.training["epochs"], 3);
   EXPECT_EQ(back.class_weights[1], 2.0f);
   EXPECT_EQ(back.intensity, IntensityEncoding::ScanRank);
+  EXPECT_EQ(back.moving_threshold, 0.35f);
   torch::NoGradGuard no_grad;
   const torch::Tensor x = torch::randn({1, 5, 16, 64}), m = torch::ones({1, 1, 16, 64});
   EXPECT_TRUE(torch::allclose(net(x, m), loaded(x, m)));
@@ -292,6 +294,9 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   loadModel(withMetadata("old.pt", ""), old);
   EXPECT_EQ(old.intensity, IntensityEncoding::Raw);
   EXPECT_TRUE(old.residual_offsets.empty());  // from before residuals: the scan alone
+  EXPECT_EQ(old.moving_threshold, 0.5f);      // from before chosen thresholds
+  EXPECT_NE(message(withMetadata("never.pt", R"(,"moving_threshold":1.5)")).find("threshold"),
+            std::string::npos);
   EXPECT_NE(message(withMetadata("short.pt", R"(,"residual_offsets":[1])")).find("normalization"),
             std::string::npos);
   EXPECT_NE(message(withMetadata("odd.pt", R"(,"intensity":"log")")).find("unknown intensity"),
@@ -494,19 +499,50 @@ TEST(Predictor, LabelsEveryPointWithAProbability) {
   info.rows = 16;
   info.columns = 64;
   saveModel((tmp / "m.pt").string(), net, info);
+  const Scan s = smallScan();
   for (bool knn : {false, true}) {
-    PredictorOptions o;
-    o.knn = knn;
-    const Predictor predictor((tmp / "m.pt").string(), o);
-    const Scan s = smallScan();
-    const Prediction p = predictor.predict(s);
-    ASSERT_EQ(p.labels.size(), s.size());
-    EXPECT_EQ(label::classOf(p.labels[5]), label::kUnlabeled);  // no return
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (i == 5) continue;
-      EXPECT_EQ(label::isMoving(p.labels[i]), p.probability[i] > 127) << i;
+    std::size_t moving_before = s.size();
+    for (float threshold : {0.2f, 0.5f, 0.8f}) {  // a lower threshold finds at least as many
+      PredictorOptions o;
+      o.knn = knn;
+      o.moving_threshold = threshold;
+      const Predictor predictor((tmp / "m.pt").string(), o);
+      const Prediction p = predictor.predict(s);
+      ASSERT_EQ(p.labels.size(), s.size());
+      EXPECT_EQ(label::classOf(p.labels[5]), label::kUnlabeled);  // no return
+      std::size_t moving = 0;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (i == 5) continue;
+        moving += label::isMoving(p.labels[i]);
+        EXPECT_EQ(label::isMoving(p.labels[i]), p.probability[i] / 255.0f > threshold)
+            << i << " at " << threshold << (knn ? " with k-NN" : "");
+      }
+      EXPECT_LE(moving, moving_before) << threshold;
+      moving_before = moving;
     }
   }
+}
+
+TEST(Predictor, DecidesAtTheModelsOwnThresholdUnlessToldAnother) {
+  test::TempDir tmp;
+  MiniNet3D net(Variant::Tiny);
+  ModelInfo info;
+  info.variant = Variant::Tiny;
+  info.rows = 16;
+  info.columns = 64;
+  const Scan s = smallScan();
+  auto movingPoints = [&](float model_threshold, std::optional<float> asked) {
+    info.moving_threshold = model_threshold;
+    saveModel((tmp / "m.pt").string(), net, info);
+    PredictorOptions o;
+    o.moving_threshold = asked;
+    const Prediction p = Predictor((tmp / "m.pt").string(), o).predict(s);
+    return std::count_if(p.labels.begin(), p.labels.end(), label::isMoving);
+  };
+  // An untrained network's probabilities lie strictly between 0.01 and 0.99.
+  EXPECT_EQ(movingPoints(0.01f, std::nullopt), static_cast<long>(s.size()) - 1);  // all returns
+  EXPECT_EQ(movingPoints(0.99f, std::nullopt), 0);
+  EXPECT_EQ(movingPoints(0.99f, 0.01f), static_cast<long>(s.size()) - 1);
 }
 
 }  // namespace
