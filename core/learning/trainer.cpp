@@ -82,12 +82,12 @@ void normalize(std::vector<Sample>& samples, const Normalization& n) {
   }
 }
 
-/// Pooled confusion of the moving class over the validation scans' scored points.
 ValidationScore scoreOf(const evaluation::Confusion& c) {
   return {c.iou(), c.precision(), c.recall()};
 }
 
-/// The moving class on the validation samples at each of `thresholds` (see staticUpTo).
+/// Pooled confusion of the moving class over the validation scans' scored points, at each of
+/// `thresholds` (see staticUpTo).
 std::vector<evaluation::Confusion> validate(MiniNet3D& net, const std::vector<Sample>& samples,
                                             const std::array<float, 2>& class_weights,
                                             const std::vector<float>& thresholds) {
