@@ -37,7 +37,7 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
   out.labels.assign(scan.size(), label::make(label::kUnlabeled));
   out.probability.assign(scan.size(), 0);
   const RangeImage& px = in.pixels;
-  const float threshold = options_.moving_threshold.value_or(info_.moving_threshold);
+  const float threshold = movingThreshold();
   const int static_up_to = staticUpTo(threshold);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.hasReturn(i) || scan.ring[i] >= info_.rows || scan.column[i] >= info_.columns)

@@ -26,6 +26,10 @@ class Predictor {
   /// SequenceResiduals); throws Error when their number is not the model's.
   Prediction predict(const Scan& scan, const RangeResiduals& residuals = {}) const;
   const ModelInfo& info() const { return info_; }
+  /// The threshold it decides at: the options' when given, else the model's own.
+  float movingThreshold() const {
+    return options_.moving_threshold.value_or(info_.moving_threshold);
+  }
   std::int64_t parameters() const;
 
  private:

@@ -55,8 +55,7 @@ struct TrainConfig {
   double flip_probability = 0.5;
   /// How intensity is fed (see IntensityEncoding). Unset: as the starting model was fed it when
   /// fine-tuning (a starter trained on simulated scans feeds none), else kFreshTrainingIntensity.
-  /// Fine-tuning
-  /// refuses another encoding than the starting model's.
+  /// Fine-tuning refuses another encoding than the starting model's.
   std::optional<IntensityEncoding> intensity;
   /// Each scan is compared with the scans this many before it, one range residual channel each
   /// (see range_residual.hpp); empty: the network sees each scan alone, as the paper's does.

@@ -36,7 +36,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
          std::to_string(sequence.sensor().columns));
   SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
   InferenceReport report;
-  report.moving_threshold = options.moving_threshold.value_or(info.moving_threshold);
+  report.moving_threshold = predictor.movingThreshold();
   report.model_id =
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
   const nlohmann::json params = {{"model", model_path},

@@ -70,6 +70,15 @@ Scan smallScan() {
   return s;
 }
 
+/// A tiny model of smallScan()'s 16 x 64 range images.
+ModelInfo smallModelInfo() {
+  ModelInfo info;
+  info.variant = Variant::Tiny;
+  info.rows = 16;
+  info.columns = 64;
+  return info;
+}
+
 TEST(NetworkInput, EncodesChannelsMaskAndTargets) {
   const Scan s = smallScan();
   const NetworkInput in = makeInput(s, 16, 64, IntensityEncoding::Raw, nullptr);
@@ -233,10 +242,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   test::TempDir tmp;
   MiniNet3D net(Variant::Tiny);
   net->eval();
-  ModelInfo info;
-  info.variant = Variant::Tiny;
-  info.rows = 16;
-  info.columns = 64;
+  ModelInfo info = smallModelInfo();
   info.normalization.mean = {1, 2, 3, 4, 5};
   info.training = {{"epochs", 3}};
   info.class_weights = {0.5f, 2.0f};
@@ -307,10 +313,7 @@ TEST(ModelFile, AModelThatComparesScansKeepsItsOffsetsAndItsWiderInput) {
   test::TempDir tmp;
   MiniNet3D net(Variant::Tiny, 7);
   net->eval();
-  ModelInfo info;
-  info.variant = Variant::Tiny;
-  info.rows = 16;
-  info.columns = 64;
+  ModelInfo info = smallModelInfo();
   info.residual_offsets = {1, 3};
   info.normalization = Normalization::identity(7);
   info.normalization.mean[6] = 0.5f;
@@ -494,10 +497,7 @@ TEST(WeightAverage, IsTheMeanOfTheAddedWeightsAndSurvivesACheckpoint) {
 TEST(Predictor, LabelsEveryPointWithAProbability) {
   test::TempDir tmp;
   MiniNet3D net(Variant::Tiny);
-  ModelInfo info;
-  info.variant = Variant::Tiny;
-  info.rows = 16;
-  info.columns = 64;
+  ModelInfo info = smallModelInfo();
   saveModel((tmp / "m.pt").string(), net, info);
   const Scan s = smallScan();
   for (bool knn : {false, true}) {
@@ -526,10 +526,7 @@ TEST(Predictor, LabelsEveryPointWithAProbability) {
 TEST(Predictor, DecidesAtTheModelsOwnThresholdUnlessToldAnother) {
   test::TempDir tmp;
   MiniNet3D net(Variant::Tiny);
-  ModelInfo info;
-  info.variant = Variant::Tiny;
-  info.rows = 16;
-  info.columns = 64;
+  ModelInfo info = smallModelInfo();
   const Scan s = smallScan();
   auto movingPoints = [&](float model_threshold, std::optional<float> asked) {
     info.moving_threshold = model_threshold;
