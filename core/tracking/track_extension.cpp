@@ -1,7 +1,9 @@
 // Following a track into the scans around it: registration of the object into the next scan,
-// the old-surface test, and the parts of a validated object a track does not explain.
+// what stands apart from it, the old-surface test, and the parts of a validated object a track
+// does not explain.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/segmentation/range_image_clustering.hpp"
 #include "core/tracking/tracker_internal.hpp"
@@ -11,8 +13,41 @@ using detail::kLocalScans;
 using detail::kMaxStep_m;
 using detail::medianVelocity;
 
-std::optional<Tracker::Observation> Tracker::extend(const Observation& from,
-                                                    const Eigen::Vector3f& shift,
+std::vector<std::int32_t> Tracker::standingApart(std::uint32_t track, const Observation& from,
+                                                 Slot& from_slot, const Slot& into,
+                                                 const Eigen::Vector3f& lo,
+                                                 const Eigen::Vector3f& hi, float near) {
+  const float inverse_voxel = 1.0f / config_.voxel_size_m;
+  std::vector<std::int32_t> apart = from_slot.apartFrom(from, lo, hi, near, inverse_voxel);
+  // Of those, only what also stood there in the nearest scan held where the track was elsewhere
+  // (its centroid two `near` away): the parts of a slow object that its observation missed lie
+  // within its reach, not where it was scans before. A track too young or too slow for such a
+  // scan keeps them all apart.
+  const auto at = std::find_if(slots_.begin(), slots_.end(), [&](const std::unique_ptr<Slot>& s) {
+    return s.get() == &from_slot;
+  });
+  const std::ptrdiff_t away = from_slot.view.scan > into.view.scan ? 1 : -1;
+  const auto held = static_cast<std::ptrdiff_t>(slots_.size());
+  for (std::ptrdiff_t k = (at - slots_.begin()) + away; k >= 0 && k < held; k += away) {
+    Slot& then = *slots_[static_cast<std::size_t>(k)];
+    const Observation* was = then.of(track);
+    if (!was) break;
+    if ((was->centroid - from.centroid).norm() < 2.0f * near) continue;
+    const PointHash stood(*then.view.world, then.apartFrom(*was, lo, hi, near, inverse_voxel),
+                          Eigen::Vector3f::Zero(), near);
+    const auto& world = *from_slot.view.world;
+    apart.erase(std::remove_if(apart.begin(), apart.end(),
+                               [&](std::int32_t i) {
+                                 return !stood.nearest(world[static_cast<std::size_t>(i)]);
+                               }),
+                apart.end());
+    break;
+  }
+  return apart;
+}
+
+std::optional<Tracker::Observation> Tracker::extend(std::uint32_t track, const Observation& from,
+                                                    Slot& from_slot, const Eigen::Vector3f& shift,
                                                     bool known_velocity, const Reference& reference,
                                                     Slot& into) {
   const float voxel = config_.voxel_size_m;
@@ -22,19 +57,29 @@ std::optional<Tracker::Observation> Tracker::extend(const Observation& from,
   const float reach = known_velocity ? 2.0f * voxel : kMaxStep_m;
   const Eigen::Vector3f widen(reach, reach, voxel);
   const Eigen::Vector3f lo = from.lo + shift - widen, hi = from.hi + shift + widen;
+  // The same surface a scan later lies within half a voxel of its previous points, or within
+  // the beam spacing where the object is far and sampled sparsely.
+  const float near = std::max(0.5f * voxel, from.range * config_.beam_spacing_rad);
+  // A track follows its own body only. What stands apart from it in the scan it comes from (a
+  // person beside a slow walker, a parked car) is still there: it does not move with the track,
+  // and a track that took it would carry it along as moving.
+  const PointHash standing(*from_slot.view.world,
+                           standingApart(track, from, from_slot, into, lo, hi, near),
+                           Eigen::Vector3f::Zero(), near);
+  const auto standsApart = [&](std::int32_t i) {
+    return standing.nearest((*v.world)[static_cast<std::size_t>(i)]).has_value();
+  };
   into.buildIndex(1.0f / voxel);
-  const std::vector<std::int32_t> seeds = into.pointsIn(lo, hi, 1.0f / voxel);
+  std::vector<std::int32_t> seeds = into.pointsIn(lo, hi, 1.0f / voxel);
+  seeds.erase(std::remove_if(seeds.begin(), seeds.end(), standsApart), seeds.end());
   if (seeds.size() < static_cast<std::size_t>(config_.min_points)) return std::nullopt;
   const auto grown = segmentation::growClustersFromSeeds(
       *v.sensor, *v.range, *v.image, into.available, *v.no_growth, seeds,
       config_.segmentation_angle_deg, *v.ring, *v.column);
   std::vector<std::int32_t> candidates;
   for (std::size_t i = 0; i < grown.size(); ++i)
-    if (grown[i] >= 0 && inBox((*v.world)[i], lo, hi))
+    if (grown[i] >= 0 && inBox((*v.world)[i], lo, hi) && !standsApart(static_cast<std::int32_t>(i)))
       candidates.push_back(static_cast<std::int32_t>(i));
-  // The same surface a scan later lies within half a voxel of its previous points, or within
-  // the beam spacing where the object is far and sampled sparsely.
-  const float near = std::max(0.5f * voxel, from.range * config_.beam_spacing_rad);
   // Where the object went: the horizontal shift that lays most of its points onto what grew,
   // then a fine translation-only ICP.
   const Eigen::Vector3f moved =
@@ -104,11 +149,11 @@ void Tracker::extendBackward(std::uint32_t track) {
   // From the newest slot back through the ones not yet final.
   for (std::size_t k = slots_.size() - 1; k-- > 0;) {
     Slot& into = *slots_[k];
-    const Slot& from_slot = *slots_[k + 1];
+    Slot& from_slot = *slots_[k + 1];
     const Observation* from = from_slot.of(track);
     if (!from || into.of(track)) return;
     const double dt = into.view.time_s - from_slot.view.time_s;  // negative
-    auto obs = extend(*from, velocity(track, false) * static_cast<float>(dt),
+    auto obs = extend(track, *from, from_slot, velocity(track, false) * static_cast<float>(dt),
                       tracks_[track].steps.size() >= 2, reference(track, false), into);
     if (!obs) return;
     record(track, into, std::move(*obs));

@@ -108,7 +108,7 @@ Tracker::Reference Tracker::reference(std::uint32_t track, bool at_end) const {
 void Tracker::associate(Slot& slot) {
   const std::size_t t = slot.view.scan;
   const float voxel = config_.voxel_size_m;
-  const Slot* previous = slots_.size() >= 2 ? slots_[slots_.size() - 2].get() : nullptr;
+  Slot* previous = slots_.size() >= 2 ? slots_[slots_.size() - 2].get() : nullptr;
   if (previous && previous->view.scan + 1 != t) previous = nullptr;
   const double dt = previous ? slot.view.time_s - previous->view.time_s : 0.0;
   // Each validated object against each track seen in the previous scan: the track's points,
@@ -193,8 +193,9 @@ void Tracker::associate(Slot& slot) {
     const Observation* last = previous->of(track);
     bool partly = false;
     if (last && 2 * points.size() < last->points.size()) {
-      if (auto more = extend(*last, velocity(track, true) * static_cast<float>(dt),
-                             tracks_[track].steps.size() >= 2, reference(track, true), slot)) {
+      if (auto more =
+              extend(track, *last, *previous, velocity(track, true) * static_cast<float>(dt),
+                     tracks_[track].steps.size() >= 2, reference(track, true), slot)) {
         points.insert(points.end(), more->points.begin(), more->points.end());
         partly = true;
       }
@@ -227,7 +228,7 @@ void Tracker::associate(Slot& slot) {
   if (previous) {
     for (const auto& [id, last] : previous->observations) {
       if (std::find(tracks_taken.begin(), tracks_taken.end(), id) != tracks_taken.end()) continue;
-      if (auto obs = extend(last, velocity(id, true) * static_cast<float>(dt),
+      if (auto obs = extend(id, last, *previous, velocity(id, true) * static_cast<float>(dt),
                             tracks_[id].steps.size() >= 2, reference(id, true), slot))
         record(id, slot, std::move(*obs));
     }
@@ -253,6 +254,9 @@ void Tracker::add(ScanView scan) {
   slot->owner.assign(n, -1);
   slot->available.assign(scan.usable->begin(), scan.usable->end());
   slot->view = std::move(scan);
+  for (const auto& object : slot->view.validated)
+    slot->validated_points.insert(slot->validated_points.end(), object.begin(), object.end());
+  std::sort(slot->validated_points.begin(), slot->validated_points.end());
   slots_.push_back(std::move(slot));
   associate(*slots_.back());
 }

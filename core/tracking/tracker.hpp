@@ -130,8 +130,17 @@ class Tracker {
     float range = 0.0f;
   };
   Reference reference(std::uint32_t track, bool at_end) const;
-  std::optional<Observation> extend(const Observation& from, const Eigen::Vector3f& shift,
-                                    bool known_velocity, const Reference& reference, Slot& into);
+  /// Track `track`'s observation `from` (in `from_slot`) followed into `into`, expected moved by
+  /// `shift`.
+  std::optional<Observation> extend(std::uint32_t track, const Observation& from, Slot& from_slot,
+                                    const Eigen::Vector3f& shift, bool known_velocity,
+                                    const Reference& reference, Slot& into);
+  /// The points of `from_slot` in the box [lo, hi] that are not the track's body: beyond `near`
+  /// of `from`, and where a held scan saw the track elsewhere, there too.
+  std::vector<std::int32_t> standingApart(std::uint32_t track, const Observation& from,
+                                          Slot& from_slot, const Slot& into,
+                                          const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                                          float near);
   Eigen::Vector3f velocity(std::uint32_t track, bool at_end) const;
   bool onOldSurface(const Observation& obs, const Observation& from,
                     const std::vector<Eigen::Vector3f>& world) const;

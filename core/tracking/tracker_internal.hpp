@@ -66,15 +66,27 @@ struct Tracker::Slot {
   /// (voxel key, point) of the points an object may grow from, sorted; built on first use.
   std::vector<std::pair<std::uint64_t, std::int32_t>> index;
   bool indexed = false;
+  std::vector<std::int32_t> validated_points;  ///< of view.validated, sorted
 
   const Observation* of(std::uint32_t track) const {
     for (const auto& [id, obs] : observations)
       if (id == track) return &obs;
     return nullptr;
   }
-  /// Free points in the box [lo, hi] (index built first), by voxel columns of the index.
+  /// Free points in the box [lo, hi] (index built first).
   std::vector<std::int32_t> pointsIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
                                      float inverse_voxel) const {
+    std::vector<std::int32_t> out = indexedIn(lo, hi, inverse_voxel);
+    out.erase(
+        std::remove_if(out.begin(), out.end(),
+                       [&](std::int32_t i) { return !available[static_cast<std::size_t>(i)]; }),
+        out.end());
+    return out;
+  }
+  /// Points an object may grow from in the box [lo, hi], owned or not (index built first), by
+  /// voxel columns of the index.
+  std::vector<std::int32_t> indexedIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                                      float inverse_voxel) const {
     std::vector<std::int32_t> out;
     const Eigen::Vector3i a = voxelOf(lo, inverse_voxel), b = voxelOf(hi, inverse_voxel);
     const auto& world = *view.world;
@@ -85,9 +97,26 @@ struct Tracker::Slot {
           for (auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(k, -1));
                it != index.end() && it->first == k; ++it) {
             const auto i = static_cast<std::size_t>(it->second);
-            if (available[i] && inBox(world[i], lo, hi)) out.push_back(it->second);
+            if (inBox(world[i], lo, hi)) out.push_back(it->second);
           }
         }
+    return out;
+  }
+  /// Points in the box [lo, hi] an object may grow from that stand apart from `body`: farther
+  /// than `near` from its points, and in no object the evidence validated (which moves, whatever
+  /// track holds it).
+  std::vector<std::int32_t> apartFrom(const Observation& body, const Eigen::Vector3f& lo,
+                                      const Eigen::Vector3f& hi, float near, float inverse_voxel) {
+    buildIndex(inverse_voxel);
+    const PointHash own(*body.world, body.points, Eigen::Vector3f::Zero(), near);
+    std::vector<std::int32_t> out = indexedIn(lo, hi, inverse_voxel);
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](std::int32_t i) {
+                               return std::binary_search(validated_points.begin(),
+                                                         validated_points.end(), i) ||
+                                      own.nearest((*view.world)[static_cast<std::size_t>(i)]);
+                             }),
+              out.end());
     return out;
   }
   void buildIndex(float inverse_voxel) {

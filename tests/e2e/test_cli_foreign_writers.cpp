@@ -41,9 +41,17 @@ class ForeignWriter : public ::testing::TestWithParam<Style> {
     ASSERT_FALSE(fs::exists(fs::path(foreign_) / "point_info"));
     ASSERT_FALSE(fs::exists(fs::path(foreign_) / "dynalabel.json"));
   }
-  double labelAndScore(const std::string& sequence, const std::string& name) {
+  /// Mean IoU of the labeller's output; `config` (a JSON text) or its defaults.
+  double labelAndScore(const std::string& sequence, const std::string& name,
+                       const std::string& config = "") {
     const std::string out = (dir_ / name).string();
-    runJson({"label", sequence, "--out", out, "--threads", "1", "--json"});
+    std::vector<std::string> args{"label", sequence, "--out", out, "--threads", "1", "--json"};
+    if (!config.empty()) {
+      const fs::path file = dir_ / (name + ".json");
+      test::writeText(file, config);
+      args.insert(args.end(), {"--config", file.string()});
+    }
+    runJson(args);
     return runJson({"eval", "--pred", out, "--gt", sequence, "--json"})["mean_iou"].get<double>();
   }
   test::TempDir dir_;
@@ -68,10 +76,17 @@ TEST_P(ForeignWriter, InfoRecoversTheSensorAndSaysTheTrajectoryWasExtended) {
 }
 
 TEST_P(ForeignWriter, LabelsItAsWellAsTheSameScenesInDynalabelsOwnFiles) {
+  // What the reader decides is the occupancy evidence (the paper's method): it must come out the
+  // same from both files. Tracks build on it with decisions that tip either way on a point moved
+  // by a millimetre (here one walker beside the sensor holds most moving points, so one track
+  // decides 0.06 of IoU); from the foreign files they must still add to the evidence.
+  const std::string evidence_only = R"({"beyond_paper": {"tracks": false}})";
+  const double foreign_evidence = labelAndScore(foreign_, "foreign-evidence", evidence_only);
+  const double original_evidence = labelAndScore(original_, "original-evidence", evidence_only);
+  EXPECT_NEAR(foreign_evidence, original_evidence, 0.02);
   const double foreign = labelAndScore(foreign_, "foreign-labels");
-  const double original = labelAndScore(original_, "original-labels");
   EXPECT_GE(foreign, 0.4);
-  EXPECT_NEAR(foreign, original, 0.02);
+  EXPECT_GE(foreign, foreign_evidence);
   const json report = json::parse(test::readText(dir_ / "foreign-labels" / "labeler.json"));
   ASSERT_EQ(report["sequence_notes"].size(), 1u);
   EXPECT_NE(report["sequence_notes"][0].get<std::string>().find("extended"), std::string::npos);

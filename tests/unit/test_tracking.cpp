@@ -30,10 +30,10 @@ LabelerConfig withTracks(bool on) {
 /// A walker going straight away from a sensor standing still, a wall far behind: the voxels
 /// ahead of them are hidden by their own body until they step in, so the occupancy evidence
 /// sees them only at the start of a short clip (the pedestrian of SemanticKITTI clip 07).
-SyntheticScene walkerGoingAway() {
+SyntheticScene walkerGoingAway(double speed = 1.1) {
   SyntheticScene scene;
   scene.addBox({22, 0, 2.0}, {0.3, 30, 4});
-  scene.addWalker({{{6.0, 0.3}, 0.0}, {{16.0, 0.3}, 0.0}}, 1.1);
+  scene.addWalker({{{6.0, 0.3}, 0.0}, {{16.0, 0.3}, 0.0}}, speed);
   return scene;
 }
 
@@ -74,6 +74,22 @@ TEST(Tracks, FindAStarterBeforeTheEvidenceAlone) {
             << " with; false rate " << paper.falseRate() << " / " << tracked.falseRate() << "\n";
   EXPECT_GT(tracked.recall(), paper.recall() + 0.05);
   EXPECT_LE(tracked.falseRate(), paper.falseRate() + 0.0005);
+}
+
+TEST(Tracks, DoNotCarryAwayThePeopleAWalkerPasses) {
+  // A slow walker (0.6 m/s) goes away along the beams between people who stand, 0.25 m from
+  // their sides: the walker's track must keep to the walker, whom the evidence sees only at first.
+  SyntheticScene scene = walkerGoingAway(0.6);
+  for (const double x : {8.0, 10.5, 13.0})
+    scene.addWalker({{{x, x == 10.5 ? -0.3 : 0.9}, 100.0}, {{x, 3.0}, 0.0}}, 1.0);
+  const auto seq = scene.simulate(40);
+  const auto paper = labelAndScore(*seq, withTracks(false));
+  const auto tracked = labelAndScore(*seq, withTracks(true));
+  std::cout << "walker passing people who stand: recall " << paper.recall() << " without tracks, "
+            << tracked.recall() << " with; static points labelled moving " << paper.false_moving
+            << " / " << tracked.false_moving << "\n";
+  EXPECT_GT(tracked.recall(), paper.recall() + 0.2);
+  EXPECT_LE(tracked.false_moving, paper.false_moving + 100);
 }
 
 /// Labels `scene` with tracks, without and with the rest rule: while a person stands where the
