@@ -37,6 +37,22 @@ SyntheticScene walkerGoingAway(double speed = 1.1) {
   return scene;
 }
 
+/// Stands for 2 s, then walks off across the view at 1 m/s.
+SyntheticScene starterScene() {
+  SyntheticScene scene;
+  scene.addBox({12, 0, 2.0}, {0.3, 30, 4});
+  scene.addWalker({{{5.0, -2.0}, 2.0}, {{5.0, 4.0}, 0.0}}, 1.0);
+  return scene;
+}
+
+/// Walks for 2 s, then stands (for the rest of the clip).
+SyntheticScene stopperScene() {
+  SyntheticScene scene;
+  scene.addBox({14, 0, 2.0}, {0.3, 30, 4});
+  scene.addWalker({{{4.0, -3.0}, 0.0}, {{4.0, -0.6}, 10.0}}, 1.2);
+  return scene;
+}
+
 TEST(Tracks, FollowAWalkerGoingAwayAlongTheBeamsThroughAShortClip) {
   const auto seq = walkerGoingAway().simulate(12);
   const auto paper = labelAndScore(*seq, withTracks(false));
@@ -50,10 +66,7 @@ TEST(Tracks, FollowAWalkerGoingAwayAlongTheBeamsThroughAShortClip) {
 
 TEST(Tracks, AddNoMovingLabelsOnceTheWalkerStands) {
   // Walks for 2 s, then stands for 3 s: what tracks add in the standing phase is their error.
-  SyntheticScene scene;
-  scene.addBox({14, 0, 2.0}, {0.3, 30, 4});
-  scene.addWalker({{{4.0, -3.0}, 0.0}, {{4.0, -0.6}, 10.0}}, 1.2);
-  const auto seq = scene.simulate(50);
+  const auto seq = stopperScene().simulate(50);
   const auto paper = labelAndScore(*seq, withTracks(false), 30);
   const auto tracked = labelAndScore(*seq, withTracks(true), 30);
   std::cout << "standing phase, points labelled moving: " << paper.false_moving
@@ -109,21 +122,12 @@ void expectTheStandingPhaseStaticAtRest(const SyntheticScene& scene, const char*
 }
 
 TEST(Tracks, AtRestAStarterAndAWalkerWhoStopsAreStaticWhileTheyStand) {
-  SyntheticScene starter;  // stands for 2 s, then walks off across the view
-  starter.addBox({12, 0, 2.0}, {0.3, 30, 4});
-  starter.addWalker({{{5.0, -2.0}, 2.0}, {{5.0, 4.0}, 0.0}}, 1.0);
-  expectTheStandingPhaseStaticAtRest(starter, "starter");
-  SyntheticScene stopper;  // walks for 2 s, then stands for 3 s
-  stopper.addBox({14, 0, 2.0}, {0.3, 30, 4});
-  stopper.addWalker({{{4.0, -3.0}, 0.0}, {{4.0, -0.6}, 10.0}}, 1.2);
-  expectTheStandingPhaseStaticAtRest(stopper, "walker who stops");
+  expectTheStandingPhaseStaticAtRest(starterScene(), "starter");
+  expectTheStandingPhaseStaticAtRest(stopperScene(), "walker who stops");
 }
 
 TEST(Tracks, PointsAtRestAreFlaggedCountedAndTheirStepsReadBack) {
-  SyntheticScene scene;
-  scene.addBox({12, 0, 2.0}, {0.3, 30, 4});
-  scene.addWalker({{{5.0, -2.0}, 2.0}, {{5.0, 4.0}, 0.0}}, 1.0);
-  const auto seq = scene.simulate(30);
+  const auto seq = starterScene().simulate(30);
   LabelerConfig rest = withTracks(true);
   rest.track_rest_is_static = true;
   occupancy::Labeler labeler(*seq, rest);
