@@ -1,5 +1,8 @@
 #include "core/pipeline/odometry_in_project.hpp"
 
+#include <memory>
+#include <mutex>
+
 #include <nlohmann/json.hpp>
 
 #include "core/scan/sequence.hpp"
@@ -8,7 +11,13 @@ namespace dynalabel::pipeline {
 
 odometry::LabelLookup labelSetLookup(store::Project& project, std::int64_t set) {
   project.labelSet(set);  // throws for an unknown set before the run starts
-  return [&project, set](std::size_t i) { return project.loadLabels(set, i); };
+  // Called from the odometry's reading threads, while nothing else uses the project. Its
+  // connection has no mutex of its own (SQLITE_OPEN_NOMUTEX): the lookups take turns here.
+  auto turns = std::make_shared<std::mutex>();
+  return [&project, set, turns](std::size_t i) {
+    const std::lock_guard<std::mutex> lock(*turns);
+    return project.loadLabels(set, i);
+  };
 }
 
 const char* trajectoryKind(bool dynamic_aware) {
