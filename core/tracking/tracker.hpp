@@ -135,8 +135,9 @@ class Tracker {
   std::optional<Observation> extend(std::uint32_t track, const Observation& from, Slot& from_slot,
                                     const Eigen::Vector3f& shift, bool known_velocity,
                                     const Reference& reference, Slot& into);
-  /// The points of `from_slot` in the box [lo, hi] that are not the track's body: beyond `near`
-  /// of `from`, and where a held scan saw the track elsewhere, there too.
+  /// The points of `from_slot` in the box [lo, hi] that stand apart from the track's body:
+  /// beyond `near` of `from`, in no validated object, and, where a held scan saw the track
+  /// elsewhere, standing there too.
   std::vector<std::int32_t> standingApart(std::uint32_t track, const Observation& from,
                                           Slot& from_slot, const Slot& into,
                                           const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
