@@ -3,7 +3,6 @@
 // does not explain.
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 #include "core/segmentation/range_image_clustering.hpp"
 #include "core/tracking/tracker_internal.hpp"
@@ -14,21 +13,20 @@ using detail::kMaxStep_m;
 using detail::medianVelocity;
 
 std::vector<std::int32_t> Tracker::standingApart(std::uint32_t track, const Observation& from,
-                                                 Slot& from_slot, const Slot& into,
+                                                 std::size_t from_at, const Slot& into,
                                                  const Eigen::Vector3f& lo,
                                                  const Eigen::Vector3f& hi, float near) {
   const float inverse_voxel = 1.0f / config_.voxel_size_m;
+  Slot& from_slot = *slots_[from_at];
   std::vector<std::int32_t> apart = from_slot.apartFrom(from, lo, hi, near, inverse_voxel);
   // Of those, only what also stood there in the nearest scan held where the track was elsewhere
   // (its centroid two `near` away): the parts of a slow object that its observation missed lie
   // within its reach, not where it was scans before. A track too young or too slow for such a
   // scan keeps them all apart.
-  const auto at = std::find_if(slots_.begin(), slots_.end(), [&](const std::unique_ptr<Slot>& s) {
-    return s.get() == &from_slot;
-  });
   const std::ptrdiff_t away = from_slot.view.scan > into.view.scan ? 1 : -1;
   const auto held = static_cast<std::ptrdiff_t>(slots_.size());
-  for (std::ptrdiff_t k = (at - slots_.begin()) + away; k >= 0 && k < held; k += away) {
+  for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(from_at) + away; k >= 0 && k < held;
+       k += away) {
     Slot& then = *slots_[static_cast<std::size_t>(k)];
     const Observation* was = then.of(track);
     if (!was) break;
@@ -47,7 +45,8 @@ std::vector<std::int32_t> Tracker::standingApart(std::uint32_t track, const Obse
 }
 
 std::optional<Tracker::Observation> Tracker::extend(std::uint32_t track, const Observation& from,
-                                                    Slot& from_slot, const Eigen::Vector3f& shift,
+                                                    std::size_t from_at,
+                                                    const Eigen::Vector3f& shift,
                                                     bool known_velocity, const Reference& reference,
                                                     Slot& into) {
   const float voxel = config_.voxel_size_m;
@@ -57,14 +56,12 @@ std::optional<Tracker::Observation> Tracker::extend(std::uint32_t track, const O
   const float reach = known_velocity ? 2.0f * voxel : kMaxStep_m;
   const Eigen::Vector3f widen(reach, reach, voxel);
   const Eigen::Vector3f lo = from.lo + shift - widen, hi = from.hi + shift + widen;
-  // The same surface a scan later lies within half a voxel of its previous points, or within
-  // the beam spacing where the object is far and sampled sparsely.
-  const float near = std::max(0.5f * voxel, from.range * config_.beam_spacing_rad);
+  const float near = from.near(config_);
   // A track follows its own body only. What stands apart from it in the scan it comes from (a
   // person beside a slow walker, a parked car) is still there: it does not move with the track,
   // and a track that took it would carry it along as moving.
-  const PointHash standing(*from_slot.view.world,
-                           standingApart(track, from, from_slot, into, lo, hi, near),
+  const PointHash standing(*slots_[from_at]->view.world,
+                           standingApart(track, from, from_at, into, lo, hi, near),
                            Eigen::Vector3f::Zero(), near);
   const auto standsApart = [&](std::int32_t i) {
     return standing.nearest((*v.world)[static_cast<std::size_t>(i)]).has_value();
@@ -149,11 +146,11 @@ void Tracker::extendBackward(std::uint32_t track) {
   // From the newest slot back through the ones not yet final.
   for (std::size_t k = slots_.size() - 1; k-- > 0;) {
     Slot& into = *slots_[k];
-    Slot& from_slot = *slots_[k + 1];
+    const Slot& from_slot = *slots_[k + 1];
     const Observation* from = from_slot.of(track);
     if (!from || into.of(track)) return;
     const double dt = into.view.time_s - from_slot.view.time_s;  // negative
-    auto obs = extend(track, *from, from_slot, velocity(track, false) * static_cast<float>(dt),
+    auto obs = extend(track, *from, k + 1, velocity(track, false) * static_cast<float>(dt),
                       tracks_[track].steps.size() >= 2, reference(track, false), into);
     if (!obs) return;
     record(track, into, std::move(*obs));

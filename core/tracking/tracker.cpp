@@ -138,10 +138,9 @@ void Tracker::associate(Slot& slot) {
         if (((obs.lo + predicted).array() - gate > object.hi.array()).any() ||
             ((obs.hi + predicted).array() + gate < object.lo.array()).any())
           continue;
-        const float near = std::max(0.5f * voxel, obs.range * config_.beam_spacing_rad);
         const Eigen::Vector3f shift =
             registerShift(*obs.world, obs.sample, world, object.points, predicted,
-                          known ? 2.0f * voxel : kMaxStep_m, near, 1);
+                          known ? 2.0f * voxel : kMaxStep_m, obs.near(config_), 1);
         // Counted on a few hundred points of each, scaled to all of them.
         const PointHash target(world, object.points, Eigen::Vector3f::Zero(), voxel);
         const PointHash moved(*obs.world, obs.points, shift, voxel);
@@ -193,9 +192,9 @@ void Tracker::associate(Slot& slot) {
     const Observation* last = previous->of(track);
     bool partly = false;
     if (last && 2 * points.size() < last->points.size()) {
-      if (auto more =
-              extend(track, *last, *previous, velocity(track, true) * static_cast<float>(dt),
-                     tracks_[track].steps.size() >= 2, reference(track, true), slot)) {
+      if (auto more = extend(track, *last, slots_.size() - 2,
+                             velocity(track, true) * static_cast<float>(dt),
+                             tracks_[track].steps.size() >= 2, reference(track, true), slot)) {
         points.insert(points.end(), more->points.begin(), more->points.end());
         partly = true;
       }
@@ -228,8 +227,9 @@ void Tracker::associate(Slot& slot) {
   if (previous) {
     for (const auto& [id, last] : previous->observations) {
       if (std::find(tracks_taken.begin(), tracks_taken.end(), id) != tracks_taken.end()) continue;
-      if (auto obs = extend(id, last, *previous, velocity(id, true) * static_cast<float>(dt),
-                            tracks_[id].steps.size() >= 2, reference(id, true), slot))
+      if (auto obs =
+              extend(id, last, slots_.size() - 2, velocity(id, true) * static_cast<float>(dt),
+                     tracks_[id].steps.size() >= 2, reference(id, true), slot))
         record(id, slot, std::move(*obs));
     }
   }

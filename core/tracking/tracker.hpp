@@ -130,16 +130,16 @@ class Tracker {
     float range = 0.0f;
   };
   Reference reference(std::uint32_t track, bool at_end) const;
-  /// Track `track`'s observation `from` (in `from_slot`) followed into `into`, expected moved by
-  /// `shift`.
-  std::optional<Observation> extend(std::uint32_t track, const Observation& from, Slot& from_slot,
-                                    const Eigen::Vector3f& shift, bool known_velocity,
-                                    const Reference& reference, Slot& into);
-  /// The points of `from_slot` in the box [lo, hi] that stand apart from the track's body:
+  /// Track `track`'s observation `from` (in the held slot `from_at`) followed into `into`, the
+  /// slot next to it, expected moved by `shift`.
+  std::optional<Observation> extend(std::uint32_t track, const Observation& from,
+                                    std::size_t from_at, const Eigen::Vector3f& shift,
+                                    bool known_velocity, const Reference& reference, Slot& into);
+  /// The points of held slot `from_at` in the box [lo, hi] that stand apart from the track's body:
   /// beyond `near` of `from`, in no validated object, and, where a held scan saw the track
   /// elsewhere, standing there too.
   std::vector<std::int32_t> standingApart(std::uint32_t track, const Observation& from,
-                                          Slot& from_slot, const Slot& into,
+                                          std::size_t from_at, const Slot& into,
                                           const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
                                           float near);
   Eigen::Vector3f velocity(std::uint32_t track, bool at_end) const;

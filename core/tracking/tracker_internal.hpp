@@ -56,6 +56,12 @@ struct Tracker::Observation {
   /// first observation of a track).
   std::optional<Eigen::Vector3f> moved_by;
   float diagonal() const { return (hi - lo).norm(); }
+  /// How near the same surface lies a scan later: within half a voxel of the previous points,
+  /// or within the beam spacing where the object is far and sampled sparsely (registration's
+  /// radius, and what counts as the object's own body).
+  float near(const TrackerConfig& config) const {
+    return std::max(0.5f * config.voxel_size_m, range * config.beam_spacing_rad);
+  }
 };
 
 struct Tracker::Slot {
