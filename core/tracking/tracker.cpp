@@ -108,7 +108,9 @@ Tracker::Reference Tracker::reference(std::uint32_t track, bool at_end) const {
 void Tracker::associate(Slot& slot) {
   const std::size_t t = slot.view.scan;
   const float voxel = config_.voxel_size_m;
-  Slot* previous = slots_.size() >= 2 ? slots_[slots_.size() - 2].get() : nullptr;
+  // The held slot before this one, where it is the scan before.
+  const std::size_t previous_at = slots_.size() >= 2 ? slots_.size() - 2 : 0;
+  Slot* previous = slots_.size() >= 2 ? slots_[previous_at].get() : nullptr;
   if (previous && previous->view.scan + 1 != t) previous = nullptr;
   const double dt = previous ? slot.view.time_s - previous->view.time_s : 0.0;
   // Each validated object against each track seen in the previous scan: the track's points,
@@ -192,9 +194,9 @@ void Tracker::associate(Slot& slot) {
     const Observation* last = previous->of(track);
     bool partly = false;
     if (last && 2 * points.size() < last->points.size()) {
-      if (auto more = extend(track, *last, slots_.size() - 2,
-                             velocity(track, true) * static_cast<float>(dt),
-                             tracks_[track].steps.size() >= 2, reference(track, true), slot)) {
+      if (auto more =
+              extend(track, *last, previous_at, velocity(track, true) * static_cast<float>(dt),
+                     tracks_[track].steps.size() >= 2, reference(track, true), slot)) {
         points.insert(points.end(), more->points.begin(), more->points.end());
         partly = true;
       }
@@ -227,9 +229,8 @@ void Tracker::associate(Slot& slot) {
   if (previous) {
     for (const auto& [id, last] : previous->observations) {
       if (std::find(tracks_taken.begin(), tracks_taken.end(), id) != tracks_taken.end()) continue;
-      if (auto obs =
-              extend(id, last, slots_.size() - 2, velocity(id, true) * static_cast<float>(dt),
-                     tracks_[id].steps.size() >= 2, reference(id, true), slot))
+      if (auto obs = extend(id, last, previous_at, velocity(id, true) * static_cast<float>(dt),
+                            tracks_[id].steps.size() >= 2, reference(id, true), slot))
         record(id, slot, std::move(*obs));
     }
   }
