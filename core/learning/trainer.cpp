@@ -17,6 +17,7 @@
 #include "core/learning/batchnorm_statistics.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
+#include "core/learning/training_random_state.hpp"
 #include "core/learning/training_samples.hpp"
 #include "core/learning/validation.hpp"
 #include "core/learning/weight_average.hpp"
@@ -281,6 +282,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
   const std::string checkpoint = out_model + ".checkpoint";
   WeightAverage average;
+  std::mt19937_64 rng(config.seed);
   int first_epoch = 1;
   if (config.resume && std::filesystem::exists(checkpoint)) {
     try {
@@ -296,6 +298,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
         c10::IValue epoch;
         archive.read("epoch", epoch);
         first_epoch = static_cast<int>(epoch.toInt()) + 1;
+        loadTrainingRandomState(archive, rng);  // an older checkpoint's run draws anew
         // Kept only where it covers this run's last epochs so far: the epoch count may have
         // changed since, and with it which epochs are the last.
         average.load(archive, "average", *net);
@@ -312,6 +315,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     } catch (const std::exception&) {
       first_epoch = 1;  // an unreadable checkpoint: start over
       average = WeightAverage();
+      rng.seed(config.seed);
     }
   }
   // A trivial predictor for comparison: everything moving.
@@ -334,7 +338,6 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   }
   const std::array<float, 2> weights{class_weights[0].item<float>(),
                                      class_weights[1].item<float>()};
-  std::mt19937_64 rng(config.seed);
   const double resumed_seconds = report.epochs.empty() ? 0.0 : report.epochs.back().elapsed_seconds;
   net->train();
   const std::size_t crops =
@@ -414,6 +417,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     archive.write("epoch", c10::IValue(static_cast<std::int64_t>(epoch)));
     archive.write("history", c10::IValue(epochsToJson(report.epochs).dump()));
     average.save(archive, "average");
+    saveTrainingRandomState(archive, rng);
     archive.save_to(checkpoint + ".tmp");
     std::filesystem::rename(checkpoint + ".tmp", checkpoint);
   }

@@ -4,11 +4,12 @@
 // 1e-3, not the paper's 3e-4: at the same budget it reached a validation IoU of 0.70 that 3e-4
 // did not reach (scripts/sweep-training measures crop, batch, rate and warm-up). After each
 // epoch the moving class is validated on held-out scans by eval's protocol (the points of a
-// range window, pooled IoU); a checkpoint after each epoch makes an interrupted run resumable. The
-// learning rate falls along a cosine to a fraction of its start by the last epoch, so the last
-// epoch's weights are not one noisy step of many; the weights of the last epochs can also be
-// averaged. For short runs the batch normalizations' statistics can be averaged over fresh
-// training crops before each validation.
+// range window, pooled IoU); a checkpoint after each epoch makes an interrupted run resumable,
+// ending with the weights it would have had (training_random_state.hpp). The learning rate falls
+// along a cosine to a fraction of its start by the last epoch, so the last epoch's weights are
+// not one noisy step of many; the weights of the last epochs can also be averaged. For short runs
+// the batch normalizations' statistics can be averaged over fresh training crops before each
+// validation.
 #include <functional>
 #include <optional>
 #include <string>

@@ -389,6 +389,69 @@ TEST(Trainer, ARecordedConfigNamesTheIntensityEncodingEvenBeforeItIsSettled) {
   EXPECT_EQ(config.toJson()["intensity"], "none");
 }
 
+/// Eight 16 x 64 scans whose points on one side move; a training of them with every random
+/// draw in use (flips, crops, height, scale, emptied pixels).
+ScanSource smallTrainingSource() {
+  ScanSource source;
+  source.size = 8;
+  source.rows = 16;
+  source.columns = 64;
+  source.read = [](std::size_t k) -> std::optional<LabelledScan> {
+    LabelledScan s{smallScan(), {}, {}};
+    for (auto& p : s.scan.xyz) p.z() += 0.05 * static_cast<double>(k);
+    s.labels.assign(s.scan.size(), label::make(label::kStatic));
+    for (std::size_t i = 0; i < s.scan.size(); ++i)
+      if (s.scan.column[i] < 12) s.labels[i] = label::make(label::kMoving, 1);
+    return s;
+  };
+  return source;
+}
+
+TrainConfig smallTraining() {
+  TrainConfig config;
+  config.variant = Variant::Tiny;
+  config.epochs = 3;
+  config.batch = 2;
+  config.crop_columns = 32;
+  config.crops_per_scan = 2;
+  config.threads = 1;
+  config.seed = 5;
+  config.intensity = IntensityEncoding::None;
+  config.pixel_dropout = 0.3;
+  return config;
+}
+
+TEST(Trainer, ARunInterruptedAndResumedEndsWithTheWeightsOfOneThatWasNot) {
+  test::TempDir tmp;
+  const ScanSource source = smallTrainingSource();
+  TrainConfig config = smallTraining();
+  config.resume = false;
+  const std::string whole = (tmp / "whole.pt").string();
+  trainModel(source, {}, config, whole, {});
+
+  // Cancelled in its last epoch, after the second epoch's checkpoint; then asked again.
+  const std::string resumed = (tmp / "resumed.pt").string();
+  config.resume = true;
+  jobs::CancelToken cancel;
+  const jobs::JobContext stop_in_last_epoch(
+      [&](const jobs::Progress& p) {
+        if (p.stage == "epoch 3/3") cancel.cancel();
+      },
+      cancel);
+  EXPECT_THROW(trainModel(source, {}, config, resumed, {}, stop_in_last_epoch), Cancelled);
+  ASSERT_TRUE(std::filesystem::exists(resumed + ".checkpoint"));
+  const TrainReport report = trainModel(source, {}, config, resumed, {});
+  EXPECT_EQ(report.resumed_from_epoch, 2);
+
+  ModelInfo info;
+  const MiniNet3D a = loadModel(whole, info), b = loadModel(resumed, info);
+  const auto pa = a->named_parameters(), pb = b->named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (const auto& item : pa) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+  const auto ba = a->named_buffers(), bb = b->named_buffers();
+  for (const auto& item : ba) EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
+}
+
 TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
   torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
                             torch::nn::BatchNorm2d(2));
