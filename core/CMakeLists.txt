@@ -116,6 +116,7 @@ add_library(dynalabel_learning STATIC
   learning/batchnorm_statistics.cpp
   learning/weight_average.cpp
   learning/training_random_state.cpp
+  learning/sensor_height_view.cpp
   learning/predictor.cpp
   learning/starter_model.cpp
 )

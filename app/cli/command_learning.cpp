@@ -81,6 +81,9 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--height-jitter", opt->config.height_jitter_m,
                   "Augmentation: sensor height varied by up to this many metres")
       ->capture_default_str();
+  cmd->add_flag("--height-reprojection", opt->config.height_jitter_reprojects,
+                "The height jitter re-projects each crop as the moved sensor sees it (points "
+                "change rows by their new elevation), not only every point's z");
   cmd->add_option("--scale-jitter", opt->config.scale_jitter,
                   "Augmentation: scene scaled by up to this fraction")
       ->capture_default_str();

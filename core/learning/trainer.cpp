@@ -17,6 +17,7 @@
 #include "core/learning/batchnorm_statistics.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
+#include "core/learning/sensor_height_view.hpp"
 #include "core/learning/training_random_state.hpp"
 #include "core/learning/training_samples.hpp"
 #include "core/learning/validation.hpp"
@@ -47,6 +48,7 @@ nlohmann::json TrainConfig::toJson() const {
           {"intensity", intensityName(*this)},
           {"residual_offsets", residual_offsets},
           {"height_jitter_m", height_jitter_m},
+          {"height_jitter_reprojects", height_jitter_reprojects},
           {"scale_jitter", scale_jitter},
           {"pixel_dropout", pixel_dropout},
           {"batchnorm_crops", batchnorm_crops},
@@ -135,8 +137,13 @@ void augment(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target,
   auto symmetric = [&](double extent) {
     return static_cast<float>(std::uniform_real_distribution<double>(-extent, extent)(rng));
   };
-  if (config.height_jitter_m > 0.0)
-    shiftHeight(image, mask, symmetric(config.height_jitter_m), norm);
+  if (config.height_jitter_m > 0.0) {
+    const float dz = symmetric(config.height_jitter_m);  // every z rises by dz: the sensor sinks
+    if (config.height_jitter_reprojects)
+      viewFromHeight(image, mask, target, -dz, norm);
+    else
+      shiftHeight(image, mask, dz, norm);
+  }
   if (config.scale_jitter > 0.0)
     scaleScene(image, mask, 1.0f + symmetric(config.scale_jitter), norm);
   if (config.pixel_dropout > 0.0)

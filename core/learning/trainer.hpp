@@ -66,6 +66,9 @@ struct TrainConfig {
   // vary: each crop is drawn with the sensor up to `height_jitter_m` higher or lower, the scene
   // scaled by up to `scale_jitter` (a fraction), and up to `pixel_dropout` of its pixels emptied.
   double height_jitter_m = 0.3;
+  /// The height jitter re-projects each crop as the moved sensor sees it (sensor_height_view.hpp:
+  /// points change rows by their new elevation) instead of only moving every z.
+  bool height_jitter_reprojects = false;
   double scale_jitter = 0.1;
   double pixel_dropout = 0.1;
   /// After each epoch, before it is validated and saved, the batch normalizations' statistics are

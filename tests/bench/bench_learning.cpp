@@ -6,8 +6,8 @@
 // projection and normalization), the batch assembly from scans kept in memory (what a loader
 // thread could overlap), and a step on one core against every core, with oneDNN on and off.
 // A model that compares scans: the residuals against 1, 3 or 8 earlier scans (deskewing included)
-// and its wider network input, against the scan alone. Weights are untrained: a pass takes as
-// long either way.
+// and its wider network input, against the scan alone. The height jitter that re-projects a crop
+// against the one that moves its z. Weights are untrained: a pass takes as long either way.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -18,6 +18,7 @@
 #include "core/learning/mininet.hpp"
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
+#include "core/learning/sensor_height_view.hpp"
 #include "core/scan/range_residual.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/sim/lidar_simulator.hpp"
@@ -237,6 +238,37 @@ BENCHMARK(BM_BatchAssemblyByRoll)
     ->Arg(1024)
     ->ArgName("columns")
     ->Unit(benchmark::kMillisecond);
+
+/// The height jitter of three 512-column crops: argument 0 moves every z (shiftHeight), the
+/// baseline; 1 re-projects each crop as the moved sensor sees it (viewFromHeight). Against
+/// BM_TrainStep's tiny variant at 512 columns this is its share of a step.
+void BM_HeightJitter(benchmark::State& state) {
+  const bool reprojects = state.range(0) == 1;
+  const auto in =
+      learning::makeInput(crowdScan(), 64, 2048, learning::IntensityEncoding::ScanRank, nullptr);
+  const learning::Normalization normalization = learning::estimateNormalization({in});
+  const auto normalized = learning::makeInput(
+      crowdScan(), 64, 2048, learning::IntensityEncoding::ScanRank, &normalization);
+  const torch::Tensor target = torch::zeros({64, 2048}, torch::kLong);
+  std::int64_t offset = 0;
+  float dz = 0.25f;
+  for (auto _ : state) {
+    for (int b = 0; b < 3; ++b) {
+      offset = (offset + 797) % 2048;
+      dz = -dz;
+      torch::Tensor image = learning::wrappedCrop(normalized.image, offset, 512).clone();
+      torch::Tensor mask = learning::wrappedCrop(normalized.mask, offset, 512).clone();
+      torch::Tensor crop_target = learning::wrappedCrop(target, offset, 512).clone();
+      if (reprojects)
+        learning::viewFromHeight(image, mask, crop_target, dz, normalization);
+      else
+        learning::shiftHeight(image, mask, dz, normalization);
+      benchmark::DoNotOptimize(image.data_ptr());
+    }
+  }
+  cropsPerSecond(state);
+}
+BENCHMARK(BM_HeightJitter)->Arg(0)->Arg(1)->ArgName("reprojects")->Unit(benchmark::kMillisecond);
 
 void trainArguments(benchmark::internal::Benchmark* b) {
   for (const auto variant : {learning::Variant::Tiny, learning::Variant::Small})

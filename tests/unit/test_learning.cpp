@@ -452,6 +452,29 @@ TEST(Trainer, ARunInterruptedAndResumedEndsWithTheWeightsOfOneThatWasNot) {
   for (const auto& item : ba) EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
 }
 
+TEST(Trainer, TheHeightJitterReprojectsTheCropsWhenAskedTo) {
+  test::TempDir tmp;
+  TrainConfig config = smallTraining();
+  config.epochs = 1;
+  config.resume = false;
+  config.pixel_dropout = 0.0;
+  std::vector<MiniNet3D> trained;
+  for (const bool reprojects : {false, true}) {
+    config.height_jitter_reprojects = reprojects;
+    const std::string out = (tmp / (reprojects ? "reprojected.pt" : "shifted.pt")).string();
+    trainModel(smallTrainingSource(), {}, config, out, {});
+    ModelInfo info;
+    trained.push_back(loadModel(out, info));
+    EXPECT_EQ(info.training["config"]["height_jitter_reprojects"], reprojects);
+  }
+  // The same draws, other crops: other weights.
+  bool same = true;
+  const auto reprojected = trained[1]->named_parameters();
+  for (const auto& item : trained[0]->named_parameters())
+    same = same && torch::equal(item.value(), reprojected[item.key()]);
+  EXPECT_FALSE(same);
+}
+
 TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
   torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
                             torch::nn::BatchNorm2d(2));
