@@ -4,6 +4,8 @@
 // on another ring, and near objects move across more rings than far ones. Of a person 2 m away
 // an OS1-64 2.2 m high sees only what is above 1.6 m, one 1.5 m high everything above 0.9 m. A
 // network trained on a few mounting heights sees the others only this way.
+#include <vector>
+
 #include <torch/torch.h>
 
 #include "core/learning/network_input.hpp"
