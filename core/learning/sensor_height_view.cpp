@@ -68,8 +68,9 @@ std::vector<float> rowElevations(const torch::Tensor& image, const torch::Tensor
 
 void viewFromHeight(torch::Tensor& image, torch::Tensor& mask, torch::Tensor& target, float dz_m,
                     const Normalization& n) {
+  if (dz_m == 0.0f) return;
   const std::vector<float> elevation = rowElevations(image, mask, n);
-  if (elevation.empty() || dz_m == 0.0f) return;
+  if (elevation.empty()) return;
   const int rows = static_cast<int>(image.size(1)), cols = static_cast<int>(image.size(2));
   // Rows run top to bottom (elevation falling) in every sensor's image; a crop whose medians do
   // not is left alone rather than scrambled.
