@@ -115,6 +115,7 @@ add_library(dynalabel_learning STATIC
   learning/validation.cpp
   learning/batchnorm_statistics.cpp
   learning/weight_average.cpp
+  learning/training_checkpoint.cpp
   learning/training_random_state.cpp
   learning/sensor_height_view.cpp
   learning/predictor.cpp

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <random>
 #include <tuple>
@@ -18,7 +17,7 @@
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
 #include "core/learning/sensor_height_view.hpp"
-#include "core/learning/training_random_state.hpp"
+#include "core/learning/training_checkpoint.hpp"
 #include "core/learning/training_samples.hpp"
 #include "core/learning/validation.hpp"
 #include "core/learning/weight_average.hpp"
@@ -291,38 +290,18 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   WeightAverage average;
   std::mt19937_64 rng(config.seed);
   int first_epoch = 1;
-  if (config.resume && std::filesystem::exists(checkpoint)) {
-    try {
-      torch::serialize::InputArchive archive;
-      archive.load_from(checkpoint);
-      c10::IValue meta;
-      archive.read("config", meta);
-      if (sameTraining(meta.toStringRef(), config)) {
-        net->load(archive);
-        torch::serialize::InputArchive opt;
-        archive.read("optimizer", opt);
-        optimizer.load(opt);
-        c10::IValue epoch;
-        archive.read("epoch", epoch);
-        first_epoch = static_cast<int>(epoch.toInt()) + 1;
-        loadTrainingRandomState(archive, rng);  // an older checkpoint's run draws anew
-        // Kept only where it covers this run's last epochs so far: the epoch count may have
-        // changed since, and with it which epochs are the last.
-        average.load(archive, "average", *net);
-        const int averaged_so_far = std::clamp(
-            first_epoch - 1 - (config.epochs - config.average_last_epochs), 0, first_epoch - 1);
-        if (average.count() != averaged_so_far) average = WeightAverage();
-        report.resumed_from_epoch = first_epoch - 1;
-        // The epochs before the interruption (older checkpoints carry none).
-        c10::IValue history;
-        if (archive.try_read("history", history) && history.isString())
-          for (const auto& e : nlohmann::json::parse(history.toStringRef()))
-            report.epochs.push_back(epochFromJson(e));
-      }
-    } catch (const std::exception&) {
-      first_epoch = 1;  // an unreadable checkpoint: start over
-      average = WeightAverage();
-      rng.seed(config.seed);
+  if (config.resume) {
+    const auto continues = [&](const std::string& stored) { return sameTraining(stored, config); };
+    if (const auto progress =
+            resumeFromCheckpoint(checkpoint, continues, *net, optimizer, average, rng)) {
+      first_epoch = progress->epochs_done + 1;
+      // Kept only where it covers this run's last epochs so far: the epoch count may have
+      // changed since, and with it which epochs are the last.
+      const int averaged_so_far = std::clamp(
+          first_epoch - 1 - (config.epochs - config.average_last_epochs), 0, first_epoch - 1);
+      if (average.count() != averaged_so_far) average = WeightAverage();
+      report.resumed_from_epoch = progress->epochs_done;
+      for (const auto& e : progress->history) report.epochs.push_back(epochFromJson(e));
     }
   }
   // A trivial predictor for comparison: everything moving.
@@ -415,18 +394,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     context.report(kEpochStage, static_cast<std::size_t>(epoch),
                    static_cast<std::size_t>(config.epochs),
                    epochSummary(e, val.empty(), seconds_left));
-    torch::serialize::OutputArchive archive;
-    net->save(archive);
-    torch::serialize::OutputArchive opt;
-    optimizer.save(opt);
-    archive.write("optimizer", opt);
-    archive.write("config", c10::IValue(config.toJson().dump()));
-    archive.write("epoch", c10::IValue(static_cast<std::int64_t>(epoch)));
-    archive.write("history", c10::IValue(epochsToJson(report.epochs).dump()));
-    average.save(archive, "average");
-    saveTrainingRandomState(archive, rng);
-    archive.save_to(checkpoint + ".tmp");
-    std::filesystem::rename(checkpoint + ".tmp", checkpoint);
+    writeCheckpoint(checkpoint, *net, optimizer, config.toJson().dump(),
+                    {epoch, epochsToJson(report.epochs)}, average, rng);
   }
   if (average.count() > 0) {
     // The mean weights with statistics of their own, over as many crops as an epoch has.

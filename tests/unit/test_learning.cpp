@@ -452,6 +452,38 @@ TEST(Trainer, ARunInterruptedAndResumedEndsWithTheWeightsOfOneThatWasNot) {
   for (const auto& item : ba) EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
 }
 
+TEST(Trainer, ACheckpointThatFailsPartwayIsIgnoredAndTheRunStartsOverAsIfThereWereNone) {
+  test::TempDir tmp;
+  const ScanSource source = smallTrainingSource();
+  TrainConfig config = smallTraining();
+  config.resume = false;
+  const std::string whole = (tmp / "whole.pt").string();
+  trainModel(source, {}, config, whole, {});
+
+  // A checkpoint of this training whose weights read (the trained ones) but that has no
+  // optimizer: an older or damaged file. Its weights must not be where the run starts.
+  const std::string again = (tmp / "again.pt").string();
+  {
+    ModelInfo info;
+    const MiniNet3D trained = loadModel(whole, info);
+    torch::serialize::OutputArchive archive;
+    trained->save(archive);
+    archive.write("config", c10::IValue(config.toJson().dump()));
+    archive.write("epoch", c10::IValue(std::int64_t{1}));
+    archive.save_to(again + ".checkpoint");
+  }
+  config.resume = true;
+  const TrainReport report = trainModel(source, {}, config, again, {});
+  EXPECT_EQ(report.resumed_from_epoch, 0);
+  EXPECT_EQ(report.epochs.size(), 3u);
+
+  ModelInfo info;
+  const MiniNet3D a = loadModel(whole, info), b = loadModel(again, info);
+  const auto pb = b->named_parameters();
+  for (const auto& item : a->named_parameters())
+    EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+}
+
 TEST(Trainer, TheHeightJitterReprojectsTheCropsWhenAskedTo) {
   test::TempDir tmp;
   TrainConfig config = smallTraining();

@@ -1,0 +1,124 @@
+#include "core/learning/training_checkpoint.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <torch/serialize/archive.h>
+
+#include "core/learning/training_random_state.hpp"
+
+namespace dynalabel::learning {
+namespace {
+
+/// Where a run stood before a checkpoint was read into it, to go back to when reading fails.
+class FreshStart {
+ public:
+  FreshStart(const torch::nn::Module& net, const torch::optim::Optimizer& optimizer,
+             const WeightAverage& average, const std::mt19937_64& rng)
+      : average_(average), rng_(rng) {
+    torch::serialize::OutputArchive weights;
+    net.save(weights);
+    weights.save_to(net_);
+    for (const auto& group : optimizer.param_groups()) options_.push_back(group.options().clone());
+    at::Generator generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    torch_generator_ = generator.get_state();
+  }
+
+  void restore(torch::nn::Module& net, torch::optim::Optimizer& optimizer, WeightAverage& average,
+               std::mt19937_64& rng) {
+    torch::serialize::InputArchive weights;
+    net_.seekg(0);
+    weights.load_from(net_);
+    net.load(weights);
+    optimizer.state().clear();
+    for (std::size_t g = 0; g < options_.size(); ++g)
+      optimizer.param_groups()[g].set_options(options_[g]->clone());
+    average = average_;
+    rng = rng_;
+    at::Generator generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    generator.set_state(torch_generator_);
+  }
+
+ private:
+  std::stringstream net_;
+  std::vector<std::unique_ptr<torch::optim::OptimizerOptions>> options_;
+  WeightAverage average_;
+  std::mt19937_64 rng_;
+  torch::Tensor torch_generator_;
+};
+
+// The keys of a checkpoint besides the network's own.
+constexpr const char* kOptimizerKey = "optimizer";
+constexpr const char* kConfigKey = "config";
+constexpr const char* kEpochKey = "epoch";
+constexpr const char* kHistoryKey = "history";
+constexpr const char* kAverageKey = "average";
+
+/// The epochs' reports; an empty list where the checkpoint has none (an older dynalabel's).
+nlohmann::json readHistory(torch::serialize::InputArchive& archive) {
+  c10::IValue stored;
+  if (!archive.try_read(kHistoryKey, stored)) return nlohmann::json::array();
+  if (!stored.isString()) throw std::runtime_error("checkpoint history is not text");
+  nlohmann::json history = nlohmann::json::parse(stored.toStringRef());
+  if (!history.is_array()) throw std::runtime_error("checkpoint history is not a list");
+  for (const auto& epoch : history)
+    if (!epoch.is_object()) throw std::runtime_error("checkpoint epoch is not an object");
+  return history;
+}
+
+}  // namespace
+
+void writeCheckpoint(const std::string& path, const torch::nn::Module& net,
+                     const torch::optim::Optimizer& optimizer, const std::string& config_json,
+                     const TrainingProgress& progress, const WeightAverage& average,
+                     const std::mt19937_64& rng) {
+  torch::serialize::OutputArchive archive;
+  net.save(archive);
+  torch::serialize::OutputArchive optimizer_state;
+  optimizer.save(optimizer_state);
+  archive.write(kOptimizerKey, optimizer_state);
+  archive.write(kConfigKey, c10::IValue(config_json));
+  archive.write(kEpochKey, c10::IValue(static_cast<std::int64_t>(progress.epochs_done)));
+  archive.write(kHistoryKey, c10::IValue(progress.history.dump()));
+  average.save(archive, kAverageKey);
+  saveTrainingRandomState(archive, rng);
+  archive.save_to(path + ".tmp");
+  std::filesystem::rename(path + ".tmp", path);
+}
+
+std::optional<TrainingProgress> resumeFromCheckpoint(
+    const std::string& path, const std::function<bool(const std::string&)>& continues,
+    torch::nn::Module& net, torch::optim::Optimizer& optimizer, WeightAverage& average,
+    std::mt19937_64& rng) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  FreshStart fresh(net, optimizer, average, rng);
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    c10::IValue config;
+    archive.read(kConfigKey, config);
+    if (!config.isString() || !continues(config.toStringRef())) return std::nullopt;
+    TrainingProgress progress;
+    c10::IValue epoch;
+    archive.read(kEpochKey, epoch);
+    progress.epochs_done = static_cast<int>(epoch.toInt());
+    progress.history = readHistory(archive);
+    net.load(archive);
+    torch::serialize::InputArchive optimizer_state;
+    archive.read(kOptimizerKey, optimizer_state);
+    optimizer.load(optimizer_state);
+    loadTrainingRandomState(archive, rng);  // an older checkpoint's run draws anew
+    average.load(archive, kAverageKey, net);
+    return progress;
+  } catch (const std::exception&) {
+    fresh.restore(net, optimizer, average, rng);  // an unreadable checkpoint: start over
+    return std::nullopt;
+  }
+}
+
+}  // namespace dynalabel::learning

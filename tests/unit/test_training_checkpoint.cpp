@@ -1,0 +1,146 @@
+// A training's checkpoint is read all or nothing.
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "core/learning/training_checkpoint.hpp"
+#include "core/learning/training_random_state.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace dynalabel::learning {
+namespace {
+
+torch::nn::Sequential smallNetwork() {
+  return torch::nn::Sequential(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
+                               torch::nn::BatchNorm2d(2));
+}
+
+std::vector<torch::Tensor> stateOf(const torch::nn::Module& net) {
+  std::vector<torch::Tensor> state;
+  for (const auto& p : net.parameters()) state.push_back(p.detach().clone());
+  for (const auto& b : net.buffers()) state.push_back(b.detach().clone());
+  return state;
+}
+
+bool sameState(const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!torch::equal(a[i], b[i])) return false;
+  return true;
+}
+
+torch::Tensor torchGeneratorState() {
+  at::Generator generator = at::detail::getDefaultCPUGenerator();
+  std::lock_guard<std::mutex> lock(generator.mutex());
+  return generator.get_state();
+}
+
+/// A run two epochs in: trained weights, an optimizer that has stepped, generators that drew.
+struct RunSoFar {
+  torch::nn::Sequential net = smallNetwork();
+  torch::optim::Adam optimizer{net->parameters(), torch::optim::AdamOptions(0.01)};
+  std::mt19937_64 rng{11};
+  WeightAverage average;
+
+  RunSoFar() {
+    for (int step = 0; step < 3; ++step) {
+      optimizer.zero_grad();
+      net->forward(torch::rand({2, 1, 3, 3})).pow(2).sum().backward();
+      optimizer.step();
+    }
+    average.add(*net);
+    rng.discard(5);
+  }
+};
+
+TEST(TrainingCheckpoint, ContinuesTheRunItWasWrittenBy) {
+  test::TempDir tmp;
+  const std::string path = (tmp / "run.pt.checkpoint").string();
+  torch::manual_seed(3);
+  RunSoFar run;
+  TrainingProgress progress;
+  progress.epochs_done = 2;
+  progress.history = nlohmann::json::array({{{"epoch", 1}}, {{"epoch", 2}}});
+  writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  const torch::Tensor generator_then = torchGeneratorState();
+  torch::rand({10});  // what the resuming run drew before it reads the checkpoint
+
+  torch::nn::Sequential net = smallNetwork();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
+  std::mt19937_64 rng(11);
+  WeightAverage average;
+  const auto accepts = [](const std::string& config) { return config == "config A"; };
+  const auto resumed = resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng);
+  ASSERT_TRUE(resumed.has_value());
+  EXPECT_EQ(resumed->epochs_done, 2);
+  EXPECT_EQ(resumed->history, progress.history);
+  EXPECT_TRUE(sameState(stateOf(*net), stateOf(*run.net)));
+  EXPECT_EQ(optimizer.state().size(), run.optimizer.state().size());
+  EXPECT_EQ(average.count(), 1);
+  EXPECT_EQ(rng, run.rng);
+  EXPECT_TRUE(torch::equal(torchGeneratorState(), generator_then));
+
+  // Another training's checkpoint is not read.
+  const auto refuses = [](const std::string&) { return false; };
+  torch::nn::Sequential other = smallNetwork();
+  torch::optim::Adam other_optimizer(other->parameters(), torch::optim::AdamOptions(0.01));
+  const auto before = stateOf(*other);
+  EXPECT_FALSE(resumeFromCheckpoint(path, refuses, *other, other_optimizer, average, rng));
+  EXPECT_TRUE(sameState(stateOf(*other), before));
+  EXPECT_FALSE(resumeFromCheckpoint((tmp / "none").string(), accepts, *other, other_optimizer,
+                                    average, rng));
+}
+
+TEST(TrainingCheckpoint, OneThatFailsPartwayLeavesTheFreshStartAsItWas) {
+  test::TempDir tmp;
+  const std::string path = (tmp / "run.pt.checkpoint").string();
+  // A checkpoint whose weights, optimizer and generators read, but whose weight average is of
+  // another network: reading fails after all of them were loaded.
+  {
+    RunSoFar run;
+    torch::rand({10});
+    torch::serialize::OutputArchive archive;
+    run.net->save(archive);
+    torch::serialize::OutputArchive optimizer;
+    run.optimizer.save(optimizer);
+    archive.write("optimizer", optimizer);
+    archive.write("config", c10::IValue(std::string("config A")));
+    archive.write("epoch", c10::IValue(std::int64_t{2}));
+    archive.write("history", c10::IValue(std::string("[]")));
+    saveTrainingRandomState(archive, run.rng);
+    torch::serialize::OutputArchive wrong_average;
+    wrong_average.write("count", c10::IValue(std::int64_t{1}));
+    wrong_average.write("0", torch::zeros({7}));
+    archive.write("average", wrong_average);
+    archive.save_to(path);
+  }
+  torch::manual_seed(3);
+  torch::nn::Sequential net = smallNetwork();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
+  std::mt19937_64 rng(11);
+  WeightAverage average;
+  const auto fresh_weights = stateOf(*net);
+  const torch::Tensor fresh_generator = torchGeneratorState();
+  const std::mt19937_64 fresh_rng = rng;
+
+  const auto accepts = [](const std::string&) { return true; };
+  EXPECT_FALSE(resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng));
+  EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
+  EXPECT_TRUE(optimizer.state().empty());
+  EXPECT_EQ(average.count(), 0);
+  EXPECT_EQ(rng, fresh_rng);
+  EXPECT_TRUE(torch::equal(torchGeneratorState(), fresh_generator));
+
+  // So is a file that is not an archive at all.
+  std::ofstream(path) << "not a checkpoint";
+  EXPECT_FALSE(resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng));
+  EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
+}
+
+}  // namespace
+}  // namespace dynalabel::learning
