@@ -1592,6 +1592,18 @@
         <source>Intensity</source>
         <translation>Intensität</translation>
     </message>
+    <message>
+        <source>Re-project crops for the sensor height jitter</source>
+        <translation>Ausschnitte für die variierte Sensorhöhe neu projizieren</translation>
+    </message>
+    <message>
+        <source>The height augmentation then shows each crop as a sensor higher or lower would see it: points move to the ring of their new elevation and a pixel sees its nearest return, not only every point lower or higher. The starter models were trained so: it raised their IoU on real KITTI scans.</source>
+        <translation>Die Höhen-Augmentierung zeigt dann jeden Ausschnitt so, wie ihn ein höherer oder tieferer Sensor sähe: Punkte wandern in den Ring ihres neuen Höhenwinkels, und ein Pixel sieht seinen nächsten Rückstrahl, statt dass nur jeder Punkt tiefer oder höher liegt. Die Startmodelle wurden so trainiert: Es hob ihre IoU auf echten KITTI-Scans.</translation>
+    </message>
+    <message>
+        <source>Augmentation</source>
+        <translation>Augmentierung</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::TrajectoryDock</name>

@@ -319,11 +319,16 @@ class GuiTest : public QObject {
     auto* intensity = simulated.findChild<QComboBox*>("intensity");
     intensity->setCurrentIndex(intensity->findData(QString("none")));
     QVERIFY(simulated.config().intensity == learning::IntensityEncoding::None);
+    QVERIFY(!simulated.config().height_jitter_reprojects);  // the z shift unless asked
+    simulated.findChild<QCheckBox*>("heightReprojection")->setChecked(true);
+    QVERIFY(simulated.config().height_jitter_reprojects);
     QVERIFY(trainTiny(simulated.config(), dir_.filePath("models/tiny-no-intensity.pt")));
     std::string last_training;  // jobs come in the order they started
     for (const auto& job : window_->session().project().jobs())
       if (job.kind == "train") last_training = job.params;
-    QCOMPARE(nlohmann::json::parse(last_training).value("intensity", ""), std::string("none"));
+    const auto recorded = nlohmann::json::parse(last_training);
+    QCOMPARE(recorded.value("intensity", ""), std::string("none"));
+    QCOMPARE(recorded.value("height_jitter_reprojects", false), true);
     const std::int64_t shown_before = window_->session().shownSet();
     QVERIFY(window_->runInference(model) > 0);
     window_->jobs().waitForAll();

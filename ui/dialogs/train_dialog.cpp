@@ -93,6 +93,14 @@ TrainDialog::TrainDialog(ProjectSession& session, QWidget* parent) : QDialog(par
          "moving. Train on simulated scans without intensity. Fine-tuning must feed intensity "
          "as the starting model was fed it."));
   form->addRow(tr("Intensity"), intensity_);
+  reproject_height_ = new QCheckBox(tr("Re-project crops for the sensor height jitter"), this);
+  reproject_height_->setObjectName("heightReprojection");
+  reproject_height_->setToolTip(
+      tr("The height augmentation then shows each crop as a sensor higher or lower would see "
+         "it: points move to the ring of their new elevation and a pixel sees its nearest "
+         "return, not only every point lower or higher. The starter models were trained so: it "
+         "raised their IoU on real KITTI scans."));
+  form->addRow(tr("Augmentation"), reproject_height_);
   auto* start_row = new QHBoxLayout;
   init_from_ = new QLineEdit(this);
   init_from_->setObjectName("initFrom");
@@ -142,6 +150,7 @@ learning::TrainConfig TrainDialog::config() const {
   if (compare_scans_->isChecked()) c.residual_offsets = learning::kComparedScanOffsets;
   const QString intensity = intensity_->currentData().toString();
   if (!intensity.isEmpty()) c.intensity = learning::parseIntensityEncoding(intensity.toStdString());
+  c.height_jitter_reprojects = reproject_height_->isChecked();
   return c;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // Choosing what 3D-MiniNet trains on: label sets for training (by default the automatic ones)
 // and held-out sets for validation (by default ground truth of other locations), the variant,
-// the epochs, whether each scan is compared with earlier ones, how intensity is fed, an optional
-// trained model to start from (fine-tuning) and where the model goes.
+// the epochs, whether each scan is compared with earlier ones, how intensity is fed, whether
+// the height augmentation re-projects the crops, an optional trained model to start from
+// (fine-tuning) and where the model goes.
 #include <vector>
 
 #include <QDialog>
@@ -35,6 +36,7 @@ class TrainDialog : public QDialog {
   QSpinBox* epochs_ = nullptr;
   QCheckBox* compare_scans_ = nullptr;
   QComboBox* intensity_ = nullptr;
+  QCheckBox* reproject_height_ = nullptr;
   QLineEdit* model_ = nullptr;
   QLineEdit* init_from_ = nullptr;
 };
