@@ -968,6 +968,10 @@
         <source>%1: %2 of %3</source>
         <translation>%1: %2 von %3</translation>
     </message>
+    <message>
+        <source>Run the &amp;starter model</source>
+        <translation>&amp;Startmodell anwenden</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::OverviewDock</name>
@@ -1603,6 +1607,14 @@
     <message>
         <source>Augmentation</source>
         <translation>Augmentierung</translation>
+    </message>
+    <message>
+        <source>Starter model</source>
+        <translation>Startmodell</translation>
+    </message>
+    <message>
+        <source>The model that ships with dynalabel (tiny: the variant is set to match): the one that compares scans when each scan is compared with earlier ones, else the one that sees each scan alone.</source>
+        <translation>Das Modell, das mit dynalabel ausgeliefert wird (tiny: die Variante wird passend gesetzt): das, das Scans vergleicht, wenn jeder Scan mit früheren verglichen wird, sonst das, das jeden Scan für sich sieht.</translation>
     </message>
 </context>
 <context>

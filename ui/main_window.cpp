@@ -176,6 +176,9 @@ void MainWindow::buildActions() {
   make(tr("Run 3D-&MiniNet..."), QKeySequence(), [this] {
     inferenceDialog();
   })->setObjectName("runModel");
+  make(tr("Run the &starter model"), QKeySequence(), [this] {
+    runStarterModel();
+  })->setObjectName("runStarterModel");
   make(tr("Compare L&OAM trajectories"), QKeySequence(Qt::CTRL | Qt::Key_T), [this] {
     const std::int64_t shown = session_->shownSet();
     runOdometryComparison(shown > 0 ? std::optional<std::int64_t>(shown) : std::nullopt);
@@ -387,7 +390,7 @@ void MainWindow::buildMenus() {
   auto* jobs = menuBar()->addMenu(tr("&Jobs"));
   jobs->addAction(actions_[8]);
   jobs->addSeparator();
-  for (const char* name : {"trainModel", "runModel", "compareOdometry"})
+  for (const char* name : {"trainModel", "runModel", "runStarterModel", "compareOdometry"})
     for (QAction* a : actions_)
       if (a->objectName() == name) jobs->addAction(a);
   auto* help = menuBar()->addMenu(tr("&Help"));

@@ -61,6 +61,9 @@ class MainWindow : public QMainWindow {
                  const QString& model_path);
   /// Runs a model on the current sequence; the new 'model' set is shown against the one before.
   int runInference(const QString& model_path);
+  /// Runs the starter model that ships with dynalabel: the one that compares scans where the
+  /// sequence has poses, else the one that sees each scan alone (as `infer` without --model).
+  int runStarterModel();
   /// Standard LOAM, and dynamic-aware LOAM with `labels` when given; shows the comparison and
   /// the map with the dynamic points left out.
   int runOdometryComparison(std::optional<std::int64_t> labels);

@@ -1,11 +1,16 @@
 // The main window's background work: the labeller, the IoU review, training, inference, the
 // LOAM comparison, export and the demo, each started as a job through the pipeline (gui_jobs),
 // with what the window shows when it ends.
+#include <filesystem>
+
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QStatusBar>
 
+#include "core/common/error.hpp"
+#include "core/learning/starter_model.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/demo.hpp"
 #include "ui/dialogs/export_dialog.hpp"
@@ -20,6 +25,14 @@
 #include "ui/views/point_cloud_view.hpp"
 
 namespace dynalabel::ui {
+namespace {
+
+/// Where the starter models are looked for next to (see learning::findStarterModel).
+std::filesystem::path applicationDir() {
+  return QCoreApplication::applicationDirPath().toStdString();
+}
+
+}  // namespace
 
 void MainWindow::exportDialog() {
   if (!session_->hasProject()) return;
@@ -75,10 +88,22 @@ int MainWindow::trainModel(const std::vector<std::int64_t>& train_sets,
     showError(tr("Choose at least one label set to train on."));
     return 0;
   }
+  learning::TrainConfig resolved = config;
+  if (!resolved.init_from.empty()) {
+    // 'starter': the shipped model whose input the training asks for (as train --init-from).
+    try {
+      resolved.init_from = learning::resolveModel(resolved.init_from, applicationDir(),
+                                                  !resolved.residual_offsets.empty());
+    } catch (const Error& e) {
+      showError(QString::fromStdString(e.what()));
+      return 0;
+    }
+  }
   QDir().mkpath(QFileInfo(model_path).absolutePath());
-  return runner_->start(tr("Training 3D-MiniNet"),
-                        trainJob(session_->projectPath(), train_sets, val_sets, config, model_path),
-                        [this, model_path](const QString&) { last_model_ = model_path; });
+  return runner_->start(
+      tr("Training 3D-MiniNet"),
+      trainJob(session_->projectPath(), train_sets, val_sets, resolved, model_path),
+      [this, model_path](const QString&) { last_model_ = model_path; });
 }
 
 void MainWindow::inferenceDialog() {
@@ -92,6 +117,21 @@ void MainWindow::inferenceDialog() {
   const QString model = QFileDialog::getOpenFileName(this, tr("Run 3D-MiniNet"), start,
                                                      tr("3D-MiniNet models (*.pt)"));
   if (!model.isEmpty()) runInference(model);
+}
+
+int MainWindow::runStarterModel() {
+  if (!session_->hasProject() || !session_->hasSequence()) {
+    showError(tr("Open a project with a sequence first."));
+    return 0;
+  }
+  const bool has_poses = !session_->sequence()->trajectory().empty();
+  try {
+    return runInference(
+        QString::fromStdString(learning::findStarterModel(applicationDir(), has_poses).string()));
+  } catch (const Error& e) {
+    showError(QString::fromStdString(e.what()));
+    return 0;
+  }
 }
 
 int MainWindow::runInference(const QString& model_path) {

@@ -18,6 +18,7 @@
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
+#include "core/learning/starter_model.hpp"
 #include "core/scan/label_table.hpp"
 #include "core/scan/sequence.hpp"
 #include "tests/ui/gui_test_support.hpp"
@@ -368,6 +369,38 @@ class GuiTest : public QObject {
     const std::int64_t residual_set = window_->session().shownSet();
     QVERIFY(residual_set != model_set && residual_set != shown_before);
     QVERIFY(window_->session().project().loadLabels(residual_set, 39).has_value());
+    window_->session().setShownSet(shown_before);
+    window_->session().setCompareSet(std::nullopt);
+    // Fine-tuning the starter model from the dialog: 'starter' becomes the shipped file whose
+    // input the training asks for, as with train --init-from starter.
+    TrainDialog from_starter(window_->session());
+    from_starter.findChild<QCheckBox*>("compareScans")->setChecked(true);
+    QTest::mouseClick(from_starter.findChild<QPushButton*>("useStarter"), Qt::LeftButton);
+    const learning::TrainConfig starter_tune = from_starter.config();
+    QCOMPARE(starter_tune.init_from, std::string(learning::kStarterModelName));
+    QVERIFY(starter_tune.variant == learning::Variant::Tiny);
+    QVERIFY(trainTiny(starter_tune, dir_.filePath("models/tiny-from-starter.pt")));
+    std::string starter_training;
+    for (const auto& job : window_->session().project().jobs())
+      if (job.kind == "train") starter_training = job.params;
+    QVERIFY(QString::fromStdString(nlohmann::json::parse(starter_training).value("init_from", ""))
+                .endsWith("starter-tiny-compare.pt"));
+    // Running the starter model from the Jobs menu: the sequence has poses, so the one that
+    // compares scans runs, into a model set of its own.
+    QAction* run_starter = nullptr;
+    for (QAction* a : window_->allActions())
+      if (a->objectName() == "runStarterModel") run_starter = a;
+    QVERIFY(run_starter);
+    run_starter->trigger();
+    window_->jobs().waitForAll();
+    const std::int64_t starter_set = window_->session().shownSet();
+    QVERIFY(starter_set != shown_before && starter_set != residual_set);
+    QVERIFY(window_->session().project().loadLabels(starter_set, 39).has_value());
+    std::string starter_inference;  // the set's provenance names the model it came from
+    for (const auto& set : window_->session().project().labelSets(window_->session().sequenceId()))
+      if (set.id == starter_set) starter_inference = set.params;
+    QVERIFY(QString::fromStdString(nlohmann::json::parse(starter_inference).value("model", ""))
+                .endsWith("starter-tiny-compare.pt"));
     window_->session().setShownSet(shown_before);
     window_->session().setCompareSet(std::nullopt);
   }

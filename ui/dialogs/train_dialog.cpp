@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 
+#include "core/learning/starter_model.hpp"
 #include "core/store/project.hpp"
 #include "ui/session/project_session.hpp"
 
@@ -111,8 +112,19 @@ TrainDialog::TrainDialog(ProjectSession& session, QWidget* parent) : QDialog(par
                                                       tr("3D-MiniNet models (*.pt)"));
     if (!file.isEmpty()) init_from_->setText(file);
   });
+  auto* starter = new QPushButton(tr("Starter model"), this);
+  starter->setObjectName("useStarter");
+  starter->setToolTip(
+      tr("The model that ships with dynalabel (tiny: the variant is set to match): the one "
+         "that compares scans when each scan is compared with earlier ones, else the one that "
+         "sees each scan alone."));
+  connect(starter, &QPushButton::clicked, this, [this] {
+    init_from_->setText(QString::fromUtf8(learning::kStarterModelName));
+    variant_->setCurrentIndex(variant_->findData("tiny"));
+  });
   start_row->addWidget(init_from_, 1);
   start_row->addWidget(pick);
+  start_row->addWidget(starter);
   form->addRow(tr("Start from"), start_row);
   auto* row = new QHBoxLayout;
   model_ = new QLineEdit(defaultModelPath(session.projectPath(), "small"), this);
