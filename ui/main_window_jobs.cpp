@@ -11,6 +11,7 @@
 
 #include "core/common/error.hpp"
 #include "core/learning/starter_model.hpp"
+#include "core/scan/sequence.hpp"
 #include "ui/app_settings.hpp"
 #include "ui/demo.hpp"
 #include "ui/dialogs/export_dialog.hpp"
@@ -124,7 +125,8 @@ int MainWindow::runStarterModel() {
     showError(tr("Open a project with a sequence first."));
     return 0;
   }
-  const bool has_poses = !session_->sequence()->trajectory().empty();
+  const Sequence* sequence = session_->sequence();
+  const bool has_poses = sequence && !sequence->trajectory().empty();
   try {
     return runInference(
         QString::fromStdString(learning::findStarterModel(applicationDir(), has_poses).string()));
