@@ -421,13 +421,30 @@ TrainConfig smallTraining() {
   return config;
 }
 
+/// The model files hold the same weights and batch-norm statistics.
+void expectSameWeights(const std::string& a_file, const std::string& b_file) {
+  ModelInfo info;
+  const MiniNet3D a = loadModel(a_file, info), b = loadModel(b_file, info);
+  const auto pa = a->named_parameters(), pb = b->named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (const auto& item : pa) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+  const auto ba = a->named_buffers(), bb = b->named_buffers();
+  for (const auto& item : ba) EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
+}
+
+/// The small training run through without a checkpoint, into `tmp`/whole.pt.
+std::string trainUninterrupted(const test::TempDir& tmp, TrainConfig config) {
+  config.resume = false;
+  const std::string whole = (tmp / "whole.pt").string();
+  trainModel(smallTrainingSource(), {}, config, whole, {});
+  return whole;
+}
+
 TEST(Trainer, ARunInterruptedAndResumedEndsWithTheWeightsOfOneThatWasNot) {
   test::TempDir tmp;
   const ScanSource source = smallTrainingSource();
   TrainConfig config = smallTraining();
-  config.resume = false;
-  const std::string whole = (tmp / "whole.pt").string();
-  trainModel(source, {}, config, whole, {});
+  const std::string whole = trainUninterrupted(tmp, config);
 
   // Cancelled in its last epoch, after the second epoch's checkpoint; then asked again.
   const std::string resumed = (tmp / "resumed.pt").string();
@@ -442,23 +459,14 @@ TEST(Trainer, ARunInterruptedAndResumedEndsWithTheWeightsOfOneThatWasNot) {
   ASSERT_TRUE(std::filesystem::exists(resumed + ".checkpoint"));
   const TrainReport report = trainModel(source, {}, config, resumed, {});
   EXPECT_EQ(report.resumed_from_epoch, 2);
-
-  ModelInfo info;
-  const MiniNet3D a = loadModel(whole, info), b = loadModel(resumed, info);
-  const auto pa = a->named_parameters(), pb = b->named_parameters();
-  ASSERT_EQ(pa.size(), pb.size());
-  for (const auto& item : pa) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
-  const auto ba = a->named_buffers(), bb = b->named_buffers();
-  for (const auto& item : ba) EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
+  expectSameWeights(whole, resumed);
 }
 
 TEST(Trainer, ACheckpointThatFailsPartwayIsIgnoredAndTheRunStartsOverAsIfThereWereNone) {
   test::TempDir tmp;
   const ScanSource source = smallTrainingSource();
   TrainConfig config = smallTraining();
-  config.resume = false;
-  const std::string whole = (tmp / "whole.pt").string();
-  trainModel(source, {}, config, whole, {});
+  const std::string whole = trainUninterrupted(tmp, config);
 
   // A checkpoint of this training whose weights read (the trained ones) but that has no
   // optimizer: an older or damaged file. Its weights must not be where the run starts.
@@ -476,12 +484,7 @@ TEST(Trainer, ACheckpointThatFailsPartwayIsIgnoredAndTheRunStartsOverAsIfThereWe
   const TrainReport report = trainModel(source, {}, config, again, {});
   EXPECT_EQ(report.resumed_from_epoch, 0);
   EXPECT_EQ(report.epochs.size(), 3u);
-
-  ModelInfo info;
-  const MiniNet3D a = loadModel(whole, info), b = loadModel(again, info);
-  const auto pb = b->named_parameters();
-  for (const auto& item : a->named_parameters())
-    EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+  expectSameWeights(whole, again);
 }
 
 TEST(Trainer, TheHeightJitterReprojectsTheCropsWhenAskedTo) {
