@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -66,8 +67,13 @@ nlohmann::json readHistory(torch::serialize::InputArchive& archive) {
   if (!stored.isString()) throw std::runtime_error("checkpoint history is not text");
   nlohmann::json history = nlohmann::json::parse(stored.toStringRef());
   if (!history.is_array()) throw std::runtime_error("checkpoint history is not a list");
-  for (const auto& epoch : history)
+  for (const auto& epoch : history) {
     if (!epoch.is_object()) throw std::runtime_error("checkpoint epoch is not an object");
+    // Every field of an epoch's report is a number; one that is not would end the resumed run
+    // when its report is read, after the checkpoint was accepted.
+    for (const auto& field : epoch)
+      if (!field.is_number()) throw std::runtime_error("checkpoint epoch field is not a number");
+  }
   return history;
 }
 
@@ -96,17 +102,23 @@ std::optional<TrainingProgress> resumeFromCheckpoint(
     torch::nn::Module& net, torch::optim::Optimizer& optimizer, WeightAverage& average,
     std::mt19937_64& rng) {
   if (!std::filesystem::exists(path)) return std::nullopt;
-  FreshStart fresh(net, optimizer, average, rng);
+  torch::serialize::InputArchive archive;
   try {
-    torch::serialize::InputArchive archive;
     archive.load_from(path);
     c10::IValue config;
     archive.read(kConfigKey, config);
     if (!config.isString() || !continues(config.toStringRef())) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;  // not a checkpoint at all; nothing was read into the run
+  }
+  // Kept only for a checkpoint of this training: a copy of the network as large as the model.
+  FreshStart fresh(net, optimizer, average, rng);
+  try {
     TrainingProgress progress;
     c10::IValue epoch;
     archive.read(kEpochKey, epoch);
     progress.epochs_done = static_cast<int>(epoch.toInt());
+    if (progress.epochs_done < 0) throw std::runtime_error("checkpoint epoch count is negative");
     progress.history = readHistory(archive);
     net.load(archive);
     torch::serialize::InputArchive optimizer_state;

@@ -142,5 +142,36 @@ TEST(TrainingCheckpoint, OneThatFailsPartwayLeavesTheFreshStartAsItWas) {
   EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
 }
 
+// The trainer reads the epochs' reports after the checkpoint was accepted; one it cannot read
+// (edited by hand) must have made the checkpoint fail, not the resumed run.
+TEST(TrainingCheckpoint, OneWhoseProgressCannotBeReadLeavesTheFreshStartAsItWas) {
+  test::TempDir tmp;
+  const std::string path = (tmp / "run.pt.checkpoint").string();
+  TrainingProgress text_in_a_report;
+  text_in_a_report.epochs_done = 1;
+  text_in_a_report.history = nlohmann::json::array({{{"epoch", 1}, {"train_loss", "low"}}});
+  TrainingProgress negative_count;
+  negative_count.epochs_done = -2;
+  for (const TrainingProgress& progress : {text_in_a_report, negative_count}) {
+    {
+      RunSoFar run;
+      writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
+    }
+    torch::manual_seed(3);
+    torch::nn::Sequential net = smallNetwork();
+    torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
+    std::mt19937_64 rng(11);
+    WeightAverage average;
+    const auto fresh_weights = stateOf(*net);
+    const std::mt19937_64 fresh_rng = rng;
+    const auto accepts = [](const std::string&) { return true; };
+    EXPECT_FALSE(resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng));
+    EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
+    EXPECT_TRUE(optimizer.state().empty());
+    EXPECT_EQ(average.count(), 0);
+    EXPECT_EQ(rng, fresh_rng);
+  }
+}
+
 }  // namespace
 }  // namespace dynalabel::learning
