@@ -174,6 +174,9 @@ void addInferCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sequence", opt->sequence, "Sequence id in the project")->required();
   cmd->add_flag("--knn", opt->predictor.knn, "k-NN post-processing on the 3D points");
+  cmd->add_flag("--flip-average", opt->predictor.flip_average,
+                "Also run the network on each scan's mirror image and average the two moving "
+                "probabilities (about 1.7 times the time)");
   cmd->add_option("--threshold", opt->threshold,
                   "A point is moving above this moving probability (lower: more found, more "
                   "false alarms; default: the model's own, chosen on its validation scans)")

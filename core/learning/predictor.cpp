@@ -27,11 +27,19 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
   torch::NoGradGuard no_grad;
   const NetworkInput in =
       makeInput(scan, info_.rows, info_.columns, info_.intensity, &info_.normalization, residuals);
-  const torch::Tensor prob =
-      torch::softmax(calibratedLogits(net_->forward(in.image.unsqueeze(0), in.mask.unsqueeze(0)),
-                                      info_.class_weights),
-                     1)[0][1]
-          .contiguous();
+  const auto movingProbability = [&](const torch::Tensor& image, const torch::Tensor& mask) {
+    return torch::softmax(
+        calibratedLogits(net_->forward(image.unsqueeze(0), mask.unsqueeze(0)), info_.class_weights),
+        1)[0][1];
+  };
+  torch::Tensor prob = movingProbability(in.image, in.mask);
+  if (options_.flip_average) {  // the mirror image, as training's flips showed it, flipped back
+    torch::Tensor image = in.image.clone(), mask = in.mask.clone();
+    torch::Tensor none = torch::zeros({in.image.size(-2), in.image.size(-1)}, torch::kLong);
+    flipHorizontally(image, mask, none, info_.normalization);
+    prob = 0.5 * (prob + movingProbability(image, mask).flip({-1}));
+  }
+  prob = prob.contiguous();
   const auto p = prob.accessor<float, 2>();
   Prediction out;
   out.labels.assign(scan.size(), label::make(label::kUnlabeled));

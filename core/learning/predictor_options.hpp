@@ -18,6 +18,9 @@ struct PredictorOptions {
   /// The operating point (lower finds more moving points and flags more static ones); unset:
   /// the model's own, chosen on its validation scans when it was trained (0.5 for older files).
   std::optional<float> moving_threshold;
+  /// Also runs the network on the scan's mirror image (y -> -y, columns reversed) and averages
+  /// the two probabilities: 1.7 times the time, less variance where a model learnt with flips.
+  bool flip_average = false;
   bool knn = false;  ///< k-NN post-processing on the 3D points
   int knn_k = 5;
   int knn_window = 5;  ///< pixels around each point searched

@@ -42,6 +42,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
   const nlohmann::json params = {{"model", model_path},
                                  {"variant", learning::toString(info.variant)},
                                  {"knn", options.knn},
+                                 {"flip_average", options.flip_average},
                                  {"moving_threshold", report.moving_threshold},
                                  {"residual_offsets", info.residual_offsets}};
   report.label_set_id = project.createLabelSet(

@@ -119,8 +119,19 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
                        truth, "--json"})["pooled_iou"]
                   .get<double>(),
               0.002);
+  // Averaged with each scan's mirror image, it still finds what moves, and its set says so.
+  const json flipped = runJson({"infer", "--project", project, "--model", model, "--sequence",
+                                std::to_string(imported["sequence_id"].get<std::int64_t>()),
+                                "--flip-average", "--json"});
+  EXPECT_GT(runJson({"eval", "--project", project, "--pred-set",
+                     std::to_string(flipped["label_set_id"].get<std::int64_t>()), "--gt-set", truth,
+                     "--json"})["pooled_iou"]
+                .get<double>(),
+            trained["trivial_val_iou"].get<double>());
   store::Project p(project, store::Project::Mode::ReadOnly);
   const auto set = p.labelSet(inferred["label_set_id"]);
+  EXPECT_FALSE(json::parse(set.params)["flip_average"].get<bool>());
+  EXPECT_TRUE(json::parse(p.labelSet(flipped["label_set_id"]).params)["flip_average"].get<bool>());
   EXPECT_EQ(set.kind, store::LabelSetKind::Model);
   EXPECT_TRUE(set.model_id.has_value());
   EXPECT_TRUE(p.loadFlags(set.id, 3).has_value());  // probabilities

@@ -644,6 +644,34 @@ TEST(Predictor, LabelsEveryPointWithAProbability) {
   }
 }
 
+// Averaged with its mirror image, a prediction does not depend on which way the sensor turned:
+// the mirrored scan gets the mirrored probabilities. An untrained network alone does not.
+TEST(Predictor, FlipAveragingGivesTheMirroredScanTheSameProbabilities) {
+  test::TempDir tmp;
+  torch::manual_seed(5);
+  MiniNet3D net(Variant::Tiny);
+  const ModelInfo info = smallModelInfo();
+  saveModel((tmp / "m.pt").string(), net, info);
+  const Scan s = smallScan();
+  Scan mirrored = s;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    mirrored.xyz[i].y() = -s.xyz[i].y();
+    mirrored.column[i] = static_cast<std::uint16_t>(info.columns - 1 - s.column[i]);
+  }
+  const auto largestDifference = [&](bool flip_average) {
+    PredictorOptions o;
+    o.flip_average = flip_average;
+    const Predictor predictor((tmp / "m.pt").string(), o);
+    const Prediction a = predictor.predict(s), b = predictor.predict(mirrored);
+    int largest = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      largest = std::max(largest, std::abs(int{a.probability[i]} - int{b.probability[i]}));
+    return largest;
+  };
+  EXPECT_LE(largestDifference(true), 1);  // stored x 255: rounding may differ by one
+  EXPECT_GT(largestDifference(false), 1);
+}
+
 TEST(Predictor, DecidesAtTheModelsOwnThresholdUnlessToldAnother) {
   test::TempDir tmp;
   MiniNet3D net(Variant::Tiny);
