@@ -972,6 +972,14 @@
         <source>Run the &amp;starter model</source>
         <translation>&amp;Startmodell anwenden</translation>
     </message>
+    <message>
+        <source>Average models with each scan&apos;s mirror image</source>
+        <translation>Modelle mit dem Spiegelbild jedes Scans mitteln</translation>
+    </message>
+    <message>
+        <source>The model also runs on each scan mirrored and the two moving probabilities are averaged: steadier labels, 1.7 times the time</source>
+        <translation>Das Modell läuft auch auf jedem gespiegelten Scan, und die beiden Bewegungswahrscheinlichkeiten werden gemittelt: ruhigere Labels, 1,7-fache Zeit</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::OverviewDock</name>

@@ -388,11 +388,22 @@ void MainWindow::buildMenus() {
   connect(show_map_, &QAction::toggled, this,
           [this](bool on) { cloud_view_->setShowOdometryMap(on); });
   auto* jobs = menuBar()->addMenu(tr("&Jobs"));
+  jobs->setToolTipsVisible(true);
   jobs->addAction(actions_[8]);
   jobs->addSeparator();
-  for (const char* name : {"trainModel", "runModel", "runStarterModel", "compareOdometry"})
+  // How the two model runs run (infer --flip-average); off, as in the CLI.
+  flip_average_ = new QAction(tr("Average models with each scan's mirror image"), this);
+  flip_average_->setObjectName("flipAverage");
+  flip_average_->setCheckable(true);
+  flip_average_->setToolTip(
+      tr("The model also runs on each scan mirrored and the two moving probabilities are "
+         "averaged: steadier labels, 1.7 times the time"));
+  for (const char* name :
+       {"trainModel", "runModel", "runStarterModel", "flipAverage", "compareOdometry"}) {
+    if (flip_average_->objectName() == name) jobs->addAction(flip_average_);
     for (QAction* a : actions_)
       if (a->objectName() == name) jobs->addAction(a);
+  }
   auto* help = menuBar()->addMenu(tr("&Help"));
   for (QAction* a : actions_)
     if (a->text() == tr("Open &demo") || a->text() == tr("&Keyboard shortcuts") ||

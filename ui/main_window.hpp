@@ -111,6 +111,7 @@ class MainWindow : public QMainWindow {
   OverviewDock* overview_dock_ = nullptr;
   TrackDock* track_dock_ = nullptr;
   QAction* show_map_ = nullptr;
+  QAction* flip_average_ = nullptr;  ///< models run averaged with each scan's mirror image
   QString last_model_;
   QLabel* hover_ = nullptr;
   QComboBox* color_mode_ = nullptr;

@@ -142,9 +142,11 @@ int MainWindow::runInference(const QString& model_path) {
     return 0;
   }
   const std::int64_t before = session_->shownSet();
+  learning::PredictorOptions options;
+  options.flip_average = flip_average_->isChecked();
   return runner_->start(
       tr("3D-MiniNet inference"),
-      inferenceJob(session_->projectPath(), session_->sequenceId(), model_path, {}),
+      inferenceJob(session_->projectPath(), session_->sequenceId(), model_path, options),
       [this, before](const QString&) {
         std::int64_t newest = 0;
         for (const auto& s : session_->project().labelSets(session_->sequenceId()))

@@ -401,6 +401,19 @@ class GuiTest : public QObject {
       if (set.id == starter_set) starter_inference = set.params;
     QVERIFY(QString::fromStdString(nlohmann::json::parse(starter_inference).value("model", ""))
                 .endsWith("starter-tiny-compare.pt"));
+    QVERIFY(!nlohmann::json::parse(starter_inference).value("flip_average", true));
+    // With "Average models with each scan's mirror image" checked, it runs so.
+    auto* flip_average = window_->findChild<QAction*>("flipAverage");
+    QVERIFY(flip_average && flip_average->isCheckable() && !flip_average->isChecked());
+    flip_average->setChecked(true);
+    run_starter->trigger();
+    window_->jobs().waitForAll();
+    flip_average->setChecked(false);
+    const std::int64_t flipped_set = window_->session().shownSet();
+    QVERIFY(flipped_set != starter_set);
+    for (const auto& set : window_->session().project().labelSets(window_->session().sequenceId()))
+      if (set.id == flipped_set)
+        QVERIFY(nlohmann::json::parse(set.params).value("flip_average", false));
     window_->session().setShownSet(shown_before);
     window_->session().setCompareSet(std::nullopt);
   }
