@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <random>
 #include <tuple>
@@ -90,18 +91,16 @@ void addScore(nlohmann::json& j, const ValidationScore& s) {
   j["val_recall"] = s.recall;
 }
 
-ValidationScore scoreFromJson(const nlohmann::json& j) {
-  return {j.value("val_iou", 0.0), j.value("val_precision", 0.0), j.value("val_recall", 0.0)};
+/// The number under `key`, 0 where there is none; JSON writes a NaN (a loss that diverged) as
+/// null, read back as NaN.
+double numberOf(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end()) return 0.0;
+  return it->is_null() ? std::numeric_limits<double>::quiet_NaN() : it->get<double>();
 }
 
-EpochReport epochFromJson(const nlohmann::json& j) {
-  EpochReport e;
-  e.epoch = j.value("epoch", 0);
-  e.train_loss = j.value("train_loss", 0.0);
-  e.val = scoreFromJson(j);
-  e.seconds = j.value("seconds", 0.0);
-  e.elapsed_seconds = j.value("elapsed_seconds", 0.0);
-  return e;
+ValidationScore scoreFromJson(const nlohmann::json& j) {
+  return {numberOf(j, "val_iou"), numberOf(j, "val_precision"), numberOf(j, "val_recall")};
 }
 
 // A checkpoint continues a run with the same settings; the number of epochs may differ (train
@@ -189,6 +188,17 @@ nlohmann::json thresholdToJson(const TrainReport& report) {
   nlohmann::json out = {{"value", report.moving_threshold}};
   if (report.val_scans > 0) addScore(out, report.threshold_val);
   return out;
+}
+
+EpochReport epochFromJson(const nlohmann::json& j) {
+  EpochReport e;
+  const double epoch = numberOf(j, "epoch");
+  e.epoch = std::isfinite(epoch) ? static_cast<int>(epoch) : 0;
+  e.train_loss = numberOf(j, "train_loss");
+  e.val = scoreFromJson(j);
+  e.seconds = numberOf(j, "seconds");
+  e.elapsed_seconds = numberOf(j, "elapsed_seconds");
+  return e;
 }
 
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {

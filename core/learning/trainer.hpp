@@ -154,6 +154,10 @@ struct ScanSource {
 /// elapsed_seconds.
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
 
+/// One epoch of epochsToJson read back (a checkpoint's history); a field written as null (a NaN,
+/// as a loss that diverged) reads as NaN, a missing one as 0.
+EpochReport epochFromJson(const nlohmann::json& epoch);
+
 /// epochs, val_iou, val_precision, val_recall.
 nlohmann::json averageToJson(const AverageReport& average);
 

@@ -69,10 +69,12 @@ nlohmann::json readHistory(torch::serialize::InputArchive& archive) {
   if (!history.is_array()) throw std::runtime_error("checkpoint history is not a list");
   for (const auto& epoch : history) {
     if (!epoch.is_object()) throw std::runtime_error("checkpoint epoch is not an object");
-    // Every field of an epoch's report is a number; one that is not would end the resumed run
-    // when its report is read, after the checkpoint was accepted.
+    // Every field of an epoch's report is a number (null: a NaN, as JSON writes one); one that
+    // is not would end the resumed run when its report is read, after the checkpoint was
+    // accepted.
     for (const auto& field : epoch)
-      if (!field.is_number()) throw std::runtime_error("checkpoint epoch field is not a number");
+      if (!field.is_number() && !field.is_null())
+        throw std::runtime_error("checkpoint epoch field is not a number");
   }
   return history;
 }

@@ -411,9 +411,10 @@ class GuiTest : public QObject {
     flip_average->setChecked(false);
     const std::int64_t flipped_set = window_->session().shownSet();
     QVERIFY(flipped_set != starter_set);
+    std::string flipped_inference;
     for (const auto& set : window_->session().project().labelSets(window_->session().sequenceId()))
-      if (set.id == flipped_set)
-        QVERIFY(nlohmann::json::parse(set.params).value("flip_average", false));
+      if (set.id == flipped_set) flipped_inference = set.params;
+    QVERIFY(nlohmann::json::parse(flipped_inference).value("flip_average", false));
     window_->session().setShownSet(shown_before);
     window_->session().setCompareSet(std::nullopt);
   }

@@ -1,5 +1,7 @@
 // 3D-MiniNet: module shapes, parameter counts, input encoding, flips, model files.
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -485,6 +487,27 @@ TEST(Trainer, ACheckpointThatFailsPartwayIsIgnoredAndTheRunStartsOverAsIfThereWe
   EXPECT_EQ(report.resumed_from_epoch, 0);
   EXPECT_EQ(report.epochs.size(), 3u);
   expectSameWeights(whole, again);
+}
+
+// A checkpoint keeps the epochs' reports as JSON text, which writes a NaN (a loss that
+// diverged) as null: it reads back as NaN, the other fields as written.
+TEST(Trainer, AnEpochReportReadsBackAsWrittenEvenWithALossThatDiverged) {
+  EpochReport e;
+  e.epoch = 4;
+  e.train_loss = std::numeric_limits<double>::quiet_NaN();
+  e.val = {0.5, 0.625, 0.75};
+  e.seconds = 2.5;
+  e.elapsed_seconds = 9.0;
+  const nlohmann::json written = nlohmann::json::parse(epochsToJson({e}).dump())[0];
+  EXPECT_TRUE(written["train_loss"].is_null());
+  const EpochReport back = epochFromJson(written);
+  EXPECT_EQ(back.epoch, 4);
+  EXPECT_TRUE(std::isnan(back.train_loss));
+  EXPECT_EQ(back.val.iou, 0.5);
+  EXPECT_EQ(back.val.precision, 0.625);
+  EXPECT_EQ(back.val.recall, 0.75);
+  EXPECT_EQ(back.seconds, 2.5);
+  EXPECT_EQ(back.elapsed_seconds, 9.0);
 }
 
 TEST(Trainer, TheHeightJitterReprojectsTheCropsWhenAskedTo) {

@@ -1,6 +1,7 @@
 // A training's checkpoint is read all or nothing.
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -140,6 +141,26 @@ TEST(TrainingCheckpoint, OneThatFailsPartwayLeavesTheFreshStartAsItWas) {
   std::ofstream(path) << "not a checkpoint";
   EXPECT_FALSE(resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng));
   EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
+}
+
+// A loss that diverged is NaN, which JSON writes as null: the run still goes on from there.
+TEST(TrainingCheckpoint, AReportOfALossThatDivergedStillContinues) {
+  test::TempDir tmp;
+  const std::string path = (tmp / "run.pt.checkpoint").string();
+  RunSoFar run;
+  TrainingProgress progress;
+  progress.epochs_done = 1;
+  progress.history = nlohmann::json::array(
+      {{{"epoch", 1}, {"train_loss", std::numeric_limits<double>::quiet_NaN()}}});
+  writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
+  torch::nn::Sequential net = smallNetwork();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
+  std::mt19937_64 rng(11);
+  WeightAverage average;
+  const auto accepts = [](const std::string&) { return true; };
+  const auto resumed = resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng);
+  ASSERT_TRUE(resumed.has_value());
+  EXPECT_TRUE(resumed->history[0]["train_loss"].is_null());
 }
 
 // The trainer reads the epochs' reports after the checkpoint was accepted; one it cannot read
