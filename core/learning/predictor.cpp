@@ -34,9 +34,9 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
   };
   torch::Tensor prob = movingProbability(in.image, in.mask);
   if (options_.flip_average) {  // the mirror image, as training's flips showed it, flipped back
-    torch::Tensor image = in.image.clone(), mask = in.mask.clone();
-    torch::Tensor none = torch::zeros({in.image.size(-2), in.image.size(-1)}, torch::kLong);
-    flipHorizontally(image, mask, none, info_.normalization);
+    // flipHorizontally flips into new tensors, so `in` stays as it is; there is no target.
+    torch::Tensor image = in.image, mask = in.mask, no_target = torch::empty({0}, torch::kLong);
+    flipHorizontally(image, mask, no_target, info_.normalization);
     prob = 0.5 * (prob + movingProbability(image, mask).flip({-1}));
   }
   prob = prob.contiguous();

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -55,6 +56,28 @@ struct RunSoFar {
     }
     average.add(*net);
     rng.discard(5);
+  }
+};
+
+/// A run about to start, into which a checkpoint any configuration passes is read.
+struct FreshRun {
+  torch::nn::Sequential net = smallNetwork();
+  torch::optim::Adam optimizer{net->parameters(), torch::optim::AdamOptions(0.01)};
+  std::mt19937_64 rng{11};
+  WeightAverage average;
+  const std::vector<torch::Tensor> weights = stateOf(*net);  ///< as it started
+  const std::mt19937_64 rng_at_start = rng;
+
+  std::optional<TrainingProgress> resume(const std::string& path) {
+    const auto accepts = [](const std::string&) { return true; };
+    return resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng);
+  }
+  /// Nothing of a checkpoint was left in it.
+  void expectAsItStarted() const {
+    EXPECT_TRUE(sameState(stateOf(*net), weights));
+    EXPECT_TRUE(optimizer.state().empty());
+    EXPECT_EQ(average.count(), 0);
+    EXPECT_EQ(rng, rng_at_start);
   }
 };
 
@@ -121,26 +144,16 @@ TEST(TrainingCheckpoint, OneThatFailsPartwayLeavesTheFreshStartAsItWas) {
     archive.save_to(path);
   }
   torch::manual_seed(3);
-  torch::nn::Sequential net = smallNetwork();
-  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
-  std::mt19937_64 rng(11);
-  WeightAverage average;
-  const auto fresh_weights = stateOf(*net);
+  FreshRun fresh;
   const torch::Tensor fresh_generator = torchGeneratorState();
-  const std::mt19937_64 fresh_rng = rng;
-
-  const auto accepts = [](const std::string&) { return true; };
-  EXPECT_FALSE(resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng));
-  EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
-  EXPECT_TRUE(optimizer.state().empty());
-  EXPECT_EQ(average.count(), 0);
-  EXPECT_EQ(rng, fresh_rng);
+  EXPECT_FALSE(fresh.resume(path));
+  fresh.expectAsItStarted();
   EXPECT_TRUE(torch::equal(torchGeneratorState(), fresh_generator));
 
   // So is a file that is not an archive at all.
   std::ofstream(path) << "not a checkpoint";
-  EXPECT_FALSE(resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng));
-  EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
+  EXPECT_FALSE(fresh.resume(path));
+  EXPECT_TRUE(sameState(stateOf(*fresh.net), fresh.weights));
 }
 
 // A loss that diverged is NaN, which JSON writes as null: the run still goes on from there.
@@ -153,12 +166,8 @@ TEST(TrainingCheckpoint, AReportOfALossThatDivergedStillContinues) {
   progress.history = nlohmann::json::array(
       {{{"epoch", 1}, {"train_loss", std::numeric_limits<double>::quiet_NaN()}}});
   writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
-  torch::nn::Sequential net = smallNetwork();
-  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
-  std::mt19937_64 rng(11);
-  WeightAverage average;
-  const auto accepts = [](const std::string&) { return true; };
-  const auto resumed = resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng);
+  FreshRun fresh;
+  const auto resumed = fresh.resume(path);
   ASSERT_TRUE(resumed.has_value());
   EXPECT_TRUE(resumed->history[0]["train_loss"].is_null());
 }
@@ -179,18 +188,9 @@ TEST(TrainingCheckpoint, OneWhoseProgressCannotBeReadLeavesTheFreshStartAsItWas)
       writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
     }
     torch::manual_seed(3);
-    torch::nn::Sequential net = smallNetwork();
-    torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
-    std::mt19937_64 rng(11);
-    WeightAverage average;
-    const auto fresh_weights = stateOf(*net);
-    const std::mt19937_64 fresh_rng = rng;
-    const auto accepts = [](const std::string&) { return true; };
-    EXPECT_FALSE(resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng));
-    EXPECT_TRUE(sameState(stateOf(*net), fresh_weights));
-    EXPECT_TRUE(optimizer.state().empty());
-    EXPECT_EQ(average.count(), 0);
-    EXPECT_EQ(rng, fresh_rng);
+    FreshRun fresh;
+    EXPECT_FALSE(fresh.resume(path));
+    fresh.expectAsItStarted();
   }
 }
 
