@@ -151,7 +151,9 @@ void addTrainCommand(CLI::App& app) {
                 << " epochs' weights, validation IoU " << report.average.val.iou << "\n";
     std::cerr << "  moving above probability " << report.moving_threshold;
     if (report.val_scans > 0)
-      std::cerr << " (validation IoU " << report.threshold_val.iou << " there)";
+      std::cerr << " (validation IoU " << report.threshold_val.iou << " there); with "
+                << "--flip-average above " << report.flip_average_threshold << " (validation IoU "
+                << report.flip_average_threshold_val.iou << ")";
     std::cerr << "\n";
   });
 }

@@ -12,17 +12,18 @@ namespace dynalabel::learning {
 void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info) {
   torch::serialize::OutputArchive archive;
   net->save(archive);
-  const nlohmann::json meta = {{"format", "dynalabel-3d-mininet"},
-                               {"version", 1},
-                               {"variant", toString(info.variant)},
-                               {"rows", info.rows},
-                               {"columns", info.columns},
-                               {"normalization", info.normalization.toJson()},
-                               {"intensity", toString(info.intensity)},
-                               {"residual_offsets", info.residual_offsets},
-                               {"class_weights", info.class_weights},
-                               {"moving_threshold", info.moving_threshold},
-                               {"training", info.training}};
+  nlohmann::json meta = {{"format", "dynalabel-3d-mininet"},
+                         {"version", 1},
+                         {"variant", toString(info.variant)},
+                         {"rows", info.rows},
+                         {"columns", info.columns},
+                         {"normalization", info.normalization.toJson()},
+                         {"intensity", toString(info.intensity)},
+                         {"residual_offsets", info.residual_offsets},
+                         {"class_weights", info.class_weights},
+                         {"moving_threshold", info.moving_threshold},
+                         {"training", info.training}};
+  if (info.flip_average_threshold) meta["flip_average_threshold"] = *info.flip_average_threshold;
   archive.write("dynalabel_metadata", c10::IValue(meta.dump()));
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
@@ -71,6 +72,14 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     info.moving_threshold = meta.value("moving_threshold", 0.5f);
     if (!(info.moving_threshold > 0.0f && info.moving_threshold < 1.0f))
       failInFile(path, "damaged model metadata: the moving threshold must lie between 0 and 1");
+    info.flip_average_threshold.reset();
+    if (meta.contains("flip_average_threshold")) {
+      info.flip_average_threshold = meta.at("flip_average_threshold").get<float>();
+      if (!(*info.flip_average_threshold > 0.0f && *info.flip_average_threshold < 1.0f))
+        failInFile(path,
+                   "damaged model metadata: the mirror average's threshold must lie between 0 and "
+                   "1");
+    }
   } catch (const nlohmann::json::exception& e) {
     failInFile(path, std::string("damaged model metadata: ") + e.what());
   }

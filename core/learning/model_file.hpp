@@ -2,6 +2,7 @@
 // A trained 3D-MiniNet on disk: the weights and, in the same file, what the network needs to be
 // used again (variant, input size, normalization) and how it was trained.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,14 @@ struct ModelInfo {
   /// Moving above this calibrated probability (see staticUpTo): the threshold that scored best on
   /// the training's validation scans; 0.5 for files trained without validation or before it.
   float moving_threshold = 0.5f;
+  /// The same, chosen with the validation scans averaged with their mirror images (as
+  /// PredictorOptions::flip_average labels); unset in files from before it or trained without
+  /// validation, where the mirror average decides at moving_threshold.
+  std::optional<float> flip_average_threshold;
+  /// The threshold labels are decided at, with or without the mirror average.
+  float thresholdFor(bool flip_average) const {
+    return flip_average ? flip_average_threshold.value_or(moving_threshold) : moving_threshold;
+  }
   nlohmann::json training = nlohmann::json::object();  ///< sets, parameters, metrics
 };
 

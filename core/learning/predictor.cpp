@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/parallel.hpp"
+#include "core/learning/moving_probability.hpp"
 #include "core/learning/network_input.hpp"
 
 namespace dynalabel::learning {
@@ -27,18 +28,8 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
   torch::NoGradGuard no_grad;
   const NetworkInput in =
       makeInput(scan, info_.rows, info_.columns, info_.intensity, &info_.normalization, residuals);
-  const auto movingProbability = [&](const torch::Tensor& image, const torch::Tensor& mask) {
-    return torch::softmax(
-        calibratedLogits(net_->forward(image.unsqueeze(0), mask.unsqueeze(0)), info_.class_weights),
-        1)[0][1];
-  };
-  torch::Tensor prob = movingProbability(in.image, in.mask);
-  if (options_.flip_average) {  // the mirror image, as training's flips showed it, flipped back
-    // flipHorizontally flips into new tensors, so `in` stays as it is; there is no target.
-    torch::Tensor image = in.image, mask = in.mask, no_target = torch::empty({0}, torch::kLong);
-    flipHorizontally(image, mask, no_target, info_.normalization);
-    prob = 0.5 * (prob + movingProbability(image, mask).flip({-1}));
-  }
+  torch::Tensor prob = movingProbability(net_, in.image, in.mask, info_.class_weights,
+                                         options_.flip_average ? &info_.normalization : nullptr);
   prob = prob.contiguous();
   const auto p = prob.accessor<float, 2>();
   Prediction out;

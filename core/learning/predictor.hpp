@@ -26,9 +26,10 @@ class Predictor {
   /// SequenceResiduals); throws Error when their number is not the model's.
   Prediction predict(const Scan& scan, const RangeResiduals& residuals = {}) const;
   const ModelInfo& info() const { return info_; }
-  /// The threshold it decides at: the options' when given, else the model's own.
+  /// The threshold it decides at: the options' when given, else the model's own (its mirror
+  /// average's with PredictorOptions::flip_average, see ModelInfo::thresholdFor).
   float movingThreshold() const {
-    return options_.moving_threshold.value_or(info_.moving_threshold);
+    return options_.moving_threshold.value_or(info_.thresholdFor(options_.flip_average));
   }
   std::int64_t parameters() const;
 

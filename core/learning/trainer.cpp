@@ -186,7 +186,11 @@ nlohmann::json averageToJson(const AverageReport& average) {
 
 nlohmann::json thresholdToJson(const TrainReport& report) {
   nlohmann::json out = {{"value", report.moving_threshold}};
-  if (report.val_scans > 0) addScore(out, report.threshold_val);
+  if (report.val_scans == 0) return out;
+  addScore(out, report.threshold_val);
+  nlohmann::json mirrored = {{"value", report.flip_average_threshold}};
+  addScore(mirrored, report.flip_average_threshold_val);
+  out["flip_average"] = mirrored;
   return out;
 }
 
@@ -419,12 +423,23 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   report.moving_threshold = epoch_threshold;
-  if (!val.empty())
+  // Without validation scans both thresholds stay the starting model's.
+  std::optional<float> flip_average_threshold =
+      init_net ? init_info.flip_average_threshold : std::nullopt;
+  report.flip_average_threshold = flip_average_threshold.value_or(epoch_threshold);
+  if (!val.empty()) {
     std::tie(report.moving_threshold, report.threshold_val) =
         bestThreshold(net, val, weights, epoch_threshold);
+    // Averaged with the mirror image the probabilities are smoother, so the best threshold may
+    // lie elsewhere; of equals, the one nearest the plain choice.
+    std::tie(report.flip_average_threshold, report.flip_average_threshold_val) =
+        bestThreshold(net, val, weights, report.moving_threshold, &norm);
+    flip_average_threshold = report.flip_average_threshold;
+  }
 
   ModelInfo info;
   info.moving_threshold = report.moving_threshold;
+  info.flip_average_threshold = flip_average_threshold;
   info.variant = config.variant;
   info.rows = rows;
   info.columns = cols;

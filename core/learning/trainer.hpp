@@ -131,6 +131,10 @@ struct TrainReport {
   /// and their score there.
   float moving_threshold = 0.5f;
   ValidationScore threshold_val;
+  /// The same with the validation scans averaged with their mirror images (see
+  /// ModelInfo::flip_average_threshold); only with validation scans.
+  float flip_average_threshold = 0.5f;
+  ValidationScore flip_average_threshold_val;
   std::string model_training;  ///< what the model file records of its training (JSON)
 };
 
@@ -161,7 +165,8 @@ EpochReport epochFromJson(const nlohmann::json& epoch);
 /// epochs, val_iou, val_precision, val_recall.
 nlohmann::json averageToJson(const AverageReport& average);
 
-/// value (the moving threshold), and with validation val_iou, val_precision, val_recall there.
+/// value (the moving threshold), and with validation val_iou, val_precision, val_recall there and
+/// flip_average: the same for the mirror average.
 nlohmann::json thresholdToJson(const TrainReport& report);
 
 /// The learning rate of `epoch` (1-based) of `config.epochs`: cosine from `learning_rate` down to

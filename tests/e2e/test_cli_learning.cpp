@@ -119,15 +119,22 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
                        truth, "--json"})["pooled_iou"]
                   .get<double>(),
               0.002);
-  // Averaged with each scan's mirror image, it still finds what moves, and its set says so.
+  // Averaged with each scan's mirror image, it still finds what moves, and its set says so. It
+  // decides at the threshold chosen on the validation scans averaged so, and scores what that
+  // validation scored.
   const json flipped = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
                                 "--flip-average", "--json"});
-  EXPECT_GT(runJson({"eval", "--project", project, "--pred-set",
-                     std::to_string(flipped["label_set_id"].get<std::int64_t>()), "--gt-set", truth,
-                     "--json"})["pooled_iou"]
-                .get<double>(),
-            trained["trivial_val_iou"].get<double>());
+  const double flipped_iou = runJson({"eval", "--project", project, "--pred-set",
+                                      std::to_string(flipped["label_set_id"].get<std::int64_t>()),
+                                      "--gt-set", truth, "--json"})["pooled_iou"]
+                                 .get<double>();
+  EXPECT_GT(flipped_iou, trained["trivial_val_iou"].get<double>());
+  const json& flip_threshold = threshold["flip_average"];
+  EXPECT_EQ(flipped["moving_threshold"], flip_threshold["value"]);
+  EXPECT_NEAR(flip_threshold["val_iou"].get<double>(), flipped_iou, 0.002);
+  std::cout << "mirror average: threshold " << flip_threshold["value"] << " (plain "
+            << threshold["value"] << "), IoU " << flipped_iou << "\n";
   store::Project p(project, store::Project::Mode::ReadOnly);
   const auto set = p.labelSet(inferred["label_set_id"]);
   EXPECT_FALSE(json::parse(set.params)["flip_average"].get<bool>());

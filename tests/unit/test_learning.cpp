@@ -250,6 +250,7 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   info.class_weights = {0.5f, 2.0f};
   info.intensity = IntensityEncoding::ScanRank;
   info.moving_threshold = 0.35f;
+  info.flip_average_threshold = 0.4f;
   const std::string path = (tmp / "m.pt").string();
   saveModel(path, net, info);
   ModelInfo back;
@@ -262,6 +263,9 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   EXPECT_EQ(back.class_weights[1], 2.0f);
   EXPECT_EQ(back.intensity, IntensityEncoding::ScanRank);
   EXPECT_EQ(back.moving_threshold, 0.35f);
+  EXPECT_EQ(back.flip_average_threshold.value_or(0.0f), 0.4f);
+  EXPECT_EQ(back.thresholdFor(true), 0.4f);
+  EXPECT_EQ(back.thresholdFor(false), 0.35f);
   torch::NoGradGuard no_grad;
   const torch::Tensor x = torch::randn({1, 5, 16, 64}), m = torch::ones({1, 1, 16, 64});
   EXPECT_TRUE(torch::allclose(net(x, m), loaded(x, m)));
@@ -303,6 +307,15 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   EXPECT_EQ(old.intensity, IntensityEncoding::Raw);
   EXPECT_TRUE(old.residual_offsets.empty());  // from before residuals: the scan alone
   EXPECT_EQ(old.moving_threshold, 0.5f);      // from before chosen thresholds
+  // From before the mirror average had its own: it decides at the plain one.
+  ModelInfo plain_only;
+  loadModel(withMetadata("plain.pt", R"(,"moving_threshold":0.3)"), plain_only);
+  EXPECT_FALSE(plain_only.flip_average_threshold.has_value());
+  EXPECT_EQ(plain_only.thresholdFor(true), 0.3f);
+  EXPECT_NE(message(withMetadata("mirror.pt", R"(,"flip_average_threshold":0)")).find("mirror"),
+            std::string::npos);
+  EXPECT_NE(message(withMetadata("word.pt", R"(,"flip_average_threshold":"high")")).find("damaged"),
+            std::string::npos);
   EXPECT_NE(message(withMetadata("never.pt", R"(,"moving_threshold":1.5)")).find("threshold"),
             std::string::npos);
   EXPECT_NE(message(withMetadata("short.pt", R"(,"residual_offsets":[1])")).find("normalization"),
@@ -510,6 +523,46 @@ TEST(Trainer, AnEpochReportReadsBackAsWrittenEvenWithALossThatDiverged) {
   EXPECT_EQ(back.elapsed_seconds, 9.0);
 }
 
+// A fine-tuning without validation scans keeps both thresholds of the model it starts from, the
+// plain one and the mirror average's; one with validation scans chooses both anew.
+TEST(Trainer, ThresholdsComeFromTheValidationScansOrElseFromTheStartingModel) {
+  test::TempDir tmp;
+  TrainConfig config = smallTraining();
+  config.epochs = 1;
+  const std::string start = trainUninterrupted(tmp, config);
+  ModelInfo info;
+  MiniNet3D net = loadModel(start, info);
+  EXPECT_FALSE(info.flip_average_threshold.has_value());  // from scratch, without validation
+  info.moving_threshold = 0.33f;  // neither on the grid a validation chooses from
+  info.flip_average_threshold = 0.31f;
+  saveModel(start, net, info);
+
+  config.init_from = start;
+  config.resume = false;
+  const std::string tuned = (tmp / "tuned.pt").string();
+  trainModel(smallTrainingSource(), {}, config, tuned, {});
+  ModelInfo tuned_info;
+  loadModel(tuned, tuned_info);
+  EXPECT_EQ(tuned_info.moving_threshold, 0.33f);
+  EXPECT_EQ(tuned_info.flip_average_threshold.value_or(0.0f), 0.31f);
+
+  const std::string validated = (tmp / "validated.pt").string();
+  const TrainReport report =
+      trainModel(smallTrainingSource(), smallTrainingSource(), config, validated, {});
+  ModelInfo validated_info;
+  loadModel(validated, validated_info);
+  EXPECT_EQ(validated_info.moving_threshold, report.moving_threshold);
+  EXPECT_EQ(validated_info.flip_average_threshold.value_or(0.0f), report.flip_average_threshold);
+  const auto onTheGrid = [](float t) {
+    return std::abs(t * 20.0f - std::round(t * 20.0f)) < 1e-4f;
+  };
+  EXPECT_TRUE(onTheGrid(report.moving_threshold)) << report.moving_threshold;
+  EXPECT_TRUE(onTheGrid(report.flip_average_threshold)) << report.flip_average_threshold;
+  const nlohmann::json recorded = thresholdToJson(report);
+  EXPECT_EQ(recorded["flip_average"]["value"], report.flip_average_threshold);
+  EXPECT_EQ(recorded["flip_average"]["val_iou"], report.flip_average_threshold_val.iou);
+}
+
 TEST(Trainer, TheHeightJitterReprojectsTheCropsWhenAskedTo) {
   test::TempDir tmp;
   TrainConfig config = smallTraining();
@@ -700,18 +753,27 @@ TEST(Predictor, DecidesAtTheModelsOwnThresholdUnlessToldAnother) {
   MiniNet3D net(Variant::Tiny);
   ModelInfo info = smallModelInfo();
   const Scan s = smallScan();
-  auto movingPoints = [&](float model_threshold, std::optional<float> asked) {
+  auto movingPoints = [&](float model_threshold, std::optional<float> asked,
+                          bool flip_average = false) {
     info.moving_threshold = model_threshold;
     saveModel((tmp / "m.pt").string(), net, info);
     PredictorOptions o;
     o.moving_threshold = asked;
+    o.flip_average = flip_average;
     const Prediction p = Predictor((tmp / "m.pt").string(), o).predict(s);
     return std::count_if(p.labels.begin(), p.labels.end(), label::isMoving);
   };
+  const long all_returns = static_cast<long>(s.size()) - 1;
   // An untrained network's probabilities lie strictly between 0.01 and 0.99.
-  EXPECT_EQ(movingPoints(0.01f, std::nullopt), static_cast<long>(s.size()) - 1);  // all returns
+  EXPECT_EQ(movingPoints(0.01f, std::nullopt), all_returns);
   EXPECT_EQ(movingPoints(0.99f, std::nullopt), 0);
-  EXPECT_EQ(movingPoints(0.99f, 0.01f), static_cast<long>(s.size()) - 1);
+  EXPECT_EQ(movingPoints(0.99f, 0.01f), all_returns);
+  // Averaged with the mirror image it decides at the threshold chosen so, where the model has one.
+  EXPECT_EQ(movingPoints(0.99f, std::nullopt, true), 0);
+  info.flip_average_threshold = 0.01f;
+  EXPECT_EQ(movingPoints(0.99f, std::nullopt, true), all_returns);
+  EXPECT_EQ(movingPoints(0.99f, std::nullopt, false), 0);
+  EXPECT_EQ(movingPoints(0.01f, 0.99f, true), 0);  // unless told another
 }
 
 }  // namespace
