@@ -132,7 +132,8 @@ struct TrainReport {
   float moving_threshold = 0.5f;
   ValidationScore threshold_val;
   /// The same with the validation scans averaged with their mirror images (see
-  /// ModelInfo::flip_average_threshold); only with validation scans.
+  /// ModelInfo::flip_average_threshold); without validation scans the starting model's, or the
+  /// plain one, and no score.
   float flip_average_threshold = 0.5f;
   ValidationScore flip_average_threshold_val;
   std::string model_training;  ///< what the model file records of its training (JSON)
