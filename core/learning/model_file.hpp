@@ -31,8 +31,9 @@ struct ModelInfo {
   /// the training's validation scans; 0.5 for files trained without validation or before it.
   float moving_threshold = 0.5f;
   /// The same, chosen with the validation scans averaged with their mirror images (as
-  /// PredictorOptions::flip_average labels); unset in files from before it or trained without
-  /// validation, where the mirror average decides at moving_threshold.
+  /// PredictorOptions::flip_average labels); unset in files from before it, and in those trained
+  /// without validation from scratch or from a file without it: there the mirror average decides
+  /// at moving_threshold.
   std::optional<float> flip_average_threshold;
   /// The threshold labels are decided at, with or without the mirror average.
   float thresholdFor(bool flip_average) const {
