@@ -110,6 +110,7 @@ add_library(dynalabel_learning STATIC
   learning/mininet.cpp
   learning/network_input.cpp
   learning/model_file.cpp
+  learning/lovasz_loss.cpp
   learning/trainer.cpp
   learning/training_samples.cpp
   learning/moving_probability.cpp

@@ -90,6 +90,11 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--pixel-dropout", opt->config.pixel_dropout,
                   "Augmentation: up to this fraction of the pixels emptied")
       ->capture_default_str();
+  cmd->add_option("--lovasz-weight", opt->config.lovasz_weight,
+                  "Weight of the Lovász-softmax loss (a surrogate of 1 - IoU) added to the "
+                  "cross-entropy (0: cross-entropy alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--batchnorm-crops", opt->config.batchnorm_crops,
                   "Training crops the batch normalizations' statistics are averaged over after "
                   "each epoch, rounded up to whole batches (0: their moving average)")

@@ -15,6 +15,7 @@
 #include "core/common/parallel.hpp"
 #include "core/evaluation/segmentation_metrics.hpp"
 #include "core/learning/batchnorm_statistics.hpp"
+#include "core/learning/lovasz_loss.hpp"
 #include "core/learning/model_file.hpp"
 #include "core/learning/network_input.hpp"
 #include "core/learning/sensor_height_view.hpp"
@@ -37,7 +38,7 @@ std::string intensityName(const TrainConfig& config) {
 }  // namespace
 
 nlohmann::json TrainConfig::toJson() const {
-  return {{"variant", toString(variant)},
+  nlohmann::json j = {{"variant", toString(variant)},
           {"epochs", epochs},
           {"learning_rate", learning_rate},
           {"batch", batch},
@@ -61,6 +62,9 @@ nlohmann::json TrainConfig::toJson() const {
           {"init_from", init_from},
           {"val_min_range_m", val_min_range_m},
           {"val_max_range_m", val_max_range_m}};
+  // Only where it is used: a checkpoint written before the option existed still resumes.
+  if (lovasz_weight != 0.0) j["lovasz_weight"] = lovasz_weight;
+  return j;
 }
 
 double learningRateAt(const TrainConfig& config, int epoch) {
@@ -376,11 +380,13 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
         picks.push_back(order[k]);
       const Batch batch = drawBatch(train, picks, config, norm, rng);
       const torch::Tensor logits = net->forward(batch.images, batch.masks);
-      const torch::Tensor loss = F::cross_entropy(logits, batch.targets,
-                                                  F::CrossEntropyFuncOptions()
-                                                      .ignore_index(kIgnore)
-                                                      .label_smoothing(config.label_smoothing)
-                                                      .weight(class_weights));
+      torch::Tensor loss = F::cross_entropy(logits, batch.targets,
+                                            F::CrossEntropyFuncOptions()
+                                                .ignore_index(kIgnore)
+                                                .label_smoothing(config.label_smoothing)
+                                                .weight(class_weights));
+      if (config.lovasz_weight > 0.0)
+        loss = loss + config.lovasz_weight * lovaszSoftmaxLoss(logits, batch.targets, kIgnore);
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();

@@ -53,6 +53,10 @@ struct TrainConfig {
   /// Weights classes by 1/sqrt(frequency) in the loss (moving points are a few per cent), as the
   /// 3D-MiniNet and RangeNet++ trainings do for rare classes.
   bool class_weighting = true;
+  /// Weight of the Lovász-softmax loss (lovasz_loss.hpp, a surrogate of 1 - IoU) added to the
+  /// cross-entropy, as LiDAR segmentation networks after 3D-MiniNet train; 0: cross-entropy
+  /// alone, as the paper's.
+  double lovasz_weight = 0.0;
   double flip_probability = 0.5;
   /// How intensity is fed (see IntensityEncoding). Unset: as the starting model was fed it when
   /// fine-tuning (a starter trained on simulated scans feeds none), else kFreshTrainingIntensity.

@@ -15,6 +15,7 @@
 #include <ATen/Context.h>
 
 #include "core/common/parallel.hpp"
+#include "core/learning/lovasz_loss.hpp"
 #include "core/learning/mininet.hpp"
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
@@ -277,6 +278,35 @@ void trainArguments(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_TrainForwardOnly)->Apply(trainArguments);
 BENCHMARK(BM_TrainStep)->Apply(trainArguments);
+
+/// The tiny variant's training step at 512 columns with cross-entropy alone (argument 0, the
+/// baseline) and with the Lovász-softmax loss added (1): what its sorts cost. A twentieth of the
+/// pixels is moving, as in a crowd.
+void BM_TrainStepLoss(benchmark::State& state) {
+  const bool lovasz = state.range(0) == 1;
+  learning::MiniNet3D net(learning::Variant::Tiny);
+  net->train();
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(1e-3));
+  Batch b = cropBatch(512);
+  b.target.narrow(-1, 0, 512 / 20).fill_(1);
+  auto step = [&] {
+    const torch::Tensor logits = net->forward(b.image, b.mask);
+    torch::Tensor loss = torch::nn::functional::cross_entropy(logits, b.target);
+    if (lovasz) loss = loss + learning::lovaszSoftmaxLoss(logits, b.target, learning::kIgnore);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+  };
+  step();  // first pass allocates and picks its kernels
+  for (auto _ : state) step();
+  cropsPerSecond(state);
+}
+BENCHMARK(BM_TrainStepLoss)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("lovasz")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 /// The tiny variant's training step for the crop and batch settings scripts/sweep-training
 /// compares, as columns trained per second: at a fixed budget of columns per epoch this is the

@@ -586,6 +586,31 @@ TEST(Trainer, TheHeightJitterReprojectsTheCropsWhenAskedTo) {
   EXPECT_FALSE(same);
 }
 
+TEST(Trainer, TheLovaszLossJoinsTheCrossEntropyWhenWeighted) {
+  test::TempDir tmp;
+  TrainConfig config = smallTraining();
+  config.epochs = 1;
+  config.resume = false;
+  // Unused, it is not recorded: a checkpoint from before the option still resumes.
+  EXPECT_FALSE(config.toJson().contains("lovasz_weight"));
+  std::vector<MiniNet3D> trained;
+  for (const double weight : {0.0, 1.0}) {
+    config.lovasz_weight = weight;
+    const std::string out = (tmp / (weight > 0 ? "lovasz.pt" : "cross-entropy.pt")).string();
+    const TrainReport report = trainModel(smallTrainingSource(), {}, config, out, {});
+    ModelInfo info;
+    trained.push_back(loadModel(out, info));
+    EXPECT_EQ(info.training["config"].value("lovasz_weight", 0.0), weight);
+    EXPECT_TRUE(std::isfinite(report.epochs.back().train_loss));
+  }
+  // The same draws, another loss: other weights.
+  bool same = true;
+  const auto with_lovasz = trained[1]->named_parameters();
+  for (const auto& item : trained[0]->named_parameters())
+    same = same && torch::equal(item.value(), with_lovasz[item.key()]);
+  EXPECT_FALSE(same);
+}
+
 TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
   torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
                             torch::nn::BatchNorm2d(2));
