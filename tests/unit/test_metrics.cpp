@@ -74,8 +74,7 @@ TEST(SegmentationMetrics, OnlyObjectsThatTravelCountWhenAsked) {
   EXPECT_EQ(travelled, (std::set<Label>{A}));
   EvalOptions options;
   options.min_travel_m = 1.0;
-  const ScanMetrics m =
-      evaluateScan(seq.readScan(0), {S, S, S}, truth[0], options, 0, &travelled);
+  const ScanMetrics m = evaluateScan(seq.readScan(0), {S, S, S}, truth[0], options, 0, &travelled);
   EXPECT_EQ(m.confusion.fn, 1u);  // A missed; B left out
   EXPECT_EQ(m.slow_moving, 1u);
   EXPECT_EQ(objectsThatTravel(seq, lookup, 0.1).size(), 1u);
