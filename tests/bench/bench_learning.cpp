@@ -150,10 +150,13 @@ Batch cropBatch(int columns, int size = 3) {
   return b;
 }
 
-/// One training step as the trainer takes it: forward, loss, backward, Adam.
-void trainStep(learning::MiniNet3D& net, torch::optim::Adam& optimizer, const Batch& b) {
-  const torch::Tensor loss =
-      torch::nn::functional::cross_entropy(net->forward(b.image, b.mask), b.target);
+/// One training step as the trainer takes it: forward, loss (with the Lovász-softmax loss added
+/// when asked), backward, Adam.
+void trainStep(learning::MiniNet3D& net, torch::optim::Adam& optimizer, const Batch& b,
+               bool lovasz = false) {
+  const torch::Tensor logits = net->forward(b.image, b.mask);
+  torch::Tensor loss = torch::nn::functional::cross_entropy(logits, b.target);
+  if (lovasz) loss = loss + learning::lovaszSoftmaxLoss(logits, b.target, learning::kIgnore);
   optimizer.zero_grad();
   loss.backward();
   optimizer.step();
@@ -289,14 +292,7 @@ void BM_TrainStepLoss(benchmark::State& state) {
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(1e-3));
   Batch b = cropBatch(512);
   b.target.narrow(-1, 0, 512 / 20).fill_(1);
-  auto step = [&] {
-    const torch::Tensor logits = net->forward(b.image, b.mask);
-    torch::Tensor loss = torch::nn::functional::cross_entropy(logits, b.target);
-    if (lovasz) loss = loss + learning::lovaszSoftmaxLoss(logits, b.target, learning::kIgnore);
-    optimizer.zero_grad();
-    loss.backward();
-    optimizer.step();
-  };
+  auto step = [&] { trainStep(net, optimizer, b, lovasz); };
   step();  // first pass allocates and picks its kernels
   for (auto _ : state) step();
   cropsPerSecond(state);

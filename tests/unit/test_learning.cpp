@@ -447,6 +447,14 @@ void expectSameWeights(const std::string& a_file, const std::string& b_file) {
   for (const auto& item : ba) EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
 }
 
+/// Whether the two networks hold the same weights.
+bool sameParameters(const MiniNet3D& a, const MiniNet3D& b) {
+  const auto pb = b->named_parameters();
+  for (const auto& item : a->named_parameters())
+    if (!torch::equal(item.value(), pb[item.key()])) return false;
+  return true;
+}
+
 /// The small training run through without a checkpoint, into `tmp`/whole.pt.
 std::string trainUninterrupted(const test::TempDir& tmp, TrainConfig config) {
   config.resume = false;
@@ -579,11 +587,7 @@ TEST(Trainer, TheHeightJitterReprojectsTheCropsWhenAskedTo) {
     EXPECT_EQ(info.training["config"]["height_jitter_reprojects"], reprojects);
   }
   // The same draws, other crops: other weights.
-  bool same = true;
-  const auto reprojected = trained[1]->named_parameters();
-  for (const auto& item : trained[0]->named_parameters())
-    same = same && torch::equal(item.value(), reprojected[item.key()]);
-  EXPECT_FALSE(same);
+  EXPECT_FALSE(sameParameters(trained[0], trained[1]));
 }
 
 TEST(Trainer, TheLovaszLossJoinsTheCrossEntropyWhenWeighted) {
@@ -604,11 +608,7 @@ TEST(Trainer, TheLovaszLossJoinsTheCrossEntropyWhenWeighted) {
     EXPECT_TRUE(std::isfinite(report.epochs.back().train_loss));
   }
   // The same draws, another loss: other weights.
-  bool same = true;
-  const auto with_lovasz = trained[1]->named_parameters();
-  for (const auto& item : trained[0]->named_parameters())
-    same = same && torch::equal(item.value(), with_lovasz[item.key()]);
-  EXPECT_FALSE(same);
+  EXPECT_FALSE(sameParameters(trained[0], trained[1]));
 }
 
 TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
