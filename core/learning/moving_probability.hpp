@@ -21,4 +21,13 @@ torch::Tensor movingProbability(MiniNet3D& net, const torch::Tensor& image,
                                 const std::array<float, 2>& class_weights,
                                 const Normalization* mirror_average);
 
+/// The same network's probabilities for the scan mirrored, flipped back onto the scan's pixels.
+torch::Tensor mirrorProbability(MiniNet3D& net, const torch::Tensor& image,
+                                const torch::Tensor& mask,
+                                const std::array<float, 2>& class_weights,
+                                const Normalization& normalization);
+
+/// The average movingProbability takes of a scan's plain and mirrored probabilities.
+torch::Tensor mirrorAveraged(const torch::Tensor& plain, const torch::Tensor& mirrored);
+
 }  // namespace dynalabel::learning

@@ -402,7 +402,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     if (config.batchnorm_crops > 0)  // whole batches: the crops rounded up to a multiple
       recalibrate((config.batchnorm_crops + config.batch - 1) / config.batch,
                   config.seed + static_cast<std::uint64_t>(epoch));
-    if (!val.empty()) e.val = scoreOf(validate(net, val, weights, {epoch_threshold})[0]);
+    if (!val.empty()) e.val = scoreOf(validate(net, val, weights, {epoch_threshold}).plain[0]);
     e.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
     const double run_seconds =
@@ -424,7 +424,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                 config.seed + static_cast<std::uint64_t>(config.epochs) + 1);
     report.average.epochs = static_cast<int>(average.count());
     if (!val.empty())
-      report.average.val = scoreOf(validate(net, val, weights, {epoch_threshold})[0]);
+      report.average.val = scoreOf(validate(net, val, weights, {epoch_threshold}).plain[0]);
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -434,12 +434,14 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       init_net ? init_info.flip_average_threshold : std::nullopt;
   report.flip_average_threshold = flip_average_threshold.value_or(epoch_threshold);
   if (!val.empty()) {
+    const std::vector<float> grid = thresholdGrid();
+    const ThresholdConfusions scores = validate(net, val, weights, grid, &norm);
     std::tie(report.moving_threshold, report.threshold_val) =
-        bestThreshold(net, val, weights, epoch_threshold);
+        bestThreshold(grid, scores.plain, epoch_threshold);
     // Averaged with the mirror image the probabilities are smoother, so the best threshold may
     // lie elsewhere; of equals, the one nearest the plain choice.
     std::tie(report.flip_average_threshold, report.flip_average_threshold_val) =
-        bestThreshold(net, val, weights, report.moving_threshold, &norm);
+        bestThreshold(grid, scores.mirror_averaged, report.moving_threshold);
     flip_average_threshold = report.flip_average_threshold;
   }
 

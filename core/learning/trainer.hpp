@@ -130,9 +130,9 @@ struct TrainReport {
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
   IntensityEncoding intensity = IntensityEncoding::ScanRank;  ///< as the training fed it
   AverageReport average;  ///< what was written when weights were averaged
-  /// The written model's operating point (see ModelInfo::moving_threshold): of 0.20, 0.25, ...
-  /// 0.80 the one its validation scans score best at (with none: the starting model's, or 0.5),
-  /// and their score there.
+  /// The written model's operating point (see ModelInfo::moving_threshold): of thresholdGrid()
+  /// (validation.hpp) the one its validation scans score best at (with none: the starting model's,
+  /// or 0.5), and their score there.
   float moving_threshold = 0.5f;
   ValidationScore threshold_val;
   /// The same with the validation scans averaged with their mirror images (see

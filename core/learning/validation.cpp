@@ -1,68 +1,88 @@
 #include "core/learning/validation.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/learning/moving_probability.hpp"
 #include "core/learning/predictor_options.hpp"
 
 namespace dynalabel::learning {
+namespace {
+
+// Adds the scan's scored points to one confusion per threshold; `probability` as inference stores
+// it (a byte), so the counts are those of the labels inference would decide.
+void count(const Sample& s, const torch::Tensor& probability, const std::vector<int>& static_up_to,
+           std::vector<evaluation::Confusion>& out) {
+  const torch::Tensor stored = probability.flatten().mul(255.0f).round().to(torch::kInt);
+  const auto q = stored.accessor<std::int32_t, 1>();
+  for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
+    const bool truth = s.scored_moving[k] != 0;
+    const int value = q[s.scored_pixels[k]];
+    for (std::size_t t = 0; t < static_up_to.size(); ++t) {
+      const bool moving = value > static_up_to[t];
+      evaluation::Confusion& c = out[t];
+      if (moving && truth)
+        ++c.tp;
+      else if (moving)
+        ++c.fp;
+      else if (truth)
+        ++c.fn;
+      else
+        ++c.tn;
+    }
+  }
+}
+
+}  // namespace
 
 ValidationScore scoreOf(const evaluation::Confusion& c) {
   return {c.iou(), c.precision(), c.recall()};
 }
 
-std::vector<evaluation::Confusion> validate(MiniNet3D& net, const std::vector<Sample>& samples,
-                                            const std::array<float, 2>& class_weights,
-                                            const std::vector<float>& thresholds,
-                                            const Normalization* mirror_average) {
+ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
+                             const std::array<float, 2>& class_weights,
+                             const std::vector<float>& thresholds,
+                             const Normalization* mirror_average) {
   torch::NoGradGuard no_grad;
   net->eval();
   std::vector<int> static_up_to;
   for (const float t : thresholds) static_up_to.push_back(staticUpTo(t));
-  std::vector<evaluation::Confusion> out(thresholds.size());
+  ThresholdConfusions out;
+  out.plain.resize(thresholds.size());
+  if (mirror_average != nullptr) out.mirror_averaged.resize(thresholds.size());
   for (const auto& s : samples) {
-    const torch::Tensor stored =
-        movingProbability(net, s.floatImage(), s.floatMask(), class_weights, mirror_average)
-            .flatten()
-            .mul(255.0f)
-            .round()
-            .to(torch::kInt);
-    const auto probability = stored.accessor<std::int32_t, 1>();
-    for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
-      const bool truth = s.scored_moving[k] != 0;
-      const int q = probability[s.scored_pixels[k]];
-      for (std::size_t t = 0; t < thresholds.size(); ++t) {
-        const bool moving = q > static_up_to[t];
-        evaluation::Confusion& c = out[t];
-        if (moving && truth)
-          ++c.tp;
-        else if (moving)
-          ++c.fp;
-        else if (truth)
-          ++c.fn;
-        else
-          ++c.tn;
-      }
-    }
+    const torch::Tensor image = s.floatImage(), mask = s.floatMask();
+    const torch::Tensor plain = movingProbability(net, image, mask, class_weights, nullptr);
+    count(s, plain, static_up_to, out.plain);
+    if (mirror_average != nullptr)
+      count(s,
+            mirrorAveraged(plain,
+                           mirrorProbability(net, image, mask, class_weights, *mirror_average)),
+            static_up_to, out.mirror_averaged);
   }
   net->train();
   return out;
 }
 
-std::pair<float, ValidationScore> bestThreshold(MiniNet3D& net, const std::vector<Sample>& val,
-                                                const std::array<float, 2>& class_weights,
-                                                float usual, const Normalization* mirror_average) {
-  std::vector<float> candidates;
-  for (int k = 0; k <= 12; ++k) candidates.push_back(0.2f + 0.05f * static_cast<float>(k));
-  const auto scores = validate(net, val, class_weights, candidates, mirror_average);
+std::vector<float> thresholdGrid() {
+  std::vector<float> grid;
+  for (int k = 1; k <= 19; ++k) grid.push_back(0.05f * static_cast<float>(k));
+  return grid;
+}
+
+std::pair<float, ValidationScore> bestThreshold(
+    const std::vector<float>& thresholds, const std::vector<evaluation::Confusion>& confusions,
+    float usual) {
+  if (thresholds.empty() || thresholds.size() != confusions.size())
+    throw std::invalid_argument("bestThreshold: one confusion per threshold, at least one");
   std::size_t best = 0;
-  for (std::size_t k = 1; k < candidates.size(); ++k) {
-    const double gain = scores[k].iou() - scores[best].iou();
+  for (std::size_t k = 1; k < thresholds.size(); ++k) {
+    const double gain = confusions[k].iou() - confusions[best].iou();
     if (gain > 1e-9 ||
-        (gain > -1e-9 && std::abs(candidates[k] - usual) < std::abs(candidates[best] - usual)))
+        (gain > -1e-9 && std::abs(thresholds[k] - usual) < std::abs(thresholds[best] - usual)))
       best = k;
   }
-  return {candidates[best], scoreOf(scores[best])};
+  return {thresholds[best], scoreOf(confusions[best])};
 }
 
 }  // namespace dynalabel::learning

@@ -15,19 +15,31 @@ namespace dynalabel::learning {
 
 ValidationScore scoreOf(const evaluation::Confusion& c);
 
-/// Pooled confusion of the moving class over the validation scans' scored points, at each of
-/// `thresholds` (see staticUpTo); with `mirror_average` (the samples' normalization) each scan is
-/// also seen mirrored, as PredictorOptions::flip_average labels it (see moving_probability.hpp).
-std::vector<evaluation::Confusion> validate(MiniNet3D& net, const std::vector<Sample>& samples,
-                                            const std::array<float, 2>& class_weights,
-                                            const std::vector<float>& thresholds,
-                                            const Normalization* mirror_average = nullptr);
+/// Pooled confusions of the moving class over the validation scans' scored points, one per
+/// threshold asked for (see staticUpTo).
+struct ThresholdConfusions {
+  std::vector<evaluation::Confusion> plain;
+  /// Each scan also seen mirrored and the two averaged, as PredictorOptions::flip_average labels
+  /// it (see moving_probability.hpp); empty unless asked for.
+  std::vector<evaluation::Confusion> mirror_averaged;
+};
 
-/// The threshold of 0.20, 0.25, ... 0.80 whose validation IoU is highest; of equals, the one
-/// nearest `usual` (the threshold the run validated its epochs at); `mirror_average` as validate's.
-std::pair<float, ValidationScore> bestThreshold(MiniNet3D& net, const std::vector<Sample>& val,
-                                                const std::array<float, 2>& class_weights,
-                                                float usual,
-                                                const Normalization* mirror_average = nullptr);
+/// The confusions at each of `thresholds`; with `mirror_average` (the samples' normalization)
+/// also those of the mirror average, from the same plain forward passes.
+ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
+                             const std::array<float, 2>& class_weights,
+                             const std::vector<float>& thresholds,
+                             const Normalization* mirror_average = nullptr);
+
+/// The thresholds a training chooses its model's operating point from: 0.05, 0.10, ... 0.95.
+/// Wide, because the loss moves the probabilities: with the Lovász term fine-tunings chose the
+/// lowest of a grid that began at 0.20.
+std::vector<float> thresholdGrid();
+
+/// Of `thresholds`, the one whose confusion (`confusions`, one each) has the highest IoU; of
+/// equals, the one nearest `usual` (the threshold the run validated its epochs at).
+std::pair<float, ValidationScore> bestThreshold(
+    const std::vector<float>& thresholds, const std::vector<evaluation::Confusion>& confusions,
+    float usual);
 
 }  // namespace dynalabel::learning
