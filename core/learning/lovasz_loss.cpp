@@ -4,12 +4,12 @@ namespace dynalabel::learning {
 
 torch::Tensor lovaszJaccardGradient(const torch::Tensor& sorted_truth) {
   const torch::Tensor truth = sorted_truth.to(torch::kFloat);
-  const torch::Tensor positives = truth.sum();
+  const torch::Tensor positives = truth.sum(0);
   const torch::Tensor intersection = positives - truth.cumsum(0);
   const torch::Tensor union_ = positives + (1.0 - truth).cumsum(0);
   const torch::Tensor jaccard = 1.0 - intersection / union_;
   // Each pixel's step of the loss as the errors grow by it (the first: its own value).
-  return torch::cat({jaccard.narrow(0, 0, 1), jaccard.diff()});
+  return torch::cat({jaccard.narrow(0, 0, 1), jaccard.diff(1, 0)});
 }
 
 torch::Tensor lovaszSoftmaxLoss(const torch::Tensor& logits, const torch::Tensor& targets,
@@ -21,17 +21,16 @@ torch::Tensor lovaszSoftmaxLoss(const torch::Tensor& logits, const torch::Tensor
   const torch::Tensor counted = flat_targets != ignore_index;
   const torch::Tensor p = probabilities.index({counted});
   const torch::Tensor t = flat_targets.index({counted});
-  torch::Tensor total = logits.sum() * 0.0;  // keeps the graph where nothing counts
-  int present = 0;
-  for (std::int64_t c = 0; c < classes; ++c) {
-    const torch::Tensor truth = (t == c).to(torch::kFloat);
-    if (truth.numel() == 0 || truth.sum().item<float>() == 0.0f) continue;
-    const torch::Tensor errors = (truth - p.select(1, c)).abs();
-    const auto [sorted_errors, order] = errors.sort(0, /*descending=*/true);
-    total = total + sorted_errors.dot(lovaszJaccardGradient(truth.index({order})));
-    ++present;
-  }
-  return present == 0 ? total : total / present;
+  if (t.numel() == 0) return logits.sum() * 0.0;  // keeps the graph where nothing counts
+  // All classes at once, one column each: [pixels, classes].
+  const torch::Tensor truth =
+      (t.unsqueeze(1) == torch::arange(classes, t.options()).unsqueeze(0)).to(torch::kFloat);
+  const auto [sorted_errors, order] = (truth - p).abs().sort(0, /*descending=*/true);
+  const torch::Tensor per_class =
+      (sorted_errors * lovaszJaccardGradient(truth.gather(0, order))).sum(0);
+  // Classes absent from the counted pixels do not count (their IoU is not defined).
+  const torch::Tensor present = (truth.sum(0) > 0).to(torch::kFloat);
+  return (per_class * present).sum() / present.sum().clamp_min(1.0);
 }
 
 }  // namespace dynalabel::learning

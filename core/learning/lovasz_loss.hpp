@@ -17,6 +17,7 @@ torch::Tensor lovaszSoftmaxLoss(const torch::Tensor& logits, const torch::Tensor
 /// The gradient of the Lovász extension of the Jaccard loss at a ground truth sorted by
 /// decreasing error (1 where the class is, 0 where not): entry i is how much the Jaccard loss
 /// grows when the i-th worst pixel is added to the errors. Sums to the loss of getting all wrong.
+/// A [pixels, classes] truth is taken column by column (each sorted by its own errors).
 torch::Tensor lovaszJaccardGradient(const torch::Tensor& sorted_truth);
 
 }  // namespace dynalabel::learning

@@ -35,6 +35,14 @@ TEST(LovaszLoss, TheGradientAtASortedTruthSumsToTheLossOfAllWrong) {
   EXPECT_NEAR(g[1].item<double>(), 0.5 - 1.0 / 3.0, 1e-6);
 }
 
+TEST(LovaszLoss, ATruthOfSeveralClassesIsTakenColumnByColumn) {
+  const torch::Tensor a = torch::tensor({1, 0, 1, 1, 0}), b = torch::tensor({0, 0, 1, 0, 1});
+  const torch::Tensor both = lovaszJaccardGradient(torch::stack({a, b}, 1));
+  ASSERT_EQ(both.sizes(), (std::vector<std::int64_t>{5, 2}));
+  EXPECT_TRUE(torch::allclose(both.select(1, 0), lovaszJaccardGradient(a)));
+  EXPECT_TRUE(torch::allclose(both.select(1, 1), lovaszJaccardGradient(b)));
+}
+
 TEST(LovaszLoss, AtCertainPredictionsItIsOneMinusTheMeanIoUOfTheClassesPresent) {
   // Truth moving, moving, static x3; predicted moving, static, moving, static, static.
   // Moving: 1 hit, 1 false, 1 missed: IoU 1/3. Static: 2 of 4: IoU 1/2.
@@ -42,6 +50,13 @@ TEST(LovaszLoss, AtCertainPredictionsItIsOneMinusTheMeanIoUOfTheClassesPresent) 
   // All right: nothing lost; all wrong: everything.
   EXPECT_NEAR(lossOf({1, 1, 0, 0, 0}, {1, 1, 0, 0, 0}), 0.0, 1e-4);
   EXPECT_NEAR(lossOf({0, 0, 1, 1, 1}, {1, 1, 0, 0, 0}), 1.0, 1e-4);
+  // Three classes, each its own IoU: 1/2, 1/2 and 0 of none found.
+  torch::Tensor logits = torch::zeros({1, 3, 1, 4});
+  const std::vector<int> predicted = {0, 1, 1, 0};
+  for (std::int64_t i = 0; i < 4; ++i)
+    logits[0][predicted[static_cast<std::size_t>(i)]][0][i] = 30.0;
+  EXPECT_NEAR(lovaszSoftmaxLoss(logits, targetsOf({0, 1, 2, 2}), kIgnored).item<double>(),
+              1.0 - (0.5 + 0.5 + 0.0) / 3.0, 1e-4);
 }
 
 TEST(LovaszLoss, IgnoredPixelsAndAbsentClassesDoNotCount) {
