@@ -90,6 +90,16 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--pixel-dropout", opt->config.pixel_dropout,
                   "Augmentation: up to this fraction of the pixels emptied")
       ->capture_default_str();
+  cmd->add_option("--residual-pose-noise", opt->config.residual_pose_noise_m,
+                  "Augmentation for --residual-scans: the training scans are compared as though "
+                  "their poses were off by this many metres per axis (normal deviation), as a "
+                  "real sequence's are; 0: the poses as they are")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--residual-pose-noise-deg", opt->config.residual_pose_noise_deg,
+                  "... and by this many degrees of rotation per axis")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--lovasz-weight", opt->config.lovasz_weight,
                   "Weight of the Lovász-softmax loss (a surrogate of 1 - IoU) added to the "
                   "cross-entropy (0: cross-entropy alone)")

@@ -64,6 +64,8 @@ nlohmann::json TrainConfig::toJson() const {
                       {"val_max_range_m", val_max_range_m}};
   // Only where it is used: a checkpoint written before the option existed still resumes.
   if (lovasz_weight != 0.0) j["lovasz_weight"] = lovasz_weight;
+  if (residual_pose_noise_m != 0.0) j["residual_pose_noise_m"] = residual_pose_noise_m;
+  if (residual_pose_noise_deg != 0.0) j["residual_pose_noise_deg"] = residual_pose_noise_deg;
   return j;
 }
 

@@ -66,6 +66,11 @@ struct TrainConfig {
   /// (see range_residual.hpp); empty: the network sees each scan alone, as the paper's does.
   /// The scan sources must supply the residuals; fine-tuning must use the starting model's.
   std::vector<int> residual_offsets;
+  /// Augmentation for residual_offsets (see PoseNoise in range_residual.hpp): the training scans'
+  /// residuals are taken as though the poses were off by this much (normal deviations per axis),
+  /// as a real sequence's are; the validation scans' with the poses as they are. 0: exact poses.
+  double residual_pose_noise_m = 0.0;
+  double residual_pose_noise_deg = 0.0;
   // Augmentations beyond the paper's flips, for sensors and scenes the training sets do not
   // vary: each crop is drawn with the sensor up to `height_jitter_m` higher or lower, the scene
   // scaled by up to `scale_jitter` (a fraction), and up to `pixel_dropout` of its pixels emptied.

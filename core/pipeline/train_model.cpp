@@ -29,7 +29,8 @@ struct OpenSequence {
 }  // namespace
 
 learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
-                                   std::size_t limit, const std::vector<int>& residual_offsets) {
+                                   std::size_t limit, const std::vector<int>& residual_offsets,
+                                   const PoseNoise& pose_noise) {
   std::vector<ScanRef> refs;
   learning::ScanSource source;
   for (auto set : sets) {
@@ -45,11 +46,11 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
   // Sequences are opened once, on first use (a sequence without the poses the residuals need
   // fails then); the range image size is the sensor's.
   auto open = std::make_shared<std::map<std::string, OpenSequence>>();
-  auto opened = [open, residual_offsets](const std::string& path) -> OpenSequence& {
+  auto opened = [open, residual_offsets, pose_noise](const std::string& path) -> OpenSequence& {
     OpenSequence& o = (*open)[path];
     if (!o.sequence) {
       o.sequence = openSequence(path);
-      o.residuals = std::make_unique<SequenceResiduals>(*o.sequence, residual_offsets);
+      o.residuals = std::make_unique<SequenceResiduals>(*o.sequence, residual_offsets, pose_noise);
     }
     return o;
   };
@@ -78,11 +79,18 @@ learning::TrainReport trainFromProject(store::Project& project,
                                        const std::string& out_model,
                                        const jobs::JobContext& context) {
   if (train_sets.empty()) fail("choose at least one label set to train on");
+  const PoseNoise pose_noise{config.residual_pose_noise_m, config.residual_pose_noise_deg,
+                             config.seed};
+  if (pose_noise.any() && config.residual_offsets.empty())
+    fail(
+        "pose noise varies the residuals against earlier scans: compare scans with residual "
+        "offsets (--residual-scans) to use it");
   const auto job = project.createJob("train", config.toJson().dump());
   project.updateJob(job, "running", 0.0, "");
   try {
     const auto report = learning::trainModel(
-        labelSetScans(project, train_sets, config.max_train_scans, config.residual_offsets),
+        labelSetScans(project, train_sets, config.max_train_scans, config.residual_offsets,
+                      pose_noise),
         labelSetScans(project, val_sets, 0, config.residual_offsets), config, out_model,
         nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}), context);
     project.registerModel(out_model, learning::toString(config.variant), report.model_training);

@@ -8,6 +8,7 @@
 
 #include "core/jobs/job.hpp"
 #include "core/learning/trainer.hpp"
+#include "core/scan/range_residual.hpp"
 
 namespace dynalabel::store {
 class Project;
@@ -16,10 +17,11 @@ class Project;
 namespace dynalabel::pipeline {
 
 /// The labelled scans of `sets`, at most `limit` of them (0: all) spread evenly over the sets,
-/// each with its residuals against the scans `residual_offsets` before it in its sequence.
+/// each with its residuals against the scans `residual_offsets` before it in its sequence (taken
+/// with `pose_noise`).
 learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
-                                   std::size_t limit,
-                                   const std::vector<int>& residual_offsets = {});
+                                   std::size_t limit, const std::vector<int>& residual_offsets = {},
+                                   const PoseNoise& pose_noise = {});
 
 learning::TrainReport trainFromProject(store::Project& project,
                                        const std::vector<std::int64_t>& train_sets,

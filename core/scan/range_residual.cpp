@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <utility>
 
 #include "core/common/error.hpp"
@@ -32,12 +33,15 @@ std::vector<int> pixelsOf(const Scan& scan, const SensorModel& sensor) {
 }
 
 /// rangeResiduals with the current scan's pixels computed once for all earlier scans.
-std::vector<float> residualsAgainst(const Scan& current, const std::vector<int>& current_pixels,
-                                    const Scan& previous, const SensorModel& sensor) {
+/// `error` is applied after the poses' motion (identity: the poses as they are).
+std::vector<float> residualsAgainst(
+    const Scan& current, const std::vector<int>& current_pixels, const Scan& previous,
+    const SensorModel& sensor, const Eigen::Isometry3f& error = Eigen::Isometry3f::Identity()) {
   // The nearest range of `previous` per pixel of the current frame (a z-buffer).
   constexpr float kNone = std::numeric_limits<float>::infinity();
   std::vector<float> nearest(static_cast<std::size_t>(sensor.rings) * sensor.columns, kNone);
-  const Eigen::Isometry3f to_current = (current.pose.inverse() * previous.pose).cast<float>();
+  const Eigen::Isometry3f to_current =
+      error * (current.pose.inverse() * previous.pose).cast<float>();
   for (std::size_t i = 0; i < previous.size(); ++i) {
     if (!previous.hasReturn(i)) continue;
     const Eigen::Vector3f p = to_current * previous.xyz[i];
@@ -69,9 +73,12 @@ void checkResidualOffsets(const std::vector<int>& offsets) {
     if (offset < 1) fail("residual offsets count scans back and must be positive");
 }
 
-SequenceResiduals::SequenceResiduals(const Sequence& sequence, std::vector<int> offsets)
-    : sequence_(sequence), offsets_(std::move(offsets)) {
+SequenceResiduals::SequenceResiduals(const Sequence& sequence, std::vector<int> offsets,
+                                     PoseNoise noise)
+    : sequence_(sequence), offsets_(std::move(offsets)), noise_(noise) {
   checkResidualOffsets(offsets_);
+  if (!(noise_.translation_m >= 0.0 && noise_.rotation_deg >= 0.0))
+    fail("pose noise deviations must not be negative");
   if (!offsets_.empty() && sequence.trajectory().empty())
     failInFile(sequence.info().path,
                "has no poses; residuals against earlier scans need them (import the poses, or "
@@ -81,6 +88,26 @@ SequenceResiduals::SequenceResiduals(const Sequence& sequence, std::vector<int> 
 Scan SequenceResiduals::deskewed(Scan scan) const {
   deskew(scan, sequence_.trajectory());
   return scan;
+}
+
+Eigen::Isometry3f SequenceResiduals::poseError(std::size_t index, int offset) const {
+  Eigen::Isometry3f error = Eigen::Isometry3f::Identity();
+  if (!noise_.any()) return error;
+  // One draw per scan and offset, whatever order the scans are read in.
+  std::seed_seq seeds{static_cast<std::uint32_t>(noise_.seed),
+                      static_cast<std::uint32_t>(noise_.seed >> 32),
+                      static_cast<std::uint32_t>(index), static_cast<std::uint32_t>(offset)};
+  std::mt19937 rng(seeds);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  const float rotation = static_cast<float>(noise_.rotation_deg * 3.14159265358979323846 / 180.0);
+  const float translation = static_cast<float>(noise_.translation_m);
+  Eigen::Vector3f axis_angle, shift;
+  for (int k = 0; k < 3; ++k) axis_angle[k] = rotation * normal(rng);
+  for (int k = 0; k < 3; ++k) shift[k] = translation * normal(rng);
+  if (axis_angle.norm() > 0.0f)
+    error.rotate(Eigen::AngleAxisf(axis_angle.norm(), axis_angle.normalized()));
+  error.pretranslate(shift);
+  return error;
 }
 
 RangeResiduals SequenceResiduals::of(std::size_t index, const Scan& current) {
@@ -106,9 +133,9 @@ RangeResiduals SequenceResiduals::of(std::size_t index, const Scan& current) {
   const std::vector<int> pixels = pixelsOf(here, sequence_.sensor());
   out.resize(offsets_.size());
   parallelFor(offsets_.size(), 0, [&](std::size_t k) {
-    out[k] = earlier_scans[k]
-                 ? residualsAgainst(here, pixels, *earlier_scans[k], sequence_.sensor())
-                 : std::vector<float>(here.size(), 0.0f);
+    out[k] = earlier_scans[k] ? residualsAgainst(here, pixels, *earlier_scans[k],
+                                                 sequence_.sensor(), poseError(index, offsets_[k]))
+                              : std::vector<float>(here.size(), 0.0f);
   });
   kept_.insert_or_assign(index, std::move(here));
   return out;

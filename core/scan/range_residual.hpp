@@ -5,6 +5,7 @@
 // multi-scan cue of the SemanticKITTI moving-object networks (Chen et al., 2021), which a single
 // scan lacks: a parked car and a driving one look alike in one sweep.
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <vector>
 
@@ -29,6 +30,17 @@ void checkResidualOffsets(const std::vector<int>& offsets);
 std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
                                   const SensorModel& sensor);
 
+/// For training on simulated sequences, whose poses are exact: a real sequence's poses (from
+/// odometry or SLAM) are off by centimetres, and the residuals of its static scene with them.
+/// Each earlier scan is compared as though its pose relative to the current one were off by a
+/// random rigid motion, normal with these deviations per axis, drawn once per scan and offset.
+struct PoseNoise {
+  double translation_m = 0.0;
+  double rotation_deg = 0.0;
+  std::uint64_t seed = 0;
+  bool any() const { return translation_m > 0.0 || rotation_deg > 0.0; }
+};
+
 /// The residuals of a sequence's scans against the scans `offsets` before each. Both scans are
 /// deskewed by the sequence's trajectory first: a hand-held sensor pitches and sways within a
 /// sweep, and at grazing angles on the ground a degree of that is a tenth of the range. The
@@ -38,16 +50,20 @@ class SequenceResiduals {
  public:
   /// Throws Error naming the sequence when there are offsets and it has no poses: without them the
   /// residuals would measure the sensor's own motion.
-  SequenceResiduals(const Sequence& sequence, std::vector<int> offsets);
+  SequenceResiduals(const Sequence& sequence, std::vector<int> offsets, PoseNoise noise = {});
   /// Scan `index`, read already as `current`; before the first scan the first one stands in (its
   /// residuals against itself are 0).
   RangeResiduals of(std::size_t index, const Scan& current);
 
  private:
   Scan deskewed(Scan scan) const;
+  /// The pose error scan `index` is compared with its earlier scan `offset` back under (identity
+  /// without noise).
+  Eigen::Isometry3f poseError(std::size_t index, int offset) const;
 
   const Sequence& sequence_;
   std::vector<int> offsets_;
+  PoseNoise noise_;
   std::map<std::size_t, Scan> kept_;
 };
 

@@ -272,11 +272,20 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                     "2",
                                     "--residual-scans",
                                     "1,3",
+                                    "--residual-pose-noise",
+                                    "0.02",
+                                    "--residual-pose-noise-deg",
+                                    "0.1",
                                     "--out",
                                     model,
                                     "--json"};
   const json trained = runJson(train);
   EXPECT_EQ(trained["residual_offsets"], json({1, 3}));
+  const auto jobs = store::Project(project, store::Project::Mode::ReadOnly).jobs();
+  ASSERT_FALSE(jobs.empty());
+  const json recorded = json::parse(jobs.back().params);
+  EXPECT_EQ(recorded["residual_pose_noise_m"], 0.02);
+  EXPECT_EQ(recorded["residual_pose_noise_deg"], 0.1);
   double best = 0.0;
   for (const auto& e : trained["epochs"]) best = std::max(best, e["val_iou"].get<double>());
   EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
@@ -288,8 +297,8 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   const json eval = runJson({"eval", "--project", project, "--pred-set",
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
                              "--gt-set", truth, "--json"});
-  // Inference computes the residuals as training did: eval's IoU is the validation's at the
-  // model's threshold.
+  // Inference computes the residuals as validation did, with the poses as they are (the pose
+  // noise is the training scans' only): eval's IoU is the validation's at the model's threshold.
   EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
               eval["pooled_iou"].get<double>(), 0.002);
 
@@ -310,6 +319,12 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   const auto alone = runCli(tune);
   EXPECT_EQ(alone.exit_code, 1);
   EXPECT_NE(alone.err.find("needs the same residual offsets"), std::string::npos) << alone.err;
+  // Pose noise varies residuals, so it needs some.
+  tune.insert(tune.end(), {"--residual-pose-noise", "0.02"});
+  const auto noise_alone = runCli(tune);
+  EXPECT_EQ(noise_alone.exit_code, 1);
+  EXPECT_NE(noise_alone.err.find("pose noise varies the residuals"), std::string::npos)
+      << noise_alone.err;
 
   // The same held-out scans without their poses: refused, and no label set is left behind.
   const std::string unposed = (tmp / "unposed").string();

@@ -595,8 +595,11 @@ TEST(Trainer, TheLovaszLossJoinsTheCrossEntropyWhenWeighted) {
   TrainConfig config = smallTraining();
   config.epochs = 1;
   config.resume = false;
-  // Unused, it is not recorded: a checkpoint from before the option still resumes.
+  // Unused, it is not recorded: a checkpoint from before the option still resumes. So too the
+  // pose noise of the residuals (recorded when used: tests/e2e/test_cli_learning.cpp).
   EXPECT_FALSE(config.toJson().contains("lovasz_weight"));
+  EXPECT_FALSE(config.toJson().contains("residual_pose_noise_m"));
+  EXPECT_FALSE(config.toJson().contains("residual_pose_noise_deg"));
   std::vector<MiniNet3D> trained;
   for (const double weight : {0.0, 1.0}) {
     config.lovasz_weight = weight;

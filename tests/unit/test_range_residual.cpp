@@ -122,5 +122,35 @@ TEST(SequenceResiduals, ComparesWithEarlierScansAndTheFirstWithItself) {
   }
 }
 
+TEST(SequenceResiduals, PoseNoiseLeavesResidualsOnTheStaticSceneDrawnOncePerScanAndOffset) {
+  const Crowd c = crowd(sim::Scenario::Static);
+  std::vector<Scan> scans;
+  for (std::size_t k = 0; k <= 6; ++k) scans.push_back(c.scan(k).scan);
+  const InMemorySequence sequence(SensorModel::os1_64(), scans);
+  const RangeResiduals exact = SequenceResiduals(sequence, {1, 3}).of(6, scans[6]);
+  // No deviation is no noise: the residuals are bit for bit those of the poses as they are.
+  EXPECT_EQ(SequenceResiduals(sequence, {1, 3}, {0.0, 0.0, 9}).of(6, scans[6]), exact);
+
+  // Far more than a real sequence's poses are off, so the draws stand out of the residuals the
+  // simulator's range noise and the reprojection already leave on a static scene.
+  const PoseNoise decimetres{0.3, 2.0, 9};
+  SequenceResiduals noisy(sequence, {1, 3}, decimetres);
+  const RangeResiduals off = noisy.of(6, scans[6]);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_GT(fractionAbove(off[k], 0.1f), 2.0 * fractionAbove(exact[k], 0.1f)) << k;
+    EXPECT_GT(fractionAbove(off[k], 0.1f), 0.15) << k;
+  }
+  // The same seed draws the same errors, in any order the scans are read; each offset its own,
+  // and another seed others.
+  SequenceResiduals again(sequence, {1, 3}, decimetres);
+  again.of(2, scans[2]);
+  EXPECT_EQ(again.of(6, scans[6]), off);
+  SequenceResiduals one_offset(sequence, {3}, decimetres);
+  EXPECT_EQ(one_offset.of(6, scans[6]).at(0), off[1]);
+  SequenceResiduals other_seed(sequence, {1, 3}, {0.3, 2.0, 10});
+  EXPECT_NE(other_seed.of(6, scans[6]), off);
+  EXPECT_THROW(SequenceResiduals(sequence, {1}, {-0.01, 0.0, 1}), Error);
+}
+
 }  // namespace
 }  // namespace dynalabel
