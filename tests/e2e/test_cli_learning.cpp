@@ -102,8 +102,8 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   // The model decides at the threshold its validation scans scored best at: of a grid that
   // holds 0.5, where the epochs were validated, so it scores no lower than the last epoch.
   const json& threshold = trained["moving_threshold"];
-  EXPECT_GE(threshold["value"].get<double>(), 0.2 - 1e-6);
-  EXPECT_LE(threshold["value"].get<double>(), 0.8 + 1e-6);
+  EXPECT_GE(threshold["value"].get<double>(), 0.05 - 1e-6);  // learning::thresholdGrid()
+  EXPECT_LE(threshold["value"].get<double>(), 0.95 + 1e-6);
   EXPECT_GE(threshold["val_iou"].get<double>(), epochs.back()["val_iou"].get<double>());
   EXPECT_EQ(inferred["moving_threshold"], threshold["value"]);
   // Validation counts what eval counts (the same points, 0.5-20 m, pooled, decided on the
