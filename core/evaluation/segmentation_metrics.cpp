@@ -60,14 +60,7 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
     }
     const bool pred = label::isMoving(predicted[i]);
     ++m.evaluated_points;
-    if (gt && pred)
-      ++m.confusion.tp;
-    else if (!gt && pred)
-      ++m.confusion.fp;
-    else if (gt && !pred)
-      ++m.confusion.fn;
-    else
-      ++m.confusion.tn;
+    m.confusion.add(pred, gt);
   }
   return m;
 }

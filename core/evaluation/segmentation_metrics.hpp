@@ -29,6 +29,13 @@ struct Confusion {
     tp += o.tp, fp += o.fp, fn += o.fn, tn += o.tn;
     return *this;
   }
+  /// Counts one point, called moving or not, against whether it moves.
+  void add(bool predicted_moving, bool truly_moving) {
+    if (predicted_moving)
+      ++(truly_moving ? tp : fp);
+    else
+      ++(truly_moving ? fn : tn);
+  }
   /// Ratios with a zero denominator are 1 (nothing to find and nothing wrongly found).
   double iou() const { return ratio(tp, tp + fp + fn); }
   double precision() const { return ratio(tp, tp + fp); }

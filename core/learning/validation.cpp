@@ -18,18 +18,8 @@ void count(const Sample& s, const torch::Tensor& probability, const std::vector<
   for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
     const bool truth = s.scored_moving[k] != 0;
     const int value = q[s.scored_pixels[k]];
-    for (std::size_t t = 0; t < static_up_to.size(); ++t) {
-      const bool moving = value > static_up_to[t];
-      evaluation::Confusion& c = out[t];
-      if (moving && truth)
-        ++c.tp;
-      else if (moving)
-        ++c.fp;
-      else if (truth)
-        ++c.fn;
-      else
-        ++c.tn;
-    }
+    for (std::size_t t = 0; t < static_up_to.size(); ++t)
+      out[t].add(value > static_up_to[t], truth);
   }
 }
 

@@ -32,15 +32,7 @@ void addCounts(const Sample& s, const torch::Tensor& probability, float threshol
   const torch::Tensor stored = probability.flatten().mul(255.0f).round();
   for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
     const int value = static_cast<int>(stored[s.scored_pixels[k]].item<float>());
-    const bool moving = value > staticUpTo(threshold), truth = s.scored_moving[k] != 0;
-    if (moving && truth)
-      ++c.tp;
-    else if (moving)
-      ++c.fp;
-    else if (truth)
-      ++c.fn;
-    else
-      ++c.tn;
+    c.add(value > staticUpTo(threshold), s.scored_moving[k] != 0);
   }
 }
 
