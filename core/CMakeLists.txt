@@ -137,6 +137,7 @@ add_library(dynalabel_pipeline STATIC
   pipeline/evaluate_sets.cpp
   pipeline/train_model.cpp
   pipeline/infer_sequence.cpp
+  pipeline/residual_poses.cpp
   pipeline/odometry_in_project.cpp
   pipeline/dataset_export.cpp
   pipeline/project_overview.cpp

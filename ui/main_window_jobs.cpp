@@ -142,8 +142,8 @@ int MainWindow::runInference(const QString& model_path) {
     return 0;
   }
   const std::int64_t before = session_->shownSet();
-  learning::PredictorOptions options;
-  options.flip_average = flip_average_->isChecked();
+  pipeline::InferenceOptions options;  // the poses refined for a comparing model, as the CLI's
+  options.predictor.flip_average = flip_average_->isChecked();
   return runner_->start(
       tr("3D-MiniNet inference"),
       inferenceJob(session_->projectPath(), session_->sequenceId(), model_path, options),

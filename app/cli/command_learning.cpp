@@ -100,6 +100,11 @@ void addTrainCommand(CLI::App& app) {
                   "... and by this many degrees of rotation per axis")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--refine-poses", opt->config.residual_refine_poses,
+                  "For --residual-scans, as infer takes them: the poses refined by ICP (always), "
+                  "refined where ICP disagrees with them (auto), or as they are (never: a "
+                  "simulator's exact poses)")
+      ->capture_default_str();
   cmd->add_option("--lovasz-weight", opt->config.lovasz_weight,
                   "Weight of the Lovász-softmax loss (a surrogate of 1 - IoU) added to the "
                   "cross-entropy (0: cross-entropy alone)")
@@ -177,7 +182,7 @@ void addInferCommand(CLI::App& app) {
   struct Options {
     std::string project, model = learning::kStarterModelName;
     std::int64_t sequence = 0;
-    learning::PredictorOptions predictor;
+    pipeline::InferenceOptions inference;
     float threshold = 0.0f;  ///< 0: the model's
     bool json = false;
   };
@@ -190,15 +195,20 @@ void addInferCommand(CLI::App& app) {
                   "the one that compares scans where the sequence has poses)")
       ->capture_default_str();
   cmd->add_option("--sequence", opt->sequence, "Sequence id in the project")->required();
-  cmd->add_flag("--knn", opt->predictor.knn, "k-NN post-processing on the 3D points");
-  cmd->add_flag("--flip-average", opt->predictor.flip_average,
+  cmd->add_flag("--knn", opt->inference.predictor.knn, "k-NN post-processing on the 3D points");
+  cmd->add_flag("--flip-average", opt->inference.predictor.flip_average,
                 "Also run the network on each scan's mirror image and average the two moving "
                 "probabilities (about 1.7 times the time)");
   cmd->add_option("--threshold", opt->threshold,
                   "A point is moving above this moving probability (lower: more found, more "
                   "false alarms; default: the model's own, chosen on its validation scans)")
       ->check(CLI::Range(0.01f, 0.99f));
-  cmd->add_option("--threads", opt->predictor.threads, "Threads (0: all cores)");
+  cmd->add_option("--refine-poses", opt->inference.refine_poses,
+                  "For a model that compares scans, the poses it compares them along: refined "
+                  "by ICP (always), refined where ICP disagrees with them (auto), or as they are "
+                  "(never)")
+      ->capture_default_str();
+  cmd->add_option("--threads", opt->inference.predictor.threads, "Threads (0: all cores)");
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
     store::Project project(opt->project, store::Project::Mode::Open);
@@ -206,11 +216,11 @@ void addInferCommand(CLI::App& app) {
     // The starter that compares scans where the sequence has the poses it needs.
     const std::string model =
         learning::resolveModel(opt->model, executableDir(), !sequence->trajectory().empty());
-    if (opt->threshold > 0.0f) opt->predictor.moving_threshold = opt->threshold;
+    if (opt->threshold > 0.0f) opt->inference.predictor.moving_threshold = opt->threshold;
     pipeline::InferenceReport report;
     {
       ProgressPrinter progress(opt->json);
-      report = pipeline::inferSequence(project, opt->sequence, *sequence, model, opt->predictor,
+      report = pipeline::inferSequence(project, opt->sequence, *sequence, model, opt->inference,
                                        "dynalabel-cli", progress.context());
     }
     const nlohmann::json result = {{"label_set_id", report.label_set_id},
@@ -219,12 +229,15 @@ void addInferCommand(CLI::App& app) {
                                    {"scans", report.scans},
                                    {"moving_points", report.moving_points},
                                    {"moving_threshold", report.moving_threshold},
-                                   {"seconds_per_scan", report.network_seconds_per_scan}};
+                                   {"seconds_per_scan", report.network_seconds_per_scan},
+                                   {"poses_refined", report.poses_refined},
+                                   {"pose_summary", report.pose_summary}};
     if (opt->json)
       printJson(result);
     else
       std::cerr << "label set " << report.label_set_id << ": " << report.network_seconds_per_scan
-                << " s per scan\n";
+                << " s per scan" << (report.pose_summary.empty() ? "" : "; ") << report.pose_summary
+                << "\n";
   });
 }
 

@@ -66,6 +66,7 @@ nlohmann::json TrainConfig::toJson() const {
   if (lovasz_weight != 0.0) j["lovasz_weight"] = lovasz_weight;
   if (residual_pose_noise_m != 0.0) j["residual_pose_noise_m"] = residual_pose_noise_m;
   if (residual_pose_noise_deg != 0.0) j["residual_pose_noise_deg"] = residual_pose_noise_deg;
+  if (!residual_offsets.empty()) j["residual_refine_poses"] = residual_refine_poses;
   return j;
 }
 

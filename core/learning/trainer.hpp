@@ -71,6 +71,10 @@ struct TrainConfig {
   /// as a real sequence's are; the validation scans' with the poses as they are. 0: exact poses.
   double residual_pose_noise_m = 0.0;
   double residual_pose_noise_deg = 0.0;
+  /// The poses residual_offsets are taken along, as inference takes them (auto, always or never;
+  /// see core/pipeline/residual_poses.hpp): a real sequence's refined by ICP first. A simulated
+  /// sequence's poses are exact, and "never" keeps them so.
+  std::string residual_refine_poses = "always";
   // Augmentations beyond the paper's flips, for sensors and scenes the training sets do not
   // vary: each crop is drawn with the sensor up to `height_jitter_m` higher or lower, the scene
   // scaled by up to `scale_jitter` (a fraction), and up to `pixel_dropout` of its pixels emptied.

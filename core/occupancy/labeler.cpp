@@ -132,13 +132,9 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
   const auto check_start = std::chrono::steady_clock::now();
   std::unique_ptr<SequenceWithTrajectory> refined;
   if (config_.refine_poses != "never" && n >= 2) {
-    registration::RefinementOptions options;
     registration::RefinementReport report;
-    std::optional<Trajectory> better;
-    if (config_.refine_poses == "always")
-      better = registration::refineTrajectory(sequence_, options, report, context);
-    else
-      better = registration::refineTrajectoryIfInconsistent(sequence_, options, report, context);
+    std::optional<Trajectory> better =
+        registration::refineTrajectoryInMode(sequence_, config_.refine_poses, report, context);
     if (better) refined = std::make_unique<SequenceWithTrajectory>(sequence_, std::move(*better));
     stats.pose_median_correction_m = report.median_correction_m;
     stats.poses_refined = report.refined;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/registration/trajectory_refinement.hpp"
 
 namespace dynalabel::occupancy {
 namespace {
@@ -175,7 +176,7 @@ void LabelerConfig::validate(const std::string& source) const {
           "track_motion_window_scans in [0, track_window_scans]");
   require(track_min_displacement_m >= 0, "track_min_displacement_m must be >= 0");
   require(track_min_validated_scans >= 1, "track_min_validated_scans must be >= 1");
-  require(refine_poses == "auto" || refine_poses == "always" || refine_poses == "never",
+  require(registration::isRefinementMode(refine_poses),
           "refine_poses must be auto, always or never");
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/common/error.hpp"
 #include "core/learning/predictor.hpp"
+#include "core/pipeline/residual_poses.hpp"
 #include "core/scan/range_residual.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
@@ -16,35 +17,39 @@ using learning::Prediction;
 using learning::Predictor;
 
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
-                              const std::string& model_path,
-                              const learning::PredictorOptions& options, const std::string& author,
-                              const jobs::JobContext& context) {
+                              const std::string& model_path, const InferenceOptions& options,
+                              const std::string& author, const jobs::JobContext& context) {
   const auto sequence = openSequence(project.sequence(sequence_id).path);
   return inferSequence(project, sequence_id, *sequence, model_path, options, author, context);
 }
 
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
-                              const Sequence& sequence, const std::string& model_path,
-                              const learning::PredictorOptions& options, const std::string& author,
+                              const Sequence& given, const std::string& model_path,
+                              const InferenceOptions& options, const std::string& author,
                               const jobs::JobContext& context) {
-  const Predictor predictor(model_path, options);
+  const Predictor predictor(model_path, options.predictor);
   const ModelInfo& info = predictor.info();
-  if (info.rows != sequence.sensor().rings || info.columns != sequence.sensor().columns)
+  if (info.rows != given.sensor().rings || info.columns != given.sensor().columns)
     fail(model_path + ": trained on " + std::to_string(info.rows) + " x " +
          std::to_string(info.columns) + " range images, the sequence has " +
-         std::to_string(sequence.sensor().rings) + " x " +
-         std::to_string(sequence.sensor().columns));
-  SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
+         std::to_string(given.sensor().rings) + " x " + std::to_string(given.sensor().columns));
   InferenceReport report;
+  const ResidualPoses poses(given, info.residual_offsets, options.refine_poses, context);
+  report.poses_refined = poses.refined();
+  report.pose_summary = poses.summary();
+  const Sequence& sequence = poses.sequence();
+  SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
   report.moving_threshold = predictor.movingThreshold();
   report.model_id =
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
   const nlohmann::json params = {{"model", model_path},
                                  {"variant", learning::toString(info.variant)},
-                                 {"knn", options.knn},
-                                 {"flip_average", options.flip_average},
+                                 {"knn", options.predictor.knn},
+                                 {"flip_average", options.predictor.flip_average},
                                  {"moving_threshold", report.moving_threshold},
-                                 {"residual_offsets", info.residual_offsets}};
+                                 {"residual_offsets", info.residual_offsets},
+                                 {"refine_poses", options.refine_poses},
+                                 {"poses_refined", report.poses_refined}};
   report.label_set_id = project.createLabelSet(
       sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),
       author, params.dump(), std::nullopt, report.model_id);

@@ -15,6 +15,14 @@ class Project;
 
 namespace dynalabel::pipeline {
 
+struct InferenceOptions {
+  learning::PredictorOptions predictor;
+  /// For a model that compares scans, the poses its residuals are taken along (see
+  /// residual_poses.hpp): "always" refined by ICP, "auto" refined where a few scan pairs disagree
+  /// with them by > 5 cm, "never" as they are.
+  std::string refine_poses = "always";
+};
+
 struct InferenceReport {
   std::int64_t label_set_id = 0;
   std::int64_t model_id = 0;
@@ -22,20 +30,22 @@ struct InferenceReport {
   std::size_t moving_points = 0;
   float moving_threshold = 0.5f;          ///< the operating point the labels were decided at
   double network_seconds_per_scan = 0.0;  ///< the network and its pre/post-processing
+  bool poses_refined = false;
+  std::string pose_summary;  ///< empty where the poses were not checked
 };
 
 /// Throws Error when the model does not fit the sequence's range image size, or compares scans
-/// and the sequence has no poses (before any label set is created).
+/// and the sequence has no poses, or on an unknown pose refinement (before any label set is
+/// created).
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
-                              const std::string& model_path,
-                              const learning::PredictorOptions& options, const std::string& author,
-                              const jobs::JobContext& context = {});
+                              const std::string& model_path, const InferenceOptions& options,
+                              const std::string& author, const jobs::JobContext& context = {});
 
 /// The same on the sequence already opened from the project's sequence `sequence_id` (a caller
 /// that looked at it to choose the model does not read it twice).
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                               const Sequence& sequence, const std::string& model_path,
-                              const learning::PredictorOptions& options, const std::string& author,
+                              const InferenceOptions& options, const std::string& author,
                               const jobs::JobContext& context = {});
 
 }  // namespace dynalabel::pipeline

@@ -7,6 +7,8 @@
 
 #include "core/common/error.hpp"
 #include "core/pipeline/job_row.hpp"
+#include "core/pipeline/residual_poses.hpp"
+#include "core/registration/trajectory_refinement.hpp"
 #include "core/scan/range_residual.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
@@ -20,9 +22,10 @@ struct ScanRef {
   std::size_t scan;
 };
 
-/// A sequence opened for training, with the residuals of its scans.
+/// A sequence opened for training, with the poses and the residuals of its scans.
 struct OpenSequence {
   std::unique_ptr<Sequence> sequence;
+  std::unique_ptr<ResidualPoses> poses;
   std::unique_ptr<SequenceResiduals> residuals;
 };
 
@@ -30,7 +33,7 @@ struct OpenSequence {
 
 learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
                                    std::size_t limit, const std::vector<int>& residual_offsets,
-                                   const PoseNoise& pose_noise) {
+                                   const PoseNoise& pose_noise, const std::string& refine_poses) {
   std::vector<ScanRef> refs;
   learning::ScanSource source;
   for (auto set : sets) {
@@ -46,11 +49,14 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
   // Sequences are opened once, on first use (a sequence without the poses the residuals need
   // fails then); the range image size is the sensor's.
   auto open = std::make_shared<std::map<std::string, OpenSequence>>();
-  auto opened = [open, residual_offsets, pose_noise](const std::string& path) -> OpenSequence& {
+  auto opened = [open, residual_offsets, pose_noise,
+                 refine_poses](const std::string& path) -> OpenSequence& {
     OpenSequence& o = (*open)[path];
     if (!o.sequence) {
       o.sequence = openSequence(path);
-      o.residuals = std::make_unique<SequenceResiduals>(*o.sequence, residual_offsets, pose_noise);
+      o.poses = std::make_unique<ResidualPoses>(*o.sequence, residual_offsets, refine_poses);
+      o.residuals =
+          std::make_unique<SequenceResiduals>(o.poses->sequence(), residual_offsets, pose_noise);
     }
     return o;
   };
@@ -65,7 +71,7 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
     auto labels = project.loadLabels(ref.set, ref.scan);
     if (!labels) return std::nullopt;
     OpenSequence& o = opened(ref.path);
-    Scan scan = o.sequence->readScan(ref.scan);
+    Scan scan = o.poses->sequence().readScan(ref.scan);
     RangeResiduals residuals = o.residuals->of(ref.scan, scan);
     return learning::LabelledScan{std::move(scan), std::move(*labels), std::move(residuals)};
   };
@@ -85,14 +91,18 @@ learning::TrainReport trainFromProject(store::Project& project,
     fail(
         "pose noise varies the residuals against earlier scans: compare scans with residual "
         "offsets (--residual-scans) to use it");
+  if (!registration::isRefinementMode(config.residual_refine_poses))
+    fail("--refine-poses is auto, always or never, not '" + config.residual_refine_poses + "'");
   const auto job = project.createJob("train", config.toJson().dump());
   project.updateJob(job, "running", 0.0, "");
   try {
     const auto report = learning::trainModel(
         labelSetScans(project, train_sets, config.max_train_scans, config.residual_offsets,
-                      pose_noise),
-        labelSetScans(project, val_sets, 0, config.residual_offsets), config, out_model,
-        nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}), context);
+                      pose_noise, config.residual_refine_poses),
+        labelSetScans(project, val_sets, 0, config.residual_offsets, {},
+                      config.residual_refine_poses),
+        config, out_model, nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}),
+        context);
     project.registerModel(out_model, learning::toString(config.variant), report.model_training);
     project.updateJob(job, "done", 1.0, "");
     return report;

@@ -18,10 +18,11 @@ namespace dynalabel::pipeline {
 
 /// The labelled scans of `sets`, at most `limit` of them (0: all) spread evenly over the sets,
 /// each with its residuals against the scans `residual_offsets` before it in its sequence (taken
-/// with `pose_noise`).
+/// along the poses refined in `refine_poses` mode, see residual_poses.hpp, with `pose_noise`).
 learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
                                    std::size_t limit, const std::vector<int>& residual_offsets = {},
-                                   const PoseNoise& pose_noise = {});
+                                   const PoseNoise& pose_noise = {},
+                                   const std::string& refine_poses = "never");
 
 learning::TrainReport trainFromProject(store::Project& project,
                                        const std::vector<std::int64_t>& train_sets,

@@ -223,4 +223,18 @@ std::optional<Trajectory> refineTrajectoryIfInconsistent(const Sequence& sequenc
   return refineTrajectory(sequence, o, report, context);
 }
 
+bool isRefinementMode(const std::string& mode) {
+  return mode == "auto" || mode == "always" || mode == "never";
+}
+
+std::optional<Trajectory> refineTrajectoryInMode(const Sequence& sequence, const std::string& mode,
+                                                 RefinementReport& report,
+                                                 const jobs::JobContext& context) {
+  if (!isRefinementMode(mode)) fail("pose refinement is auto, always or never, not '" + mode + "'");
+  if (mode == "never" || sequence.size() < 2) return std::nullopt;
+  const RefinementOptions options;
+  if (mode == "always") return refineTrajectory(sequence, options, report, context);
+  return refineTrajectoryIfInconsistent(sequence, options, report, context);
+}
+
 }  // namespace dynalabel::registration

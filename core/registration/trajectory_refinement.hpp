@@ -3,6 +3,7 @@
 // point-to-plane ICP, and a pose graph keeps those relative motions tightly while the given poses
 // hold the trajectory globally (loops stay closed). Recorded poses are often good globally but
 // off by centimetres to decimetres from scan to scan, which the labeler's 0.3 m voxels feel.
+#include <optional>
 #include <string>
 
 #include "core/geometry/trajectory.hpp"
@@ -49,5 +50,14 @@ std::optional<Trajectory> refineTrajectoryIfInconsistent(const Sequence& sequenc
                                                          const RefinementOptions& options,
                                                          RefinementReport& report,
                                                          const jobs::JobContext& context = {});
+
+/// True for the modes a user chooses from: "auto", "always" and "never".
+bool isRefinementMode(const std::string& mode);
+
+/// "always": refineTrajectory; "auto": refineTrajectoryIfInconsistent; "never": nullopt, nothing
+/// checked. A sequence of fewer than two scans is kept as it is. Throws Error on another mode.
+std::optional<Trajectory> refineTrajectoryInMode(const Sequence& sequence, const std::string& mode,
+                                                 RefinementReport& report,
+                                                 const jobs::JobContext& context = {});
 
 }  // namespace dynalabel::registration

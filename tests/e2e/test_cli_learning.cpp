@@ -286,6 +286,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   const json recorded = json::parse(jobs.back().params);
   EXPECT_EQ(recorded["residual_pose_noise_m"], 0.02);
   EXPECT_EQ(recorded["residual_pose_noise_deg"], 0.1);
+  EXPECT_EQ(recorded["residual_refine_poses"], "always");  // as inference takes them
   double best = 0.0;
   for (const auto& e : trained["epochs"]) best = std::max(best, e["val_iou"].get<double>());
   EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
@@ -294,6 +295,10 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
       runJson({"infer", "--project", project, "--model", model, "--sequence",
                std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
   EXPECT_EQ(inferred["scans"], 12);
+  // The residuals are taken along poses refined by ICP, and the label set says so.
+  EXPECT_TRUE(inferred["poses_refined"].get<bool>());
+  EXPECT_NE(inferred["pose_summary"].get<std::string>().find("11 scan pairs"), std::string::npos)
+      << inferred["pose_summary"];
   const json eval = runJson({"eval", "--project", project, "--pred-set",
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
                              "--gt-set", truth, "--json"});
@@ -301,6 +306,20 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   // noise is the training scans' only): eval's IoU is the validation's at the model's threshold.
   EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
               eval["pooled_iou"].get<double>(), 0.002);
+
+  // Asked to take the poses as they are, nothing is checked.
+  const json as_given = runJson({"infer", "--project", project, "--model", model, "--sequence",
+                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
+                                 "--refine-poses", "never", "--json"});
+  EXPECT_FALSE(as_given["poses_refined"].get<bool>());
+  EXPECT_EQ(as_given["pose_summary"], "");
+  for (const json& run : {inferred, as_given}) {
+    for (const auto& set : store::Project(project, store::Project::Mode::ReadOnly)
+                               .labelSets(imported["sequence_id"].get<std::int64_t>()))
+      if (set.id == run["label_set_id"].get<std::int64_t>()) {
+        EXPECT_EQ(json::parse(set.params)["poses_refined"], run["poses_refined"]);
+      }
+  }
 
   // Fine-tuning needs the same offsets.
   std::vector<std::string> tune = {"train",
@@ -339,6 +358,11 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                std::to_string(bare["sequence_id"].get<std::int64_t>())});
   EXPECT_EQ(refused.exit_code, 1);
   EXPECT_NE(refused.err.find("has no poses"), std::string::npos) << refused.err;
+  const auto unknown_mode =
+      runCli({"infer", "--project", project, "--model", model, "--sequence",
+              std::to_string(bare["sequence_id"].get<std::int64_t>()), "--refine-poses", "often"});
+  EXPECT_EQ(unknown_mode.exit_code, 1);
+  EXPECT_NE(unknown_mode.err.find("auto, always or never"), std::string::npos) << unknown_mode.err;
   EXPECT_EQ(store::Project(project, store::Project::Mode::ReadOnly)
                 .labelSets(bare["sequence_id"].get<std::int64_t>())
                 .size(),

@@ -24,7 +24,9 @@ struct Clip {
   double min_pooled_iou;
 };
 
-void PrintTo(const Clip& c, std::ostream* os) { *os << "clip " << c.name; }
+void PrintTo(const Clip& c, std::ostream* os) {
+  *os << "clip " << c.name;
+}
 
 class RealClip : public ::testing::TestWithParam<Clip> {
  protected:
@@ -81,6 +83,29 @@ TEST_P(RealClip, LoamDriftsLessThanTwoPercentFromAStandingOrAFastStart) {
   std::cout << "clip " << GetParam().name << ": LOAM " << errors["mean_translation_percent"]
             << " % over 1-5 m segments, ATE " << errors["ate_rmse_m"] << " m\n";
   EXPECT_LE(errors["mean_translation_percent"].get<double>(), 2.0);
+}
+
+TEST_P(RealClip, TheComparingStarterFindsMoreWithItsResidualsAlongRefinedPoses) {
+  // The clips' poses are off by about a centimetre from scan to scan, which the residuals feel
+  // on the static scene as motion; refined by ICP first, fewer parked cars and walls are flagged.
+  const std::string project = (tmp_ / "p.dlproj").string();
+  const json imported = runJson(
+      {"import", clip_.string(), "--project", project, "--labels-as", "ground_truth", "--json"});
+  auto iouWith = [&](const std::string& refine) {
+    const json inferred = runJson({"infer", "--project", project, "--sequence",
+                                   std::to_string(imported["sequence_id"].get<std::int64_t>()),
+                                   "--refine-poses", refine, "--json"});
+    const json eval =
+        runJson({"eval", "--project", project, "--pred-set",
+                 std::to_string(inferred["label_set_id"].get<std::int64_t>()), "--gt-set",
+                 std::to_string(imported["label_set_id"].get<std::int64_t>()), "--json"});
+    std::cout << "clip " << GetParam().name << ", poses " << refine << ": IoU " << eval["mean_iou"]
+              << " (precision " << eval["mean_precision"] << ", recall " << eval["mean_recall"]
+              << ")\n";
+    return eval["mean_iou"].get<double>();
+  };
+  const double as_given = iouWith("never");
+  EXPECT_GT(iouWith("always"), as_given + 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(SemanticKitti, RealClip,

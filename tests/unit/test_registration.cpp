@@ -1,6 +1,7 @@
 // Point-to-plane ICP and the pose refinement that makes recorded poses consistent with scans.
 #include <gtest/gtest.h>
 
+#include "core/common/error.hpp"
 #include "core/geometry/voxel_filter.hpp"
 #include "core/registration/point_to_plane_icp.hpp"
 #include "core/registration/trajectory_refinement.hpp"
@@ -86,6 +87,30 @@ TEST(TrajectoryRefinement, FixesInconsistentPosesAndKeepsGoodOnes) {
             << error_after << " m\n";
   EXPECT_GT(error_before, 0.06);
   EXPECT_LT(error_after, 0.4 * error_before);
+}
+
+TEST(TrajectoryRefinement, AModeChoosesBetweenCheckingRefiningAndTakingThePoses) {
+  auto scene = corridor();
+  const auto truth = scene.simulate(6);
+  RefinementReport never;
+  EXPECT_FALSE(refineTrajectoryInMode(*truth, "never", never).has_value());
+  EXPECT_EQ(never.pairs_checked, 0u);
+  RefinementReport automatic;  // consistent poses: checked and kept
+  EXPECT_FALSE(refineTrajectoryInMode(*truth, "auto", automatic).has_value());
+  EXPECT_GT(automatic.pairs_checked, 0u);
+  EXPECT_FALSE(automatic.refined);
+  RefinementReport always;  // refined all the same (how well: the test above)
+  const auto refined = refineTrajectoryInMode(*truth, "always", always);
+  ASSERT_TRUE(refined.has_value());
+  EXPECT_TRUE(always.refined);
+  EXPECT_EQ(always.pairs_checked, truth->size() - 1);
+  ASSERT_EQ(refined->size(), truth->size());
+  for (std::size_t i = 0; i < truth->size(); ++i)
+    EXPECT_EQ((*refined)[i].stamp_ns, truth->stamp(i));
+  EXPECT_TRUE(isRefinementMode("auto"));
+  EXPECT_FALSE(isRefinementMode("sometimes"));
+  RefinementReport unused;
+  EXPECT_THROW(refineTrajectoryInMode(*truth, "sometimes", unused), Error);
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ JobRunner::Work trainJob(const QString& project_path, std::vector<std::int64_t> 
 }
 
 JobRunner::Work inferenceJob(const QString& project_path, std::int64_t sequence_id,
-                             const QString& model_path, const learning::PredictorOptions& options) {
+                             const QString& model_path, const pipeline::InferenceOptions& options) {
   return [=](const jobs::JobContext& context) {
     store::Project project(project_path.toStdString(), store::Project::Mode::Open);
     const auto report = pipeline::inferSequence(project, sequence_id, model_path.toStdString(),

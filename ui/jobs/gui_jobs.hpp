@@ -9,10 +9,10 @@
 #include <QString>
 
 #include "core/evaluation/segmentation_metrics.hpp"
-#include "core/learning/predictor_options.hpp"
 #include "core/learning/trainer.hpp"
 #include "core/occupancy/labeler_config.hpp"
 #include "core/pipeline/dataset_export.hpp"
+#include "core/pipeline/infer_sequence.hpp"
 #include "ui/jobs/job_runner.hpp"
 
 namespace dynalabel::ui {
@@ -30,7 +30,7 @@ JobRunner::Work trainJob(const QString& project, std::vector<std::int64_t> train
                          const QString& model_path);
 /// Runs a trained model on a sequence into a new 'model' label set.
 JobRunner::Work inferenceJob(const QString& project, std::int64_t sequence_id,
-                             const QString& model_path, const learning::PredictorOptions& options);
+                             const QString& model_path, const pipeline::InferenceOptions& options);
 
 /// What the LOAM comparison leaves for the views: the map of the last run (dynamic-aware when
 /// it ran) and the dynamic points it left out, in the world frame.
