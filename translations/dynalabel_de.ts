@@ -31,6 +31,10 @@
         <source>model %1: validation IoU %2 (eval&apos;s protocol, %3-%4 m) after %5 epochs</source>
         <translation>Modell %1: Validierungs-IoU %2 (Protokoll von eval, %3–%4 m) nach %5 Epochen</translation>
     </message>
+    <message>
+        <source>label set %1: 3D-MiniNet, %2 s per scan, scans compared along their poses refined by ICP</source>
+        <translation>Markierungssatz %1: 3D-MiniNet, %2 s pro Scan, Scans entlang ihrer per ICP verfeinerten Posen verglichen</translation>
+    </message>
 </context>
 <context>
     <name>LabelClass</name>

@@ -402,6 +402,8 @@ class GuiTest : public QObject {
     QVERIFY(QString::fromStdString(nlohmann::json::parse(starter_inference).value("model", ""))
                 .endsWith("starter-tiny-compare.pt"));
     QVERIFY(!nlohmann::json::parse(starter_inference).value("flip_average", true));
+    // ... along the poses refined by ICP, as the CLI's infer takes them.
+    QVERIFY(nlohmann::json::parse(starter_inference).value("poses_refined", false));
     // With "Average models with each scan's mirror image" checked, it runs so.
     auto* flip_average = window_->findChild<QAction*>("flipAverage");
     QVERIFY(flip_average && flip_average->isCheckable() && !flip_average->isChecked());

@@ -77,7 +77,12 @@ JobRunner::Work inferenceJob(const QString& project_path, std::int64_t sequence_
     store::Project project(project_path.toStdString(), store::Project::Mode::Open);
     const auto report = pipeline::inferSequence(project, sequence_id, model_path.toStdString(),
                                                 options, "dynalabel", context);
-    return QCoreApplication::translate("Jobs", "label set %1: 3D-MiniNet, %2 s per scan")
+    const char* done = report.poses_refined
+                           ? QT_TRANSLATE_NOOP("Jobs",
+                                               "label set %1: 3D-MiniNet, %2 s per scan, scans "
+                                               "compared along their poses refined by ICP")
+                           : QT_TRANSLATE_NOOP("Jobs", "label set %1: 3D-MiniNet, %2 s per scan");
+    return QCoreApplication::translate("Jobs", done)
         .arg(report.label_set_id)
         .arg(report.network_seconds_per_scan, 0, 'f', 3);
   };
