@@ -195,7 +195,10 @@ void addInferCommand(CLI::App& app) {
                   "the one that compares scans where the sequence has poses)")
       ->capture_default_str();
   cmd->add_option("--sequence", opt->sequence, "Sequence id in the project")->required();
-  cmd->add_flag("--knn", opt->inference.predictor.knn, "k-NN post-processing on the 3D points");
+  cmd->add_flag("--knn,!--no-knn", opt->inference.predictor.knn,
+                "k-NN post-processing on the 3D points: each point takes the vote of its nearest "
+                "points in range around its pixel (on by default; --no-knn: the network's labels "
+                "as they are, as training's validation scores them)");
   cmd->add_flag("--flip-average", opt->inference.predictor.flip_average,
                 "Also run the network on each scan's mirror image and average the two moving "
                 "probabilities (about 1.7 times the time)");

@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/parallel.hpp"
+#include "core/learning/knn_vote.hpp"
 #include "core/learning/moving_probability.hpp"
 #include "core/learning/network_input.hpp"
 
@@ -13,6 +14,10 @@ namespace dynalabel::learning {
 Predictor::Predictor(const std::string& model_path, PredictorOptions options) : options_(options) {
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(options.threads));
+  if (options_.knn &&
+      (options_.knn_k < 1 || options_.knn_window < 1 || options_.knn_window > kMaxKnnWindow))
+    fail("k-NN post-processing needs k >= 1 and a window of 1 to " + std::to_string(kMaxKnnWindow) +
+         " pixels");
   net_ = loadModel(model_path, info_);
   net_->eval();
 }
@@ -31,52 +36,31 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
   torch::Tensor prob = movingProbability(net_, in.image, in.mask, info_.class_weights,
                                          options_.flip_average ? &info_.normalization : nullptr);
   prob = prob.contiguous();
-  const auto p = prob.accessor<float, 2>();
+  const float* p = prob.data_ptr<float>();
+  const auto pixel = [&](std::size_t i) {
+    return static_cast<std::size_t>(scan.ring[i]) * static_cast<std::size_t>(info_.columns) +
+           static_cast<std::size_t>(scan.column[i]);
+  };
   Prediction out;
   out.labels.assign(scan.size(), label::make(label::kUnlabeled));
   out.probability.assign(scan.size(), 0);
-  const RangeImage& px = in.pixels;
   const float threshold = movingThreshold();
   const int static_up_to = staticUpTo(threshold);
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (!scan.hasReturn(i) || scan.ring[i] >= info_.rows || scan.column[i] >= info_.columns)
-      continue;
-    float moving = p[scan.ring[i]][scan.column[i]];
-    if (options_.knn) {
-      // Vote among the nearest points (by range) in a window around the point's pixel.
-      const float r = scan.range(i);
-      std::vector<std::pair<float, float>> near;  // |range difference|, probability
-      const int w = options_.knn_window / 2;
-      for (int dr = -w; dr <= w; ++dr)
-        for (int dc = -w; dc <= w; ++dc) {
-          const int rr = scan.ring[i] + dr;
-          if (rr < 0 || rr >= px.rows()) continue;
-          const int cc = px.wrapColumn(scan.column[i] + dc);
-          if (px.empty(rr, cc)) continue;
-          const float d = std::abs(px.range(rr, cc) - r);
-          if (d < options_.knn_cutoff_m) near.push_back({d, p[rr][cc]});
-        }
-      const std::size_t k =
-          std::min<std::size_t>(near.size(), static_cast<std::size_t>(options_.knn_k));
-      if (k > 0) {
-        std::partial_sort(near.begin(), near.begin() + static_cast<long>(k), near.end());
-        int votes = 0;
-        float sum = 0.0f;
-        for (std::size_t j = 0; j < k; ++j) {
-          votes += near[j].second > threshold ? 1 : 0;
-          sum += near[j].second;
-        }
-        const float mean = sum / static_cast<float>(k);
-        moving = 2 * votes > static_cast<int>(k)
-                     ? std::max(mean, static_cast<float>(static_up_to + 1) / 255.0f)
-                     : std::min(mean, static_cast<float>(static_up_to) / 255.0f);
-      }
+  constexpr std::size_t kChunk = 4096;  // points per task
+  parallelFor((scan.size() + kChunk - 1) / kChunk, options_.threads, [&](std::size_t chunk) {
+    const std::size_t end = std::min(scan.size(), (chunk + 1) * kChunk);
+    for (std::size_t i = chunk * kChunk; i < end; ++i) {
+      if (!scan.hasReturn(i) || scan.ring[i] >= info_.rows || scan.column[i] >= info_.columns)
+        continue;
+      const float moving = options_.knn ? knnVote(in.pixels, p, scan.ring[i], scan.column[i],
+                                                  scan.range(i), options_, threshold, static_up_to)
+                                        : p[pixel(i)];
+      const auto quantized =
+          static_cast<std::uint8_t>(std::lround(std::clamp(moving, 0.0f, 1.0f) * 255.0f));
+      out.probability[i] = quantized;
+      out.labels[i] = label::make(quantized > static_up_to ? label::kMoving : label::kStatic);
     }
-    const auto quantized =
-        static_cast<std::uint8_t>(std::lround(std::clamp(moving, 0.0f, 1.0f) * 255.0f));
-    out.probability[i] = quantized;
-    out.labels[i] = label::make(quantized > static_up_to ? label::kMoving : label::kStatic);
-  }
+  });
   return out;
 }
 

@@ -21,7 +21,9 @@ struct PredictorOptions {
   /// Also runs the network on the scan's mirror image (y -> -y, columns reversed) and averages
   /// the two probabilities: 1.7 times the time, less variance where a model learnt with flips.
   bool flip_average = false;
-  bool knn = false;  ///< k-NN post-processing on the 3D points
+  /// k-NN post-processing on the 3D points (knn_vote.hpp): 0.01-0.05 IoU more on every sequence
+  /// measured, about 22 ms more per OS1-64 scan on 2 cores.
+  bool knn = true;
   int knn_k = 5;
   int knn_window = 5;  ///< pixels around each point searched
   float knn_cutoff_m = 1.0f;

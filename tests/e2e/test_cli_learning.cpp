@@ -91,9 +91,10 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   ASSERT_EQ(again["epochs"].size(), 6u);
   EXPECT_EQ(again["epochs"].back()["val_iou"], epochs.back()["val_iou"]);
 
+  // Validation scores the network's own labels: inference without the k-NN vote after it.
   const json inferred =
       runJson({"infer", "--project", project, "--model", model, "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
   EXPECT_GT(inferred["seconds_per_scan"].get<double>(), 0.0);
   const json eval = runJson({"eval", "--project", project, "--pred-set",
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
@@ -111,7 +112,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NEAR(threshold["val_iou"].get<double>(), eval["pooled_iou"].get<double>(), 0.002);
   const json at_half = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                "--threshold", "0.5", "--json"});
+                                "--threshold", "0.5", "--no-knn", "--json"});
   EXPECT_EQ(at_half["moving_threshold"], 0.5);
   EXPECT_NEAR(epochs.back()["val_iou"].get<double>(),
               runJson({"eval", "--project", project, "--pred-set",
@@ -124,7 +125,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   // validation scored.
   const json flipped = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                "--flip-average", "--json"});
+                                "--flip-average", "--no-knn", "--json"});
   const double flipped_iou = runJson({"eval", "--project", project, "--pred-set",
                                       std::to_string(flipped["label_set_id"].get<std::int64_t>()),
                                       "--gt-set", truth, "--json"})["pooled_iou"]
@@ -135,9 +136,15 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NEAR(flip_threshold["val_iou"].get<double>(), flipped_iou, 0.002);
   std::cout << "mirror average: threshold " << flip_threshold["value"] << " (plain "
             << threshold["value"] << "), IoU " << flipped_iou << "\n";
+  // By default each point then takes the k-NN vote of its neighbours, and its set says so.
+  const json voted =
+      runJson({"infer", "--project", project, "--model", model, "--sequence",
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
   store::Project p(project, store::Project::Mode::ReadOnly);
   const auto set = p.labelSet(inferred["label_set_id"]);
   EXPECT_FALSE(json::parse(set.params)["flip_average"].get<bool>());
+  EXPECT_FALSE(json::parse(set.params)["knn"].get<bool>());
+  EXPECT_TRUE(json::parse(p.labelSet(voted["label_set_id"]).params)["knn"].get<bool>());
   EXPECT_TRUE(json::parse(p.labelSet(flipped["label_set_id"]).params)["flip_average"].get<bool>());
   EXPECT_EQ(set.kind, store::LabelSetKind::Model);
   EXPECT_TRUE(set.model_id.has_value());
@@ -221,7 +228,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   // the threshold chosen for it, and no lower than at 0.5.
   const json average_labels =
       runJson({"infer", "--project", project, "--model", averaged[16], "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
   const json average_eval =
       runJson({"eval", "--project", project, "--pred-set",
                std::to_string(average_labels["label_set_id"].get<std::int64_t>()), "--gt-set",
@@ -293,7 +300,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
 
   const json inferred =
       runJson({"infer", "--project", project, "--model", model, "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
   EXPECT_EQ(inferred["scans"], 12);
   // The residuals are taken along poses refined by ICP, and the label set says so.
   EXPECT_TRUE(inferred["poses_refined"].get<bool>());

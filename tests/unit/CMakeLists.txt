@@ -22,6 +22,7 @@ dynalabel_add_unit_test(test_track_tools test_track_tools.cpp LIBS dynalabel_pip
 dynalabel_add_unit_test(test_learning test_learning.cpp LIBS dynalabel_learning)
 dynalabel_add_unit_test(test_lovasz_loss test_lovasz_loss.cpp LIBS dynalabel_learning)
 dynalabel_add_unit_test(test_validation test_validation.cpp LIBS dynalabel_learning)
+dynalabel_add_unit_test(test_knn_vote test_knn_vote.cpp LIBS dynalabel_learning)
 dynalabel_add_unit_test(test_sensor_height_view test_sensor_height_view.cpp LIBS dynalabel_learning)
 dynalabel_add_unit_test(test_training_checkpoint test_training_checkpoint.cpp LIBS dynalabel_learning)
 dynalabel_add_unit_test(test_odometry test_odometry.cpp)
