@@ -17,11 +17,12 @@ float knnVote(const RangeImage& pixels, const float* probability, int ring, int 
   std::array<std::pair<float, float>, kMaxKnnWindow * kMaxKnnWindow> near;
   std::size_t found = 0;
   const int half = std::min(options.knn_window, kMaxKnnWindow) / 2;
-  for (int dr = -half; dr <= half; ++dr) {
-    const int row = ring + dr;
-    if (row < 0 || row >= pixels.rows()) continue;
-    for (int dc = -half; dc <= half; ++dc) {
-      const int col = pixels.wrapColumn(column + dc);
+  std::array<int, kMaxKnnWindow> cols;  // wrapped around the sweep once, not per row
+  for (int dc = -half; dc <= half; ++dc)
+    cols[static_cast<std::size_t>(dc + half)] = pixels.wrapColumn(column + dc);
+  for (int row = std::max(ring - half, 0); row <= std::min(ring + half, pixels.rows() - 1); ++row) {
+    for (int c = 0; c <= 2 * half; ++c) {
+      const int col = cols[static_cast<std::size_t>(c)];
       if (pixels.empty(row, col)) continue;
       const float d = std::abs(pixels.range(row, col) - range);
       if (d < options.knn_cutoff_m) near[found++] = {d, at(row, col)};
@@ -29,8 +30,10 @@ float knnVote(const RangeImage& pixels, const float* probability, int ring, int 
   }
   const std::size_t k = std::min<std::size_t>(found, static_cast<std::size_t>(options.knn_k));
   if (k == 0) return at(ring, column);
-  std::partial_sort(near.begin(), near.begin() + static_cast<long>(k),
-                    near.begin() + static_cast<long>(found));
+  // The k nearest in any order: their votes and mean are all that is asked of them.
+  if (k < found)
+    std::nth_element(near.begin(), near.begin() + static_cast<long>(k) - 1,
+                     near.begin() + static_cast<long>(found));
   int votes = 0;
   float sum = 0.0f;
   for (std::size_t j = 0; j < k; ++j) {

@@ -22,7 +22,7 @@ struct PredictorOptions {
   /// the two probabilities: 1.7 times the time, less variance where a model learnt with flips.
   bool flip_average = false;
   /// k-NN post-processing on the 3D points (knn_vote.hpp): 0.01-0.05 IoU more on every sequence
-  /// measured, about 22 ms more per OS1-64 scan on 2 cores.
+  /// measured, about 15 ms more per OS1-64 scan on 2 cores.
   bool knn = true;
   int knn_k = 5;
   int knn_window = 5;  ///< pixels around each point searched

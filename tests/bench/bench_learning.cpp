@@ -97,6 +97,21 @@ BENCHMARK(BM_Inference)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
+/// The small network with (Arg 1) and without (Arg 0, the baseline) the k-NN vote after it.
+void BM_InferenceKnnVote(benchmark::State& state) {
+  learning::PredictorOptions options;
+  options.knn = state.range(0) != 0;
+  const learning::Predictor predictor(modelFile(learning::Variant::Small), options);
+  predictor.predict(crowdScan());  // first pass allocates
+  for (auto _ : state) benchmark::DoNotOptimize(predictor.predict(crowdScan()).labels.data());
+}
+BENCHMARK(BM_InferenceKnnVote)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("knn")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
 /// Arg: how many earlier scans the last scan of the crowd is compared with (residuals of scans
 /// taken in order, as infer does: each earlier scan read and deskewed once, kept).
 void BM_SequenceResiduals(benchmark::State& state) {
