@@ -1,14 +1,11 @@
 #include "core/pipeline/residual_poses.hpp"
 
-#include "core/common/error.hpp"
-
 namespace dynalabel::pipeline {
 
 ResidualPoses::ResidualPoses(const Sequence& given, const std::vector<int>& offsets,
                              const std::string& refine_poses, const jobs::JobContext& context)
     : given_(given) {
-  if (!registration::isRefinementMode(refine_poses))
-    fail("refine_poses must be auto, always or never, not '" + refine_poses + "'");
+  registration::checkRefinementMode(refine_poses);  // also where nothing is refined
   // A single-scan model reads no poses; a sequence without any is refused by the residuals.
   if (offsets.empty() || given.trajectory().empty() || refine_poses == "never") return;
   registration::RefinementReport report;

@@ -91,8 +91,7 @@ learning::TrainReport trainFromProject(store::Project& project,
     fail(
         "pose noise varies the residuals against earlier scans: compare scans with residual "
         "offsets (--residual-scans) to use it");
-  if (!registration::isRefinementMode(config.residual_refine_poses))
-    fail("--refine-poses is auto, always or never, not '" + config.residual_refine_poses + "'");
+  registration::checkRefinementMode(config.residual_refine_poses);  // before the job row
   const auto job = project.createJob("train", config.toJson().dump());
   project.updateJob(job, "running", 0.0, "");
   try {

@@ -227,10 +227,14 @@ bool isRefinementMode(const std::string& mode) {
   return mode == "auto" || mode == "always" || mode == "never";
 }
 
+void checkRefinementMode(const std::string& mode) {
+  if (!isRefinementMode(mode)) fail("pose refinement is auto, always or never, not '" + mode + "'");
+}
+
 std::optional<Trajectory> refineTrajectoryInMode(const Sequence& sequence, const std::string& mode,
                                                  RefinementReport& report,
                                                  const jobs::JobContext& context) {
-  if (!isRefinementMode(mode)) fail("pose refinement is auto, always or never, not '" + mode + "'");
+  checkRefinementMode(mode);
   if (mode == "never" || sequence.size() < 2) return std::nullopt;
   const RefinementOptions options;
   if (mode == "always") return refineTrajectory(sequence, options, report, context);

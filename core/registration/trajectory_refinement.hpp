@@ -53,6 +53,8 @@ std::optional<Trajectory> refineTrajectoryIfInconsistent(const Sequence& sequenc
 
 /// True for the modes a user chooses from: "auto", "always" and "never".
 bool isRefinementMode(const std::string& mode);
+/// Throws Error naming the modes unless `mode` is one of them.
+void checkRefinementMode(const std::string& mode);
 
 /// "always": refineTrajectory; "auto": refineTrajectoryIfInconsistent; "never": nullopt, nothing
 /// checked. A sequence of fewer than two scans is kept as it is. Throws Error on another mode.
