@@ -46,6 +46,10 @@ void addTrainCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--val-sets", opt->val_sets,
                   "Label set ids to validate on (held out, e.g. another location)");
+  cmd->add_flag("--knn,!--no-knn", opt->config.validation_knn,
+                "Validate the labels infer makes by default, the network's followed by the k-NN "
+                "vote, and choose the model's threshold for them (on by default; --no-knn: for "
+                "infer --no-knn)");
   cmd->add_option("--variant", opt->variant, "full, small or tiny")->capture_default_str();
   cmd->add_option("--epochs", opt->config.epochs, "Epochs")->capture_default_str();
   cmd->add_option("--batch", opt->config.batch, "Batch size")->capture_default_str();
@@ -198,7 +202,7 @@ void addInferCommand(CLI::App& app) {
   cmd->add_flag("--knn,!--no-knn", opt->inference.predictor.knn,
                 "k-NN post-processing on the 3D points: each point takes the vote of its nearest "
                 "points in range around its pixel (on by default; --no-knn: the network's labels "
-                "as they are, as training's validation scores them)");
+                "as they are)");
   cmd->add_flag("--flip-average", opt->inference.predictor.flip_average,
                 "Also run the network on each scan's mirror image and average the two moving "
                 "probabilities (about 1.7 times the time)");

@@ -1,6 +1,7 @@
 #include "core/learning/predictor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/common/error.hpp"
@@ -52,11 +53,14 @@ Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals)
     for (std::size_t i = chunk * kChunk; i < end; ++i) {
       if (!scan.hasReturn(i) || scan.ring[i] >= info_.rows || scan.column[i] >= info_.columns)
         continue;
-      const float moving = options_.knn ? knnVote(in.pixels, p, scan.ring[i], scan.column[i],
-                                                  scan.range(i), options_, threshold, static_up_to)
-                                        : p[pixel(i)];
-      const auto quantized =
-          static_cast<std::uint8_t>(std::lround(std::clamp(moving, 0.0f, 1.0f) * 255.0f));
+      float moving = p[pixel(i)];
+      if (options_.knn) {
+        std::array<std::int32_t, kMaxKnnVoters> voters;
+        const int count = knnVoters(in.pixels, scan.ring[i], scan.column[i], scan.range(i),
+                                    options_, voters.data());
+        moving = knnVote(p, voters.data(), count, moving, threshold, static_up_to);
+      }
+      const std::uint8_t quantized = storedProbability(moving);
       out.probability[i] = quantized;
       out.labels[i] = label::make(quantized > static_up_to ? label::kMoving : label::kStatic);
     }

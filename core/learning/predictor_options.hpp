@@ -2,6 +2,7 @@
 // How a trained 3D-MiniNet is run (see predictor.hpp), without libtorch's headers.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 namespace dynalabel::learning {
@@ -11,6 +12,11 @@ namespace dynalabel::learning {
 /// the largest stored value still static. Training validates and inference labels by it alike.
 inline int staticUpTo(float threshold) {
   return static_cast<int>(std::floor(std::clamp(threshold, 0.0f, 1.0f) * 255.0f));
+}
+
+/// A moving probability as stored (x 255, rounded); labels are decided on this value.
+inline std::uint8_t storedProbability(float probability) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(probability, 0.0f, 1.0f) * 255.0f));
 }
 
 struct PredictorOptions {

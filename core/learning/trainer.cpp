@@ -61,7 +61,8 @@ nlohmann::json TrainConfig::toJson() const {
                       {"warmup_epochs", warmup_epochs},
                       {"init_from", init_from},
                       {"val_min_range_m", val_min_range_m},
-                      {"val_max_range_m", val_max_range_m}};
+                      {"val_max_range_m", val_max_range_m},
+                      {"validation_knn", validation_knn}};
   // Only where it is used: a checkpoint written before the option existed still resumes.
   if (lovasz_weight != 0.0) j["lovasz_weight"] = lovasz_weight;
   if (residual_pose_noise_m != 0.0) j["residual_pose_noise_m"] = residual_pose_noise_m;

@@ -105,6 +105,10 @@ struct TrainConfig {
   std::string init_from;
   /// Validation counts the points of this range window, as `eval` does (DOALS: 0.5-20 m).
   double val_min_range_m = 0.5, val_max_range_m = 20.0;
+  /// Validation labels the scans as `infer` does by default, the network's labels followed by
+  /// the k-NN vote (knn_vote.hpp): the epochs' IoU is that of infer's labels, and the model's
+  /// threshold is chosen for them. false: the network's labels alone, as `infer --no-knn`.
+  bool validation_knn = true;
   nlohmann::json toJson() const;
 };
 

@@ -1,14 +1,19 @@
 #include "core/learning/training_samples.hpp"
 
+#include <array>
+
 #include "core/common/error.hpp"
+#include "core/learning/knn_vote.hpp"
 
 namespace dynalabel::learning {
 namespace {
 
 /// The points of `scan` that eval would score: those with a pixel (the network labels no other
-/// point) whose ground truth counts inside the range window.
-void keepScoredPoints(const LabelledScan& s, int rows, int cols,
-                      const evaluation::EvalOptions& eval, Sample& out) {
+/// point) whose ground truth counts inside the range window; with `knn`, also their voters.
+void keepScoredPoints(const LabelledScan& s, const RangeImage& pixels,
+                      const evaluation::EvalOptions& eval, const PredictorOptions* knn,
+                      Sample& out) {
+  const int rows = pixels.rows(), cols = pixels.cols();
   for (std::size_t i = 0; i < s.scan.size(); ++i) {
     if (!s.scan.hasReturn(i) || s.scan.ring[i] >= rows || s.scan.column[i] >= cols) continue;
     const auto truth = evaluation::pointTruth(s.scan, i, s.labels, eval);
@@ -16,6 +21,11 @@ void keepScoredPoints(const LabelledScan& s, int rows, int cols,
       continue;
     out.scored_pixels.push_back(s.scan.ring[i] * cols + s.scan.column[i]);
     out.scored_moving.push_back(truth == evaluation::PointTruth::Moving ? 1 : 0);
+    if (knn == nullptr) continue;
+    std::array<std::int32_t, kMaxKnnVoters> voters;
+    const int count =
+        knnVoters(pixels, s.scan.ring[i], s.scan.column[i], s.scan.range(i), *knn, voters.data());
+    for (int j = 0; j < knn->knn_k; ++j) out.scored_voters.push_back(j < count ? voters[j] : -1);
   }
 }
 
@@ -24,6 +34,7 @@ void keepScoredPoints(const LabelledScan& s, int rows, int cols,
 std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& config,
                                 bool validation, const evaluation::EvalOptions& eval,
                                 const jobs::JobContext& context, const std::string& stage) {
+  const PredictorOptions knn;  // infer's vote
   std::vector<Sample> out;
   for (std::size_t k = 0; k < source.size; ++k) {
     context.throwIfCancelled();
@@ -37,8 +48,12 @@ std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& con
         makeInput(s->scan, source.rows, source.columns, *config.intensity, nullptr, s->residuals);
     torch::Tensor target = makeTarget(s->labels, in.pixels);
     target.masked_fill_(target == kIgnore, -1);
-    out.push_back({in.image, in.mask, target.to(torch::kChar), {}, {}});
-    if (validation) keepScoredPoints(*s, source.rows, source.columns, eval, out.back());
+    Sample& sample = out.emplace_back();
+    sample.image = in.image;
+    sample.mask = in.mask;
+    sample.target = target.to(torch::kChar);
+    if (validation)
+      keepScoredPoints(*s, in.pixels, eval, config.validation_knn ? &knn : nullptr, sample);
     context.report(stage, k + 1, source.size);
   }
   return out;

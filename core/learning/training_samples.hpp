@@ -21,6 +21,9 @@ struct Sample {
   /// Validation only: the points eval's protocol scores, as their pixels and whether they move.
   std::vector<std::int32_t> scored_pixels;
   std::vector<std::uint8_t> scored_moving;
+  /// With TrainConfig::validation_knn: each scored point's voters in the k-NN vote (knnVoters),
+  /// knn_k slots per point, the unused ones -1; empty without the vote.
+  std::vector<std::int32_t> scored_voters;
   torch::Tensor floatImage() const { return image.to(torch::kFloat); }
   torch::Tensor floatMask() const { return mask.to(torch::kFloat); }
 };

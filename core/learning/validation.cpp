@@ -3,23 +3,33 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/learning/knn_vote.hpp"
 #include "core/learning/moving_probability.hpp"
 #include "core/learning/predictor_options.hpp"
 
 namespace dynalabel::learning {
 namespace {
 
-// Adds the scan's scored points to one confusion per threshold; `probability` as inference stores
-// it (a byte), so the counts are those of the labels inference would decide.
-void count(const Sample& s, const torch::Tensor& probability, const std::vector<int>& static_up_to,
-           std::vector<evaluation::Confusion>& out) {
-  const torch::Tensor stored = probability.flatten().mul(255.0f).round().to(torch::kInt);
-  const auto q = stored.accessor<std::int32_t, 1>();
+// Adds the scan's scored points to one confusion per threshold, as inference labels them: the
+// pixel's probability, or with the sample's voters the k-NN vote at that threshold, stored as a
+// byte.
+void count(const Sample& s, const torch::Tensor& probability, const std::vector<float>& thresholds,
+           const std::vector<int>& static_up_to, std::vector<evaluation::Confusion>& out) {
+  const torch::Tensor flat = probability.flatten().contiguous();
+  const float* p = flat.data_ptr<float>();
+  const std::size_t slots =
+      s.scored_pixels.empty() ? 0 : s.scored_voters.size() / s.scored_pixels.size();
   for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
     const bool truth = s.scored_moving[k] != 0;
-    const int value = q[s.scored_pixels[k]];
-    for (std::size_t t = 0; t < static_up_to.size(); ++t)
-      out[t].add(value > static_up_to[t], truth);
+    const float own = p[s.scored_pixels[k]];
+    const std::int32_t* voters = slots > 0 ? &s.scored_voters[k * slots] : nullptr;
+    int voting = 0;
+    while (static_cast<std::size_t>(voting) < slots && voters[voting] >= 0) ++voting;
+    for (std::size_t t = 0; t < thresholds.size(); ++t) {
+      const float moving =
+          slots > 0 ? knnVote(p, voters, voting, own, thresholds[t], static_up_to[t]) : own;
+      out[t].add(storedProbability(moving) > static_up_to[t], truth);
+    }
   }
 }
 
@@ -43,12 +53,12 @@ ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
   for (const auto& s : samples) {
     const torch::Tensor image = s.floatImage(), mask = s.floatMask();
     const torch::Tensor plain = movingProbability(net, image, mask, class_weights, nullptr);
-    count(s, plain, static_up_to, out.plain);
+    count(s, plain, thresholds, static_up_to, out.plain);
     if (mirror_average != nullptr)
       count(s,
             mirrorAveraged(plain,
                            mirrorProbability(net, image, mask, class_weights, *mirror_average)),
-            static_up_to, out.mirror_averaged);
+            thresholds, static_up_to, out.mirror_averaged);
   }
   net->train();
   return out;

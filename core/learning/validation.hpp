@@ -1,6 +1,7 @@
 #pragma once
 // Validation by eval's protocol during a training: the pooled confusion of the moving class over
-// the validation scans' scored points, at one threshold or many, and the threshold a model
+// the validation scans' scored points, labelled as inference labels them (with the k-NN vote
+// where the samples carry their voters), at one threshold or many, and the threshold a model
 // decides at.
 #include <array>
 #include <utility>

@@ -91,10 +91,10 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   ASSERT_EQ(again["epochs"].size(), 6u);
   EXPECT_EQ(again["epochs"].back()["val_iou"], epochs.back()["val_iou"]);
 
-  // Validation scores the network's own labels: inference without the k-NN vote after it.
+  // Validation scores the labels inference makes by default: the network's, then the k-NN vote.
   const json inferred =
       runJson({"infer", "--project", project, "--model", model, "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
   EXPECT_GT(inferred["seconds_per_scan"].get<double>(), 0.0);
   const json eval = runJson({"eval", "--project", project, "--pred-set",
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
@@ -112,7 +112,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NEAR(threshold["val_iou"].get<double>(), eval["pooled_iou"].get<double>(), 0.002);
   const json at_half = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                "--threshold", "0.5", "--no-knn", "--json"});
+                                "--threshold", "0.5", "--json"});
   EXPECT_EQ(at_half["moving_threshold"], 0.5);
   EXPECT_NEAR(epochs.back()["val_iou"].get<double>(),
               runJson({"eval", "--project", project, "--pred-set",
@@ -125,7 +125,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   // validation scored.
   const json flipped = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                "--flip-average", "--no-knn", "--json"});
+                                "--flip-average", "--json"});
   const double flipped_iou = runJson({"eval", "--project", project, "--pred-set",
                                       std::to_string(flipped["label_set_id"].get<std::int64_t>()),
                                       "--gt-set", truth, "--json"})["pooled_iou"]
@@ -136,15 +136,15 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NEAR(flip_threshold["val_iou"].get<double>(), flipped_iou, 0.002);
   std::cout << "mirror average: threshold " << flip_threshold["value"] << " (plain "
             << threshold["value"] << "), IoU " << flipped_iou << "\n";
-  // By default each point then takes the k-NN vote of its neighbours, and its set says so.
-  const json voted =
+  // Without the vote each point keeps its pixel's label, and its set says so.
+  const json unvoted =
       runJson({"infer", "--project", project, "--model", model, "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
   store::Project p(project, store::Project::Mode::ReadOnly);
   const auto set = p.labelSet(inferred["label_set_id"]);
   EXPECT_FALSE(json::parse(set.params)["flip_average"].get<bool>());
-  EXPECT_FALSE(json::parse(set.params)["knn"].get<bool>());
-  EXPECT_TRUE(json::parse(p.labelSet(voted["label_set_id"]).params)["knn"].get<bool>());
+  EXPECT_TRUE(json::parse(set.params)["knn"].get<bool>());
+  EXPECT_FALSE(json::parse(p.labelSet(unvoted["label_set_id"]).params)["knn"].get<bool>());
   EXPECT_TRUE(json::parse(p.labelSet(flipped["label_set_id"]).params)["flip_average"].get<bool>());
   EXPECT_EQ(set.kind, store::LabelSetKind::Model);
   EXPECT_TRUE(set.model_id.has_value());
@@ -228,7 +228,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   // the threshold chosen for it, and no lower than at 0.5.
   const json average_labels =
       runJson({"infer", "--project", project, "--model", averaged[16], "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
   const json average_eval =
       runJson({"eval", "--project", project, "--pred-set",
                std::to_string(average_labels["label_set_id"].get<std::int64_t>()), "--gt-set",
@@ -283,6 +283,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                     "0.02",
                                     "--residual-pose-noise-deg",
                                     "0.1",
+                                    "--no-knn",
                                     "--out",
                                     model,
                                     "--json"};
@@ -294,6 +295,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   EXPECT_EQ(recorded["residual_pose_noise_m"], 0.02);
   EXPECT_EQ(recorded["residual_pose_noise_deg"], 0.1);
   EXPECT_EQ(recorded["residual_refine_poses"], "always");  // as inference takes them
+  EXPECT_FALSE(recorded["validation_knn"].get<bool>());    // validated as infer --no-knn labels
   double best = 0.0;
   for (const auto& e : trained["epochs"]) best = std::max(best, e["val_iou"].get<double>());
   EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
@@ -310,7 +312,8 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
                              "--gt-set", truth, "--json"});
   // Inference computes the residuals as validation did, with the poses as they are (the pose
-  // noise is the training scans' only): eval's IoU is the validation's at the model's threshold.
+  // noise is the training scans' only): eval's IoU is the validation's at the model's threshold,
+  // both without the k-NN vote.
   EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
               eval["pooled_iou"].get<double>(), 0.002);
 

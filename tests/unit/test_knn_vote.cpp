@@ -1,6 +1,8 @@
 // The k-NN vote after the network: a point's label is that of its nearest points in range
 // around its pixel, so lone false alarms go and a point hidden behind another takes its own
 // surface's label, not the one its pixel shows.
+#include <algorithm>
+#include <array>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -25,9 +27,12 @@ struct Image {
     for (int r = 0; r < kRows; ++r)
       for (int c = 0; c < kCols; ++c) set(r, c, range, p);
   }
-  float vote(int row, int col, float range) const {
-    return knnVote(pixels, probability.data(), row, col, range, PredictorOptions{}, kThreshold,
-                   staticUpTo(kThreshold));
+  float vote(int row, int col, float range, float threshold = kThreshold) const {
+    std::array<std::int32_t, kMaxKnnVoters> voters;
+    const int count = knnVoters(pixels, row, col, range, PredictorOptions{}, voters.data());
+    return knnVote(probability.data(), voters.data(), count,
+                   probability[static_cast<std::size_t>(row * kCols + col)], threshold,
+                   staticUpTo(threshold));
   }
 };
 
@@ -71,6 +76,28 @@ TEST(KnnVote, TheWindowWrapsAroundTheSweepAndStopsAtTheTopAndBottomRows) {
     for (const int c : {3, 4, 5}) image.set(r, c, 10.0f, 0.1f);
   // Column 0 at the top row: its window reaches columns 6, 7, 1 and 2 (wrapped), all moving.
   EXPECT_GT(image.vote(0, 0, 10.0f), staticUpTo(kThreshold) / 255.0f);
+}
+
+TEST(KnnVote, TheVotersAreTheKNearestInRangeAndVoteAtAnyThreshold) {
+  Image image;
+  image.fill(30.0f, 0.1f);  // all beyond the cutoff
+  // Around (1, 3): six points within 1 m; the five nearest in range vote.
+  const std::vector<std::pair<int, int>> near = {{1, 3}, {1, 4}, {0, 3}, {2, 2}, {0, 4}, {2, 4}};
+  const std::vector<float> ranges = {10.0f, 10.1f, 10.2f, 10.3f, 10.4f, 10.9f};
+  const std::vector<float> probabilities = {0.6f, 0.6f, 0.4f, 0.4f, 0.6f, 0.0f};
+  for (std::size_t j = 0; j < near.size(); ++j)
+    image.set(near[j].first, near[j].second, ranges[j], probabilities[j]);
+  std::array<std::int32_t, kMaxKnnVoters> voters;
+  const int count = knnVoters(image.pixels, 1, 3, 10.0f, PredictorOptions{}, voters.data());
+  ASSERT_EQ(count, 5);
+  std::vector<std::int32_t> got(voters.begin(), voters.begin() + count);
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, (std::vector<std::int32_t>{0 * kCols + 3, 0 * kCols + 4, 1 * kCols + 3,
+                                            1 * kCols + 4, 2 * kCols + 2}));
+  // The same voters, three of five above 0.5 but none above 0.7: the threshold decides.
+  EXPECT_GT(image.vote(1, 3, 10.0f, 0.5f), staticUpTo(0.5f) / 255.0f);
+  EXPECT_LE(image.vote(1, 3, 10.0f, 0.7f), staticUpTo(0.7f) / 255.0f);
+  EXPECT_NEAR(image.vote(1, 3, 10.0f, 0.5f), (3 * 0.6f + 2 * 0.4f) / 5.0f, 1e-6);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // chooses is the best of a grid wide enough for any loss.
 #include <gtest/gtest.h>
 
+#include "core/learning/knn_vote.hpp"
 #include "core/learning/moving_probability.hpp"
 #include "core/learning/predictor_options.hpp"
 #include "core/learning/validation.hpp"
@@ -29,9 +30,9 @@ Sample randomSample(int seed) {
 /// The confusion of labelling the sample's scored pixels moving above `threshold` of `probability`
 /// as inference stores it.
 void addCounts(const Sample& s, const torch::Tensor& probability, float threshold, Confusion& c) {
-  const torch::Tensor stored = probability.flatten().mul(255.0f).round();
+  const torch::Tensor flat = probability.flatten();
   for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
-    const int value = static_cast<int>(stored[s.scored_pixels[k]].item<float>());
+    const int value = storedProbability(flat[s.scored_pixels[k]].item<float>());
     c.add(value > staticUpTo(threshold), s.scored_moving[k] != 0);
   }
 }
@@ -84,6 +85,54 @@ TEST(Validation, CountsWhatInferenceWouldLabelPlainAndAveragedWithTheMirrorImage
   for (std::size_t t = 0; t < thresholds.size(); ++t)
     differ = differ || got.plain[t].tp + got.plain[t].fp !=
                            got.mirror_averaged[t].tp + got.mirror_averaged[t].fp;
+  EXPECT_TRUE(differ);
+}
+
+TEST(Validation, WithTheirVotersItCountsTheLabelsOfTheKnnVoteAtEachThreshold) {
+  MiniNet3D net(Variant::Tiny, kScanChannels);
+  Sample voted = randomSample(3);
+  // Each pixel's voters: itself and its row's neighbours left and right, two slots unused; the
+  // first pixel has none and keeps its own probability.
+  constexpr int kSlots = 5;
+  for (std::int32_t k = 0; k < 16 * 64; ++k) {
+    const std::int32_t row = k / 64, col = k % 64;
+    const std::vector<std::int32_t> mine =
+        k == 0
+            ? std::vector<std::int32_t>{}
+            : std::vector<std::int32_t>{k, row * 64 + (col + 63) % 64, row * 64 + (col + 1) % 64};
+    for (int j = 0; j < kSlots; ++j)
+      voted.scored_voters.push_back(j < static_cast<int>(mine.size()) ? mine[j] : -1);
+  }
+  const std::array<float, 2> weights = {1.0f, 3.0f};
+  const torch::Tensor probability = [&] {
+    torch::NoGradGuard no_grad;
+    net->eval();
+    return movingProbability(net, voted.floatImage(), voted.floatMask(), weights, nullptr)
+        .flatten()
+        .contiguous();
+  }();
+  const torch::Tensor quartiles = probability.quantile(torch::tensor({0.25f, 0.5f, 0.75f}));
+  const std::vector<float> thresholds = {quartiles[0].item<float>(), quartiles[1].item<float>(),
+                                         quartiles[2].item<float>()};
+  const ThresholdConfusions got = validate(net, {voted}, weights, thresholds);
+  Sample unvoted = voted;
+  unvoted.scored_voters.clear();
+  const ThresholdConfusions plain = validate(net, {unvoted}, weights, thresholds);
+  const float* p = probability.data_ptr<float>();
+  bool differ = false;
+  for (std::size_t t = 0; t < thresholds.size(); ++t) {
+    Confusion expected;
+    for (std::size_t k = 0; k < voted.scored_pixels.size(); ++k) {
+      const std::int32_t* voters = &voted.scored_voters[k * kSlots];
+      const float moving = knnVote(p, voters, k == 0 ? 0 : 3, p[voted.scored_pixels[k]],
+                                   thresholds[t], staticUpTo(thresholds[t]));
+      expected.add(storedProbability(moving) > staticUpTo(thresholds[t]),
+                   voted.scored_moving[k] != 0);
+    }
+    expectSame(got.plain[t], expected, "voted at " + std::to_string(thresholds[t]));
+    differ = differ || got.plain[t].tp + got.plain[t].fp != plain.plain[t].tp + plain.plain[t].fp;
+  }
+  // The vote smooths the labels along each row: they are not the pixels' own.
   EXPECT_TRUE(differ);
 }
 
