@@ -22,18 +22,48 @@ struct ScanRef {
   std::size_t scan;
 };
 
-/// A sequence opened for training, with the poses and the residuals of its scans.
-struct OpenSequence {
-  std::unique_ptr<Sequence> sequence;
-  std::unique_ptr<ResidualPoses> poses;
-  std::unique_ptr<SequenceResiduals> residuals;
+/// The sequences a training reads, each opened once on first use and its poses refined once
+/// (the refinement's progress reported), for its training and validation sets alike: a sequence
+/// that holds both is not refined twice.
+class TrainingSequences {
+ public:
+  TrainingSequences(std::vector<int> residual_offsets, std::string refine_poses,
+                    jobs::JobContext context)
+      : residual_offsets_(std::move(residual_offsets)),
+        refine_poses_(std::move(refine_poses)),
+        context_(std::move(context)) {}
+
+  /// The sequence at `path` with the poses its residuals are taken along (a sequence without
+  /// the poses the residuals need fails later, when they are taken).
+  const Sequence& open(const std::string& path) {
+    Opened& o = opened_[path];
+    if (!o.sequence) {
+      o.sequence = openSequence(path);
+      o.poses =
+          std::make_unique<ResidualPoses>(*o.sequence, residual_offsets_, refine_poses_, context_);
+    }
+    return o.poses->sequence();
+  }
+  const std::vector<int>& residualOffsets() const { return residual_offsets_; }
+
+ private:
+  struct Opened {
+    std::unique_ptr<Sequence> sequence;
+    std::unique_ptr<ResidualPoses> poses;
+  };
+  std::vector<int> residual_offsets_;
+  std::string refine_poses_;
+  jobs::JobContext context_;
+  std::map<std::string, Opened> opened_;
 };
 
-}  // namespace
-
+/// The labelled scans of `sets`, at most `limit` of them (0: all) spread evenly over the sets,
+/// each with its residuals against the scans before it in its sequence (along the poses of
+/// `sequences`, with `pose_noise`).
 learning::ScanSource labelSetScans(store::Project& project, const std::vector<std::int64_t>& sets,
-                                   std::size_t limit, const std::vector<int>& residual_offsets,
-                                   const PoseNoise& pose_noise, const std::string& refine_poses) {
+                                   std::size_t limit,
+                                   const std::shared_ptr<TrainingSequences>& sequences,
+                                   const PoseNoise& pose_noise) {
   std::vector<ScanRef> refs;
   learning::ScanSource source;
   for (auto set : sets) {
@@ -46,37 +76,32 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
     for (std::size_t k = 0; k < limit; ++k) picked.push_back(refs[k * refs.size() / limit]);
     refs = picked;
   }
-  // Sequences are opened once, on first use (a sequence without the poses the residuals need
-  // fails then); the range image size is the sensor's.
-  auto open = std::make_shared<std::map<std::string, OpenSequence>>();
-  auto opened = [open, residual_offsets, pose_noise,
-                 refine_poses](const std::string& path) -> OpenSequence& {
-    OpenSequence& o = (*open)[path];
-    if (!o.sequence) {
-      o.sequence = openSequence(path);
-      o.poses = std::make_unique<ResidualPoses>(*o.sequence, residual_offsets, refine_poses);
-      o.residuals =
-          std::make_unique<SequenceResiduals>(o.poses->sequence(), residual_offsets, pose_noise);
-    }
-    return o;
-  };
+  // Residuals of this source's own (its pose noise), kept per sequence as they are taken in
+  // order; the range image size is the sensor's.
+  auto residuals = std::make_shared<std::map<std::string, std::unique_ptr<SequenceResiduals>>>();
   if (!refs.empty()) {
-    const Sequence& first = *opened(refs.front().path).sequence;
+    const Sequence& first = sequences->open(refs.front().path);
     source.rows = first.sensor().rings;
     source.columns = first.sensor().columns;
   }
   source.size = refs.size();
-  source.read = [&project, refs, opened](std::size_t k) -> std::optional<learning::LabelledScan> {
+  source.read = [&project, refs, sequences, residuals,
+                 pose_noise](std::size_t k) -> std::optional<learning::LabelledScan> {
     const ScanRef& ref = refs.at(k);
     auto labels = project.loadLabels(ref.set, ref.scan);
     if (!labels) return std::nullopt;
-    OpenSequence& o = opened(ref.path);
-    Scan scan = o.poses->sequence().readScan(ref.scan);
-    RangeResiduals residuals = o.residuals->of(ref.scan, scan);
-    return learning::LabelledScan{std::move(scan), std::move(*labels), std::move(residuals)};
+    const Sequence& sequence = sequences->open(ref.path);
+    auto& of = (*residuals)[ref.path];
+    if (!of)
+      of = std::make_unique<SequenceResiduals>(sequence, sequences->residualOffsets(), pose_noise);
+    Scan scan = sequence.readScan(ref.scan);
+    RangeResiduals scan_residuals = of->of(ref.scan, scan);
+    return learning::LabelledScan{std::move(scan), std::move(*labels), std::move(scan_residuals)};
   };
   return source;
 }
+
+}  // namespace
 
 learning::TrainReport trainFromProject(store::Project& project,
                                        const std::vector<std::int64_t>& train_sets,
@@ -95,13 +120,12 @@ learning::TrainReport trainFromProject(store::Project& project,
   const auto job = project.createJob("train", config.toJson().dump());
   project.updateJob(job, "running", 0.0, "");
   try {
+    const auto sequences = std::make_shared<TrainingSequences>(
+        config.residual_offsets, config.residual_refine_poses, context);
     const auto report = learning::trainModel(
-        labelSetScans(project, train_sets, config.max_train_scans, config.residual_offsets,
-                      pose_noise, config.residual_refine_poses),
-        labelSetScans(project, val_sets, 0, config.residual_offsets, {},
-                      config.residual_refine_poses),
-        config, out_model, nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}),
-        context);
+        labelSetScans(project, train_sets, config.max_train_scans, sequences, pose_noise),
+        labelSetScans(project, val_sets, 0, sequences, {}), config, out_model,
+        nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}), context);
     project.registerModel(out_model, learning::toString(config.variant), report.model_training);
     project.updateJob(job, "done", 1.0, "");
     return report;

@@ -379,5 +379,30 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
             sets_before);
 }
 
+// A sequence whose automatic labels train and whose ground truth validates is opened once: its
+// poses are refined once for both, and the training reports the refinement's progress.
+TEST(CliLearning, ASequenceThatTrainsAndValidatesHasItsPosesRefinedOnce) {
+  test::TempDir tmp;
+  const std::string project = (tmp / "p.dlproj").string();
+  const std::string dir = (tmp / "crowd").string();
+  const json imported = simulateGroundTruth(dir, project, "8", "47");
+  const json labelled = runJson({"label", dir, "--project", project, "--json"});
+  const auto run =
+      runCli({"train", "--project", project, "--train-sets",
+              std::to_string(labelled["label_set_id"].get<std::int64_t>()), "--val-sets",
+              std::to_string(imported["label_set_id"].get<std::int64_t>()), "--variant", "tiny",
+              "--epochs", "1", "--residual-scans", "1", "--out", (tmp / "tiny.pt").string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto count = [&](const std::string& line) {
+    std::size_t n = 0;
+    for (auto at = run.err.find(line); at != std::string::npos; at = run.err.find(line, at + 1))
+      ++n;
+    return n;
+  };
+  // 8 scans, 7 consecutive pairs aligned, in each of the refinement's two rounds.
+  EXPECT_EQ(count("pose refinement (1/2): 7/7"), 1u) << run.err;
+  EXPECT_EQ(count("pose refinement (2/2): 7/7"), 1u) << run.err;
+}
+
 }  // namespace
 }  // namespace dynalabel
