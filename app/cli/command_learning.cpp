@@ -105,9 +105,9 @@ void addTrainCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--refine-poses", opt->config.residual_refine_poses,
-                  "For --residual-scans, as infer takes them: the poses refined by ICP (always), "
-                  "refined where ICP disagrees with them (auto), or as they are (never: a "
-                  "simulator's exact poses)")
+                  "For --residual-scans: the poses refined by ICP where it finds them off "
+                  "(auto), always refined (always, as infer takes them by default), or as they "
+                  "are (never: a simulator's exact poses)")
       ->capture_default_str();
   cmd->add_option("--lovasz-weight", opt->config.lovasz_weight,
                   "Weight of the Lovász-softmax loss (a surrogate of 1 - IoU) added to the "

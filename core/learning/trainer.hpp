@@ -71,10 +71,13 @@ struct TrainConfig {
   /// as a real sequence's are; the validation scans' with the poses as they are. 0: exact poses.
   double residual_pose_noise_m = 0.0;
   double residual_pose_noise_deg = 0.0;
-  /// The poses residual_offsets are taken along, as inference takes them (auto, always or never;
-  /// see core/pipeline/residual_poses.hpp): a real sequence's refined by ICP first. A simulated
-  /// sequence's poses are exact, and "never" keeps them so.
-  std::string residual_refine_poses = "always";
+  /// The poses residual_offsets are taken along (auto, always or never; see
+  /// core/pipeline/residual_poses.hpp). Auto refines them by ICP where a few scan pairs show them
+  /// off by more than ICP's own error and keeps them otherwise: fine-tuned on a simulated street
+  /// (exact poses) the comparing starter scored 0.852 / 0.853 (seeds 7 / 8) along them and
+  /// 0.819 / 0.806 along ICP's, which adds its centimetre; on the real clips, whose poses ICP
+  /// moves by about a centimetre, refining gave 0.005 and 0.002 more.
+  std::string residual_refine_poses = "auto";
   // Augmentations beyond the paper's flips, for sensors and scenes the training sets do not
   // vary: each crop is drawn with the sensor up to `height_jitter_m` higher or lower, the scene
   // scaled by up to `scale_jitter` (a fraction), and up to `pixel_dropout` of its pixels emptied.

@@ -294,8 +294,8 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   const json recorded = json::parse(jobs.back().params);
   EXPECT_EQ(recorded["residual_pose_noise_m"], 0.02);
   EXPECT_EQ(recorded["residual_pose_noise_deg"], 0.1);
-  EXPECT_EQ(recorded["residual_refine_poses"], "always");  // as inference takes them
-  EXPECT_FALSE(recorded["validation_knn"].get<bool>());    // validated as infer --no-knn labels
+  EXPECT_EQ(recorded["residual_refine_poses"], "auto");  // refined where ICP finds them off
+  EXPECT_FALSE(recorded["validation_knn"].get<bool>());  // validated as infer --no-knn labels
   double best = 0.0;
   for (const auto& e : trained["epochs"]) best = std::max(best, e["val_iou"].get<double>());
   EXPECT_GT(best, trained["trivial_val_iou"].get<double>());
@@ -308,21 +308,21 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   EXPECT_TRUE(inferred["poses_refined"].get<bool>());
   EXPECT_NE(inferred["pose_summary"].get<std::string>().find("11 scan pairs"), std::string::npos)
       << inferred["pose_summary"];
-  const json eval = runJson({"eval", "--project", project, "--pred-set",
-                             std::to_string(inferred["label_set_id"].get<std::int64_t>()),
-                             "--gt-set", truth, "--json"});
-  // Inference computes the residuals as validation did, with the poses as they are (the pose
-  // noise is the training scans' only): eval's IoU is the validation's at the model's threshold,
-  // both without the k-NN vote.
-  EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
-              eval["pooled_iou"].get<double>(), 0.002);
 
   // Asked to take the poses as they are, nothing is checked.
   const json as_given = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                  std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                 "--refine-poses", "never", "--json"});
+                                 "--refine-poses", "never", "--no-knn", "--json"});
   EXPECT_FALSE(as_given["poses_refined"].get<bool>());
   EXPECT_EQ(as_given["pose_summary"], "");
+  // The training's auto mode kept the simulator's exact poses, so this inference takes the
+  // residuals as validation did (the pose noise is the training scans' only): eval's IoU is the
+  // validation's at the model's threshold, both without the k-NN vote.
+  const json eval = runJson({"eval", "--project", project, "--pred-set",
+                             std::to_string(as_given["label_set_id"].get<std::int64_t>()),
+                             "--gt-set", truth, "--json"});
+  EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
+              eval["pooled_iou"].get<double>(), 0.002);
   for (const json& run : {inferred, as_given}) {
     for (const auto& set : store::Project(project, store::Project::Mode::ReadOnly)
                                .labelSets(imported["sequence_id"].get<std::int64_t>()))
@@ -391,7 +391,8 @@ TEST(CliLearning, ASequenceThatTrainsAndValidatesHasItsPosesRefinedOnce) {
       runCli({"train", "--project", project, "--train-sets",
               std::to_string(labelled["label_set_id"].get<std::int64_t>()), "--val-sets",
               std::to_string(imported["label_set_id"].get<std::int64_t>()), "--variant", "tiny",
-              "--epochs", "1", "--residual-scans", "1", "--out", (tmp / "tiny.pt").string()});
+              "--epochs", "1", "--residual-scans", "1", "--refine-poses", "always", "--out",
+              (tmp / "tiny.pt").string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto count = [&](const std::string& line) {
     std::size_t n = 0;
