@@ -25,11 +25,17 @@ void keepScoredPoints(const LabelledScan& s, const RangeImage& pixels,
     std::array<std::int32_t, kMaxKnnVoters> voters;
     const int count =
         knnVoters(pixels, s.scan.ring[i], s.scan.column[i], s.scan.range(i), *knn, voters.data());
-    for (int j = 0; j < knn->knn_k; ++j) out.scored_voters.push_back(j < count ? voters[j] : -1);
+    out.addVoters(voters.data(), count);
   }
 }
 
 }  // namespace
+
+void Sample::addVoters(const std::int32_t* voters, int count) {
+  if (scored_voters_from.empty()) scored_voters_from.push_back(0);
+  scored_voters.insert(scored_voters.end(), voters, voters + count);
+  scored_voters_from.push_back(static_cast<std::uint32_t>(scored_voters.size()));
+}
 
 std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& config,
                                 bool validation, const evaluation::EvalOptions& eval,

@@ -21,9 +21,14 @@ struct Sample {
   /// Validation only: the points eval's protocol scores, as their pixels and whether they move.
   std::vector<std::int32_t> scored_pixels;
   std::vector<std::uint8_t> scored_moving;
-  /// With TrainConfig::validation_knn: each scored point's voters in the k-NN vote (knnVoters),
-  /// knn_k slots per point, the unused ones -1; empty without the vote.
+  /// With TrainConfig::validation_knn: the voters in the k-NN vote (knnVoters) of scored point k
+  /// are scored_voters[scored_voters_from[k] .. scored_voters_from[k + 1]); both are empty
+  /// without the vote.
   std::vector<std::int32_t> scored_voters;
+  std::vector<std::uint32_t> scored_voters_from;
+  bool hasVoters() const { return !scored_voters_from.empty(); }
+  /// Appends the next scored point's voters (call once per scored point, in order).
+  void addVoters(const std::int32_t* voters, int count);
   torch::Tensor floatImage() const { return image.to(torch::kFloat); }
   torch::Tensor floatMask() const { return mask.to(torch::kFloat); }
 };

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "core/learning/knn_vote.hpp"
 #include "core/learning/moving_probability.hpp"
@@ -17,17 +18,20 @@ void count(const Sample& s, const torch::Tensor& probability, const std::vector<
            const std::vector<int>& static_up_to, std::vector<evaluation::Confusion>& out) {
   const torch::Tensor flat = probability.flatten().contiguous();
   const float* p = flat.data_ptr<float>();
-  const std::size_t slots =
-      s.scored_pixels.empty() ? 0 : s.scored_voters.size() / s.scored_pixels.size();
+  const bool vote = s.hasVoters();
+  if (vote && s.scored_voters_from.size() != s.scored_pixels.size() + 1)
+    throw std::invalid_argument("a validation scan has voters for " +
+                                std::to_string(s.scored_voters_from.size() - 1) + " of its " +
+                                std::to_string(s.scored_pixels.size()) + " scored points");
   for (std::size_t k = 0; k < s.scored_pixels.size(); ++k) {
     const bool truth = s.scored_moving[k] != 0;
     const float own = p[s.scored_pixels[k]];
-    const std::int32_t* voters = slots > 0 ? &s.scored_voters[k * slots] : nullptr;
-    int voting = 0;
-    while (static_cast<std::size_t>(voting) < slots && voters[voting] >= 0) ++voting;
+    const std::int32_t* voters = vote ? s.scored_voters.data() + s.scored_voters_from[k] : nullptr;
+    const int voting =
+        vote ? static_cast<int>(s.scored_voters_from[k + 1] - s.scored_voters_from[k]) : 0;
     for (std::size_t t = 0; t < thresholds.size(); ++t) {
       const float moving =
-          slots > 0 ? knnVote(p, voters, voting, own, thresholds[t], static_up_to[t]) : own;
+          vote ? knnVote(p, voters, voting, own, thresholds[t], static_up_to[t]) : own;
       out[t].add(storedProbability(moving) > static_up_to[t], truth);
     }
   }

@@ -91,17 +91,15 @@ TEST(Validation, CountsWhatInferenceWouldLabelPlainAndAveragedWithTheMirrorImage
 TEST(Validation, WithTheirVotersItCountsTheLabelsOfTheKnnVoteAtEachThreshold) {
   MiniNet3D net(Variant::Tiny, kScanChannels);
   Sample voted = randomSample(3);
-  // Each pixel's voters: itself and its row's neighbours left and right, two slots unused; the
-  // first pixel has none and keeps its own probability.
-  constexpr int kSlots = 5;
+  // Each pixel's voters: itself and its row's neighbours left and right; the first pixel has
+  // none and keeps its own probability.
   for (std::int32_t k = 0; k < 16 * 64; ++k) {
     const std::int32_t row = k / 64, col = k % 64;
     const std::vector<std::int32_t> mine =
         k == 0
             ? std::vector<std::int32_t>{}
             : std::vector<std::int32_t>{k, row * 64 + (col + 63) % 64, row * 64 + (col + 1) % 64};
-    for (int j = 0; j < kSlots; ++j)
-      voted.scored_voters.push_back(j < static_cast<int>(mine.size()) ? mine[j] : -1);
+    voted.addVoters(mine.data(), static_cast<int>(mine.size()));
   }
   const std::array<float, 2> weights = {1.0f, 3.0f};
   const torch::Tensor probability = [&] {
@@ -117,13 +115,14 @@ TEST(Validation, WithTheirVotersItCountsTheLabelsOfTheKnnVoteAtEachThreshold) {
   const ThresholdConfusions got = validate(net, {voted}, weights, thresholds);
   Sample unvoted = voted;
   unvoted.scored_voters.clear();
+  unvoted.scored_voters_from.clear();
   const ThresholdConfusions plain = validate(net, {unvoted}, weights, thresholds);
   const float* p = probability.data_ptr<float>();
   bool differ = false;
   for (std::size_t t = 0; t < thresholds.size(); ++t) {
     Confusion expected;
     for (std::size_t k = 0; k < voted.scored_pixels.size(); ++k) {
-      const std::int32_t* voters = &voted.scored_voters[k * kSlots];
+      const std::int32_t* voters = voted.scored_voters.data() + (k == 0 ? 0 : 3 * (k - 1));
       const float moving = knnVote(p, voters, k == 0 ? 0 : 3, p[voted.scored_pixels[k]],
                                    thresholds[t], staticUpTo(thresholds[t]));
       expected.add(storedProbability(moving) > staticUpTo(thresholds[t]),
@@ -134,6 +133,14 @@ TEST(Validation, WithTheirVotersItCountsTheLabelsOfTheKnnVoteAtEachThreshold) {
   }
   // The vote smooths the labels along each row: they are not the pixels' own.
   EXPECT_TRUE(differ);
+}
+
+TEST(Validation, ASampleWhoseVotersDoNotMatchItsScoredPointsIsRefused) {
+  MiniNet3D net(Variant::Tiny, kScanChannels);
+  Sample s = randomSample(4);
+  const std::int32_t own = 7;
+  s.addVoters(&own, 1);  // voters for one point of 1,024
+  EXPECT_THROW(validate(net, {s}, {1.0f, 3.0f}, {0.5f}), std::invalid_argument);
 }
 
 TEST(Validation, TheGridRunsFromNearlyNothingToNearlyAllInTwentieths) {
