@@ -75,6 +75,10 @@ void addEvalCommand(CLI::App& app) {
         metrics.recall.std);
     std::printf("SemanticKITTI-MOS protocol (pooled): IoU %.3f, precision %.3f, recall %.3f\n",
                 metrics.pooled.iou(), metrics.pooled.precision(), metrics.pooled.recall());
+    for (const auto& [band, c] : metrics.pooled_by_range)
+      std::printf("  %5.1f-%5.1f m: IoU %.3f, precision %.3f, recall %.3f (%llu moving points)\n",
+                  band.from_m, band.to_m, c.iou(), c.precision(), c.recall(),
+                  static_cast<unsigned long long>(c.tp + c.fn));
     if (metrics.slow_moving > 0)
       std::printf("left out: %zu moving points of objects that travel less than %.2f m\n",
                   metrics.slow_moving, opt->eval.min_travel_m);

@@ -1,5 +1,6 @@
 #include "core/evaluation/segmentation_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -19,7 +20,26 @@ Summary summaryOf(const std::vector<double>& values) {
   return s;
 }
 
+/// The index in rangeBands(options) of a point `range` m away, inside the window.
+std::size_t rangeBandOf(double range, const EvalOptions& options, std::size_t bands) {
+  const double first = std::floor(options.min_range_m / kRangeBandWidthM);
+  const double k = std::floor(range / kRangeBandWidthM) - first;
+  return k <= 0.0 ? 0 : std::min(static_cast<std::size_t>(k), bands - 1);
+}
+
 }  // namespace
+
+std::vector<RangeBand> rangeBands(const EvalOptions& options) {
+  std::vector<RangeBand> bands;
+  double from = std::max(options.min_range_m, 0.0);
+  while (from < options.max_range_m) {
+    double to = (std::floor(from / kRangeBandWidthM) + 1.0) * kRangeBandWidthM;
+    if (to >= options.max_range_m || bands.size() + 1 == kMaxRangeBands) to = options.max_range_m;
+    bands.push_back({from, to});
+    from = to;
+  }
+  return bands;
+}
 
 PointTruth pointTruth(const Scan& scan, std::size_t i, const Labels& truth,
                       const EvalOptions& options, const std::set<Label>* travelled) {
@@ -45,6 +65,8 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
          std::to_string(scan.size()) + " points");
   ScanMetrics m;
   m.scan = index;
+  for (const RangeBand& band : rangeBands(options)) m.by_range.push_back({band, {}});
+  const std::size_t bands = m.by_range.size();
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const PointTruth t = pointTruth(scan, i, truth, options, travelled);
     if (t == PointTruth::LeftOut) continue;
@@ -61,6 +83,8 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
     const bool pred = label::isMoving(predicted[i]);
     ++m.evaluated_points;
     m.confusion.add(pred, gt);
+    if (bands > 0)
+      m.by_range[rangeBandOf(scan.xyz[i].norm(), options, bands)].confusion.add(pred, gt);
   }
   return m;
 }
@@ -70,6 +94,10 @@ SequenceMetrics summarize(std::vector<ScanMetrics> scans) {
   std::vector<double> iou, precision, recall;
   for (const auto& s : scans) {
     m.pooled += s.confusion;
+    if (m.pooled_by_range.empty())  // every scan of a sequence has the same bands
+      for (const auto& b : s.by_range) m.pooled_by_range.push_back({b.band, {}});
+    for (std::size_t k = 0; k < std::min(s.by_range.size(), m.pooled_by_range.size()); ++k)
+      m.pooled_by_range[k].confusion += s.by_range[k].confusion;
     m.unlabeled_predictions += s.unlabeled_predictions;
     m.unlabeled_moving += s.unlabeled_moving;
     m.slow_moving += s.slow_moving;
@@ -118,6 +146,19 @@ nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool
       {"unlabeled_predictions", m.unlabeled_predictions},
       {"unlabeled_moving", m.unlabeled_moving},
       {"slow_moving_left_out", m.slow_moving}};
+  nlohmann::json by_range = nlohmann::json::array();
+  for (const auto& [band, c] : m.pooled_by_range) {
+    by_range.push_back({{"from_m", band.from_m},
+                        {"to_m", band.to_m},
+                        {"iou", c.iou()},
+                        {"precision", c.precision()},
+                        {"recall", c.recall()},
+                        {"tp", c.tp},
+                        {"fp", c.fp},
+                        {"fn", c.fn},
+                        {"tn", c.tn}});
+  }
+  j["pooled_by_range"] = by_range;
   if (per_scan) {
     nlohmann::json scans = nlohmann::json::array();
     for (const auto& s : m.scans)

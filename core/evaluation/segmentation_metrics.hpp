@@ -45,9 +45,30 @@ struct Confusion {
   }
 };
 
+/// Points are also counted by their distance from the sensor, in bands this wide, so a review
+/// shows whether what is missed or wrongly found lies near the sensor or far from it.
+inline constexpr double kRangeBandWidthM = 5.0;
+/// At most this many bands; the last one reaches to the window's end, however far.
+inline constexpr std::size_t kMaxRangeBands = 16;
+
+struct RangeBand {
+  double from_m = 0.0, to_m = 0.0;  ///< [from, to), the last one closed
+};
+
+/// The bands that split the range window of `options` at multiples of kRangeBandWidthM:
+/// 0.5-5, 5-10, 10-15 and 15-20 m for DOALS; none for an empty window.
+std::vector<RangeBand> rangeBands(const EvalOptions& options);
+
+/// The points of one range band, counted.
+struct RangeBandConfusion {
+  RangeBand band;
+  Confusion confusion;
+};
+
 struct ScanMetrics {
   std::size_t scan = 0;
   Confusion confusion;
+  std::vector<RangeBandConfusion> by_range;  ///< one per band of rangeBands(options)
   std::size_t evaluated_points = 0;
   /// Left out because the prediction is unlabeled (0): outside the labeller's range, say.
   std::size_t unlabeled_predictions = 0;
@@ -61,8 +82,9 @@ struct Summary {
 
 struct SequenceMetrics {
   std::vector<ScanMetrics> scans;
-  Summary iou, precision, recall;  ///< DOALS: over scans
-  Confusion pooled;                ///< SemanticKITTI-MOS: over all points
+  Summary iou, precision, recall;                   ///< DOALS: over scans
+  Confusion pooled;                                 ///< SemanticKITTI-MOS: over all points
+  std::vector<RangeBandConfusion> pooled_by_range;  ///< over all points, per range band
   std::size_t unlabeled_predictions = 0, unlabeled_moving = 0, slow_moving = 0;  ///< left out
 };
 

@@ -39,6 +39,21 @@ TEST_F(Simulated, CrowdIsLabelledAccuratelyAndBetterThanNaiveRayTracing) {
   const json eval = runJson({"eval", "--pred", out("crowd"), "--gt", seq("crowd"), "--json"});
   EXPECT_GE(eval["mean_iou"].get<double>(), 0.85);
   EXPECT_EQ(eval["scans"].size(), 40u);
+  // The range bands split the pooled counts: each scored point lies in one of 0.5-5 ... 15-20 m.
+  ASSERT_EQ(eval["pooled_by_range"].size(), 4u);
+  std::uint64_t tp = 0, fp = 0, fn = 0, moving_bands = 0;
+  for (const auto& band : eval["pooled_by_range"]) {
+    tp += band["tp"].get<std::uint64_t>();
+    fp += band["fp"].get<std::uint64_t>();
+    fn += band["fn"].get<std::uint64_t>();
+    moving_bands += band["tp"].get<std::uint64_t>() + band["fn"].get<std::uint64_t>() > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(tp, eval["pooled"]["tp"].get<std::uint64_t>());
+  EXPECT_EQ(fp, eval["pooled"]["fp"].get<std::uint64_t>());
+  EXPECT_EQ(fn, eval["pooled"]["fn"].get<std::uint64_t>());
+  EXPECT_GE(moving_bands, 3u);  // a crowd walks at every distance
+  const auto text = runCli({"eval", "--pred", out("crowd"), "--gt", seq("crowd")});
+  EXPECT_NE(text.out.find(" 15.0- 20.0 m: IoU "), std::string::npos) << text.out;
   runJson({"label", seq("crowd"), "--out", out("crowd-naive"), "--naive", "--json"});
   const json naive =
       runJson({"eval", "--pred", out("crowd-naive"), "--gt", seq("crowd"), "--json"});

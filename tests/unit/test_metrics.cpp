@@ -40,6 +40,67 @@ TEST(SegmentationMetrics, CountsTheConfusionInsideTheRangeInterval) {
   EXPECT_THROW(evaluateScan(s, Labels(3), truth, EvalOptions{}), Error);
 }
 
+TEST(SegmentationMetrics, RangeBandsSplitTheWindowAtMultiplesOfFiveMetres) {
+  const auto doals = rangeBands(EvalOptions{});
+  ASSERT_EQ(doals.size(), 4u);
+  EXPECT_DOUBLE_EQ(doals[0].from_m, 0.5);
+  EXPECT_DOUBLE_EQ(doals[0].to_m, 5.0);
+  EXPECT_DOUBLE_EQ(doals[1].from_m, 5.0);
+  EXPECT_DOUBLE_EQ(doals[3].from_m, 15.0);
+  EXPECT_DOUBLE_EQ(doals[3].to_m, 20.0);
+  EvalOptions kitti;
+  kitti.min_range_m = 0.0;
+  kitti.max_range_m = 50.0;
+  EXPECT_EQ(rangeBands(kitti).size(), 10u);
+  EvalOptions odd;  // edges that are no multiples of the band width
+  odd.min_range_m = 7.0;
+  odd.max_range_m = 12.5;
+  const auto two = rangeBands(odd);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_DOUBLE_EQ(two[0].to_m, 10.0);
+  EXPECT_DOUBLE_EQ(two[1].to_m, 12.5);
+  EvalOptions far;  // the last band takes all beyond the first kMaxRangeBands - 1
+  far.max_range_m = 1000.0;
+  const auto capped = rangeBands(far);
+  ASSERT_EQ(capped.size(), kMaxRangeBands);
+  EXPECT_DOUBLE_EQ(capped.back().from_m, 75.0);
+  EXPECT_DOUBLE_EQ(capped.back().to_m, 1000.0);
+  EvalOptions empty;
+  empty.max_range_m = 0.5;
+  EXPECT_TRUE(rangeBands(empty).empty());
+}
+
+TEST(SegmentationMetrics, EachCountedPointFallsInTheBandOfItsRangeAndTheBandsPoolOverScans) {
+  const Scan s = line({1, 4.9f, 5, 12, 19.9f, 20, 0.2f, 30});
+  const Label M = label::make(251), S = label::make(9);
+  const Labels truth{M, M, S, M, M, S, M, M};
+  const Labels pred{M, S, M, M, S, M, M, M};
+  const ScanMetrics m = evaluateScan(s, pred, truth, EvalOptions{});
+  ASSERT_EQ(m.by_range.size(), 4u);
+  // 0.5-5: tp 1 m, fn 4.9 m; 5-10: fp 5 m; 10-15: tp 12 m; 15-20: fn 19.9 m, fp 20 m (closed).
+  EXPECT_EQ(m.by_range[0].confusion.tp, 1u);
+  EXPECT_EQ(m.by_range[0].confusion.fn, 1u);
+  EXPECT_EQ(m.by_range[1].confusion.fp, 1u);
+  EXPECT_EQ(m.by_range[1].confusion.tp + m.by_range[1].confusion.fn + m.by_range[1].confusion.tn,
+            0u);
+  EXPECT_EQ(m.by_range[2].confusion.tp, 1u);
+  EXPECT_EQ(m.by_range[3].confusion.fn, 1u);
+  EXPECT_EQ(m.by_range[3].confusion.fp, 1u);
+  Confusion all;
+  for (const auto& b : m.by_range) all += b.confusion;
+  EXPECT_EQ(all.tp, m.confusion.tp);
+  EXPECT_EQ(all.fp, m.confusion.fp);
+  EXPECT_EQ(all.fn, m.confusion.fn);
+  const SequenceMetrics two = summarize({m, m});
+  ASSERT_EQ(two.pooled_by_range.size(), 4u);
+  EXPECT_EQ(two.pooled_by_range[3].confusion.fn, 2u);
+  const auto j = toJson(two, EvalOptions{});
+  ASSERT_EQ(j["pooled_by_range"].size(), 4u);
+  EXPECT_DOUBLE_EQ(j["pooled_by_range"][2]["from_m"].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(j["pooled_by_range"][2]["iou"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["pooled_by_range"][0]["recall"].get<double>(), 0.5);
+}
+
 TEST(SegmentationMetrics, LeavesOutUnlabeledPredictionsAndOutliersAndCountsThem) {
   // What the labeller never looked at (beyond its range) is 0: neither static nor moving.
   const Scan s = line({1, 2, 3, 4});
