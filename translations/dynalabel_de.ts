@@ -8,10 +8,6 @@
         <translation>Markierungssatz %1: %2 bewegte Objekte, %3 s pro Scan</translation>
     </message>
     <message>
-        <source>mean IoU %1, pooled IoU %2</source>
-        <translation>mittlerer IoU %1, gesamter IoU %2</translation>
-    </message>
-    <message>
         <source>exported %1 scans of %2 sequences</source>
         <translation>%1 Scans aus %2 Sequenzen exportiert</translation>
     </message>
@@ -34,6 +30,14 @@
     <message>
         <source>label set %1: 3D-MiniNet, %2 s per scan, scans compared along their poses refined by ICP</source>
         <translation>Markierungssatz %1: 3D-MiniNet, %2 s pro Scan, Scans entlang ihrer per ICP verfeinerten Posen verglichen</translation>
+    </message>
+    <message>
+        <source>%1-%2 m %3</source>
+        <translation>%1–%2 m %3</translation>
+    </message>
+    <message>
+        <source>mean IoU %1, pooled IoU %2; recall by distance: %3</source>
+        <translation>mittlerer IoU %1, gesamter IoU %2; Trefferquote nach Entfernung: %3</translation>
     </message>
 </context>
 <context>

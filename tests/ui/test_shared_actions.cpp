@@ -91,8 +91,14 @@ TEST_F(SharedActions, EvaluationStoresTheSameMetricsFromTheCliAndTheGui) {
        "--gt-set", std::to_string(cli_truth.id), "--min-travel", "0.5", "--json"});
   evaluation::EvalOptions options;
   options.min_travel_m = 0.5;
-  ui::evaluationJob(QString::fromStdString(project("gui.dlproj")), gui_pred.id, gui_truth.id,
-                    options)(jobs::JobContext{});
+  const QString done = ui::evaluationJob(QString::fromStdString(project("gui.dlproj")), gui_pred.id,
+                                         gui_truth.id, options)(jobs::JobContext{});
+  // The jobs dock also says how much is found at each distance, as eval's range bands.
+  const QString first_band =
+      QStringLiteral("0.5-5 m %1")
+          .arg(report["pooled_by_range"][0]["recall"].get<double>(), 0, 'f', 2);
+  EXPECT_TRUE(done.contains(first_band)) << done.toStdString();
+  EXPECT_TRUE(done.contains(QStringLiteral(", 15-20 m "))) << done.toStdString();
 
   const auto a = cli.metrics(cli_pred.id, cli_truth.id), b = gui.metrics(gui_pred.id, gui_truth.id);
   ASSERT_EQ(a.size(), 13u) << "12 scans and the summary";

@@ -1,6 +1,7 @@
 #include "ui/jobs/gui_jobs.hpp"
 
 #include <QCoreApplication>
+#include <QStringList>
 #include <nlohmann/json.hpp>
 
 #include "core/pipeline/evaluate_sets.hpp"
@@ -33,9 +34,17 @@ JobRunner::Work evaluationJob(const QString& project_path, std::int64_t pred, st
   return [project_path, pred, truth, options](const jobs::JobContext& context) {
     store::Project project(project_path.toStdString(), store::Project::Mode::Open);
     const auto m = pipeline::evaluateSets(project, pred, truth, options, context);
-    return QCoreApplication::translate("Jobs", "mean IoU %1, pooled IoU %2")
+    // Recall by distance tells an annotator where the labels miss: near the sensor or far off.
+    QStringList by_range;
+    for (const auto& [band, counts] : m.pooled_by_range)
+      by_range << QCoreApplication::translate("Jobs", "%1-%2 m %3")
+                      .arg(band.from_m, 0, 'g', 4)
+                      .arg(band.to_m, 0, 'g', 4)
+                      .arg(counts.recall(), 0, 'f', 2);
+    return QCoreApplication::translate("Jobs", "mean IoU %1, pooled IoU %2; recall by distance: %3")
         .arg(m.iou.mean, 0, 'f', 3)
-        .arg(m.pooled.iou(), 0, 'f', 3);
+        .arg(m.pooled.iou(), 0, 'f', 3)
+        .arg(by_range.join(QStringLiteral(", ")));
   };
 }
 
