@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/occupancy/labeler.hpp"
+#include "core/registration/trajectory_refinement.hpp"
 #include "core/scan/deskew.hpp"
 #include "core/sim/lidar_simulator.hpp"
 #include "core/sim/world.hpp"
@@ -70,5 +71,21 @@ BENCHMARK(BM_LabelBothPasses)
     ->Args({1, 1, 0})
     ->Args({1, 2, 1})
     ->Unit(benchmark::kMillisecond);
+
+/// Pose refinement as `infer` and the labeller's always mode run it (two rounds of ICP between
+/// consecutive scans and the pose graph), on all cores; its baseline is BM_ReadAndDeskew, which
+/// each round does twice per scan (a scan is a pair's target, then the next pair's source).
+void BM_RefineTrajectory(benchmark::State& state) {
+  const auto& seq = sequence(state.range(0));
+  std::size_t scans = 0;
+  for (auto _ : state) {
+    registration::RefinementReport report;
+    const Trajectory refined = registration::refineTrajectory(seq, {}, report);
+    benchmark::DoNotOptimize(refined.poses().data());
+    scans += seq.size();
+  }
+  perScan(state, scans);
+}
+BENCHMARK(BM_RefineTrajectory)->ArgNames({"drive"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
