@@ -16,19 +16,10 @@
 namespace dynalabel {
 namespace {
 
-/// The pixel of a point in the sensor frame, or -1 for the origin.
-int pixelOf(const Eigen::Vector3f& p, const SensorModel& sensor) {
-  const float r = p.norm();
-  if (!(r > 0.0f)) return -1;
-  const int ring = sensor.nearestRing(std::asin(std::clamp(p.z() / r, -1.0f, 1.0f)));
-  const int column = sensor.columnOfAzimuth(std::atan2(p.y(), p.x()));
-  return ring * sensor.columns + column;
-}
-
 /// The pixel of each point of `scan` (-1 without a return).
 std::vector<int> pixelsOf(const Scan& scan, const SensorModel& sensor) {
   std::vector<int> pixels(scan.size());
-  for (std::size_t i = 0; i < scan.size(); ++i) pixels[i] = pixelOf(scan.xyz[i], sensor);
+  for (std::size_t i = 0; i < scan.size(); ++i) pixels[i] = sensor.pixelOf(scan.xyz[i]);
   return pixels;
 }
 
@@ -45,7 +36,7 @@ std::vector<float> residualsAgainst(
   for (std::size_t i = 0; i < previous.size(); ++i) {
     if (!previous.hasReturn(i)) continue;
     const Eigen::Vector3f p = to_current * previous.xyz[i];
-    const int pixel = pixelOf(p, sensor);
+    const int pixel = sensor.pixelOf(p);
     if (pixel < 0) continue;
     float& slot = nearest[static_cast<std::size_t>(pixel)];
     slot = std::min(slot, p.norm());

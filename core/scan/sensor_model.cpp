@@ -120,6 +120,13 @@ int SensorModel::nearestRing(double elevation) const {
   return (elevation_rad[hi - 1] - elevation < elevation - elevation_rad[hi]) ? hi - 1 : hi;
 }
 
+int SensorModel::pixelOf(const Eigen::Vector3f& p) const {
+  const float r = p.norm();
+  if (!(r > 0.0f)) return -1;
+  const int ring = nearestRing(std::asin(std::clamp(p.z() / r, -1.0f, 1.0f)));
+  return ring * columns + columnOfAzimuth(std::atan2(p.y(), p.x()));
+}
+
 Eigen::Vector3d SensorModel::beamDirection(int ring, double column) const {
   const double az = azimuthOfColumn(column);
   const double el = elevation_rad[static_cast<std::size_t>(ring)];

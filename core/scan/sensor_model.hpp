@@ -43,6 +43,9 @@ struct SensorModel {
   double timeOfAzimuth(double azimuth) const { return timeOfColumn(columnCoordinate(azimuth)); }
   /// Ring whose elevation is nearest to `elevation` (radians).
   int nearestRing(double elevation) const;
+  /// The range-image pixel (ring * columns + column) a point in the sensor frame falls in, or
+  /// -1 for the origin.
+  int pixelOf(const Eigen::Vector3f& p) const;
   /// Unit direction of the centre of pixel (ring, column) in the sensor frame.
   Eigen::Vector3d beamDirection(int ring, double column) const;
 };

@@ -60,6 +60,17 @@ TEST(SensorModel, ColumnsRunClockwiseFromTheBackAndInvertAzimuth) {
   EXPECT_EQ(s.nearestRing(-1.0), 63);
 }
 
+TEST(SensorModel, APointFallsInThePixelOfTheBeamThatMeasuredIt) {
+  for (const SensorModel* sensor : {&SensorModel::os1_64(), &SensorModel::hdl_64()})
+    for (const int ring : {0, 31, sensor->rings - 1})
+      for (const int column : {0, 700, sensor->columns - 1}) {
+        const Eigen::Vector3f p = (12.0 * sensor->beamDirection(ring, column + 0.5)).cast<float>();
+        EXPECT_EQ(sensor->pixelOf(p), ring * sensor->columns + column)
+            << sensor->name << " ring " << ring << " column " << column;
+      }
+  EXPECT_EQ(SensorModel::os1_64().pixelOf(Eigen::Vector3f::Zero()), -1);  // no return
+}
+
 TEST(SensorModel, KittiTimesAreRelativeToMidSweep) {
   const SensorModel& s = SensorModel::hdl_64();
   EXPECT_NEAR(s.timeOfAzimuth(0.0), 0.0, 1e-9);  // facing forward at the stamp
