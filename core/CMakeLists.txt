@@ -122,6 +122,7 @@ add_library(dynalabel_learning STATIC
   learning/sensor_height_view.cpp
   learning/predictor.cpp
   learning/knn_vote.cpp
+  learning/temporal_fusion.cpp
   learning/starter_model.cpp
 )
 target_link_libraries(dynalabel_learning PUBLIC dynalabel_core ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)

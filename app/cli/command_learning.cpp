@@ -215,6 +215,10 @@ void addInferCommand(CLI::App& app) {
                   "by ICP (always), refined where ICP disagrees with them (auto), or as they are "
                   "(never)")
       ->capture_default_str();
+  cmd->add_flag("--temporal-fusion,!--no-temporal-fusion", opt->inference.temporal_fusion,
+                "Fuse each point's moving probability with its place's in the scans before, a "
+                "Bayes filter along the sequence's poses (on where the sequence has poses; "
+                "--no-temporal-fusion: each scan on its own)");
   cmd->add_option("--threads", opt->inference.predictor.threads, "Threads (0: all cores)");
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
@@ -238,13 +242,15 @@ void addInferCommand(CLI::App& app) {
                                    {"moving_threshold", report.moving_threshold},
                                    {"seconds_per_scan", report.network_seconds_per_scan},
                                    {"poses_refined", report.poses_refined},
+                                   {"temporal_fusion", report.temporally_fused},
                                    {"pose_summary", report.pose_summary}};
     if (opt->json)
       printJson(result);
     else
       std::cerr << "label set " << report.label_set_id << ": " << report.network_seconds_per_scan
-                << " s per scan" << (report.pose_summary.empty() ? "" : "; ") << report.pose_summary
-                << "\n";
+                << " s per scan"
+                << (report.temporally_fused ? ", fused over time" : ", scan by scan")
+                << (report.pose_summary.empty() ? "" : "; ") << report.pose_summary << "\n";
   });
 }
 

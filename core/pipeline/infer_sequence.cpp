@@ -6,7 +6,9 @@
 
 #include "core/common/error.hpp"
 #include "core/learning/predictor.hpp"
+#include "core/learning/temporal_fusion.hpp"
 #include "core/pipeline/residual_poses.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/scan/range_residual.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
@@ -40,6 +42,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
   const Sequence& sequence = poses.sequence();
   SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
   report.moving_threshold = predictor.movingThreshold();
+  report.temporally_fused = options.temporal_fusion && !sequence.trajectory().empty();
   report.model_id =
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
   const nlohmann::json params = {{"model", model_path},
@@ -49,16 +52,23 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                                  {"moving_threshold", report.moving_threshold},
                                  {"residual_offsets", info.residual_offsets},
                                  {"refine_poses", options.refine_poses},
-                                 {"poses_refined", report.poses_refined}};
+                                 {"poses_refined", report.poses_refined},
+                                 {"temporal_fusion", report.temporally_fused}};
   report.label_set_id = project.createLabelSet(
       sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),
       author, params.dump(), std::nullopt, report.model_id);
+  learning::TemporalFusion fusion(sequence.sensor());
   double seconds = 0.0;
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     context.throwIfCancelled();
     const Scan scan = sequence.readScan(i);
     const auto start = std::chrono::steady_clock::now();
-    const Prediction prediction = predictor.predict(scan, residuals.of(i, scan));
+    Prediction prediction = predictor.predict(scan, residuals.of(i, scan));
+    if (report.temporally_fused) {
+      Scan placed = scan;  // each point where it was when measured
+      deskew(placed, sequence.trajectory());
+      fusion.fuse(placed, prediction.probability, prediction.labels, report.moving_threshold);
+    }
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const Label l : prediction.labels) report.moving_points += label::isMoving(l) ? 1 : 0;
     project.storeLabels(report.label_set_id, i, prediction.labels);

@@ -21,6 +21,9 @@ struct InferenceOptions {
   /// residual_poses.hpp): "always" refined by ICP, "auto" refined where a few scan pairs disagree
   /// with them by > 5 cm, "never" as they are.
   std::string refine_poses = "always";
+  /// Fuses each point's probability with its place's in the scans before (temporal_fusion.hpp)
+  /// where the sequence has poses; a sequence without them is labelled scan by scan.
+  bool temporal_fusion = true;
 };
 
 struct InferenceReport {
@@ -31,7 +34,8 @@ struct InferenceReport {
   float moving_threshold = 0.5f;          ///< the operating point the labels were decided at
   double network_seconds_per_scan = 0.0;  ///< the network and its pre/post-processing
   bool poses_refined = false;
-  std::string pose_summary;  ///< empty where the poses were not checked
+  bool temporally_fused = false;  ///< InferenceOptions::temporal_fusion and the sequence has poses
+  std::string pose_summary;       ///< empty where the poses were not checked
 };
 
 /// Throws Error when the model does not fit the sequence's range image size, or compares scans

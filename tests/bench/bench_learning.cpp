@@ -6,7 +6,8 @@
 // projection and normalization), the batch assembly from scans kept in memory (what a loader
 // thread could overlap), and a step on one core against every core, with oneDNN on and off.
 // A model that compares scans: the residuals against 1, 3 or 8 earlier scans (deskewing included)
-// and its wider network input, against the scan alone. The height jitter that re-projects a crop
+// and its wider network input, against the scan alone. The temporal fusion after the network
+// against the network with its k-NN vote. The height jitter that re-projects a crop
 // against the one that moves its z. Weights are untrained: a pass takes as long either way.
 #include <filesystem>
 
@@ -20,6 +21,8 @@
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
 #include "core/learning/sensor_height_view.hpp"
+#include "core/learning/temporal_fusion.hpp"
+#include "core/scan/deskew.hpp"
 #include "core/scan/range_residual.hpp"
 #include "core/scan/sequence.hpp"
 #include "core/sim/lidar_simulator.hpp"
@@ -111,6 +114,32 @@ BENCHMARK(BM_InferenceKnnVote)
     ->ArgName("knn")
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
+
+/// The temporal fusion after the network as infer runs it (the scan deskewed, then each point
+/// fused with the nearest point of the scan before); its baseline is BM_InferenceKnnVote, the
+/// network it follows. The crowd's scans in turn, each against the one fused before it.
+void BM_TemporalFusion(benchmark::State& state) {
+  const InMemorySequence& sequence = crowdSequence();
+  learning::TemporalFusion fusion(sequence.sensor());
+  const int static_up_to = learning::staticUpTo(0.5f);
+  std::size_t next = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Scan scan = sequence.readScan(next);
+    next = (next + 1) % sequence.size();
+    std::vector<std::uint8_t> probability(scan.size());
+    Labels labels(scan.size());
+    for (std::size_t i = 0; i < scan.size(); ++i) {  // some moving, most static
+      probability[i] = static_cast<std::uint8_t>((i * 37) % 256 < 40 ? 230 : 20);
+      labels[i] = label::make(probability[i] > static_up_to ? label::kMoving : label::kStatic);
+    }
+    state.ResumeTiming();
+    deskew(scan, sequence.trajectory());
+    fusion.fuse(scan, probability, labels, 0.5f);
+    benchmark::DoNotOptimize(labels.data());
+  }
+}
+BENCHMARK(BM_TemporalFusion)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// Arg: how many earlier scans the last scan of the crowd is compared with (residuals of scans
 /// taken in order, as infer does: each earlier scan read and deskewed once, kept).

@@ -13,5 +13,6 @@ target_compile_definitions(test_cli_foreign_writers PRIVATE
   DYNALABEL_PYTHON="${Python3_EXECUTABLE}"
   DYNALABEL_FOREIGN_WRITER="${CMAKE_CURRENT_SOURCE_DIR}/writers/foreign_kitti_writer.py")
 dynalabel_add_unit_test(test_cli_real_clips test_cli_real_clips.cpp LABEL e2e)
+dynalabel_add_unit_test(test_cli_temporal_fusion test_cli_temporal_fusion.cpp LABEL e2e)
 dynalabel_add_unit_test(test_cli_starter_model test_cli_starter_model.cpp LABEL e2e LIBS dynalabel_learning)
 target_compile_definitions(test_cli_starter_model PRIVATE DYNALABEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -91,10 +91,11 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   ASSERT_EQ(again["epochs"].size(), 6u);
   EXPECT_EQ(again["epochs"].back()["val_iou"], epochs.back()["val_iou"]);
 
-  // Validation scores the labels inference makes by default: the network's, then the k-NN vote.
-  const json inferred =
-      runJson({"infer", "--project", project, "--model", model, "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+  // Validation scores the labels inference makes scan by scan: the network's, then the k-NN
+  // vote (the fusion over time after them is left to `infer`, see below).
+  const json inferred = runJson({"infer", "--project", project, "--model", model, "--sequence",
+                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
+                                 "--no-temporal-fusion", "--json"});
   EXPECT_GT(inferred["seconds_per_scan"].get<double>(), 0.0);
   const json eval = runJson({"eval", "--project", project, "--pred-set",
                              std::to_string(inferred["label_set_id"].get<std::int64_t>()),
@@ -112,7 +113,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NEAR(threshold["val_iou"].get<double>(), eval["pooled_iou"].get<double>(), 0.002);
   const json at_half = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                "--threshold", "0.5", "--json"});
+                                "--threshold", "0.5", "--no-temporal-fusion", "--json"});
   EXPECT_EQ(at_half["moving_threshold"], 0.5);
   EXPECT_NEAR(epochs.back()["val_iou"].get<double>(),
               runJson({"eval", "--project", project, "--pred-set",
@@ -125,7 +126,7 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   // validation scored.
   const json flipped = runJson({"infer", "--project", project, "--model", model, "--sequence",
                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                "--flip-average", "--json"});
+                                "--flip-average", "--no-temporal-fusion", "--json"});
   const double flipped_iou = runJson({"eval", "--project", project, "--pred-set",
                                       std::to_string(flipped["label_set_id"].get<std::int64_t>()),
                                       "--gt-set", truth, "--json"})["pooled_iou"]
@@ -136,6 +137,18 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NEAR(flip_threshold["val_iou"].get<double>(), flipped_iou, 0.002);
   std::cout << "mirror average: threshold " << flip_threshold["value"] << " (plain "
             << threshold["value"] << "), IoU " << flipped_iou << "\n";
+  // Fused over time, as infer labels by default, it still finds what moves.
+  const json fused =
+      runJson({"infer", "--project", project, "--model", model, "--sequence",
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+  EXPECT_TRUE(fused["temporal_fusion"].get<bool>());
+  const double fused_iou = runJson({"eval", "--project", project, "--pred-set",
+                                    std::to_string(fused["label_set_id"].get<std::int64_t>()),
+                                    "--gt-set", truth, "--json"})["pooled_iou"]
+                               .get<double>();
+  EXPECT_GT(fused_iou, trained["trivial_val_iou"].get<double>());
+  std::cout << "fused over time: IoU " << fused_iou << " (scan by scan "
+            << eval["pooled_iou"].get<double>() << ")\n";
   // Without the vote each point keeps its pixel's label, and its set says so.
   const json unvoted =
       runJson({"infer", "--project", project, "--model", model, "--sequence",
@@ -228,7 +241,8 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   // the threshold chosen for it, and no lower than at 0.5.
   const json average_labels =
       runJson({"infer", "--project", project, "--model", averaged[16], "--sequence",
-               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--json"});
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-temporal-fusion",
+               "--json"});
   const json average_eval =
       runJson({"eval", "--project", project, "--pred-set",
                std::to_string(average_labels["label_set_id"].get<std::int64_t>()), "--gt-set",
@@ -310,14 +324,15 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
       << inferred["pose_summary"];
 
   // Asked to take the poses as they are, nothing is checked.
-  const json as_given = runJson({"infer", "--project", project, "--model", model, "--sequence",
-                                 std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                 "--refine-poses", "never", "--no-knn", "--json"});
+  const json as_given =
+      runJson({"infer", "--project", project, "--model", model, "--sequence",
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--refine-poses",
+               "never", "--no-knn", "--no-temporal-fusion", "--json"});
   EXPECT_FALSE(as_given["poses_refined"].get<bool>());
   EXPECT_EQ(as_given["pose_summary"], "");
   // The training's auto mode kept the simulator's exact poses, so this inference takes the
   // residuals as validation did (the pose noise is the training scans' only): eval's IoU is the
-  // validation's at the model's threshold, both without the k-NN vote.
+  // validation's at the model's threshold, both without the k-NN vote and scan by scan.
   const json eval = runJson({"eval", "--project", project, "--pred-set",
                              std::to_string(as_given["label_set_id"].get<std::int64_t>()),
                              "--gt-set", truth, "--json"});
