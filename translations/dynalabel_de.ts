@@ -988,6 +988,14 @@
         <source>The model also runs on each scan mirrored and the two moving probabilities are averaged: steadier labels, 1.7 times the time</source>
         <translation>Das Modell läuft auch auf jedem gespiegelten Scan, und die beiden Bewegungswahrscheinlichkeiten werden gemittelt: ruhigere Labels, 1,7-fache Zeit</translation>
     </message>
+    <message>
+        <source>Fuse model labels over time</source>
+        <translation>Modellmarkierungen über die Zeit fusionieren</translation>
+    </message>
+    <message>
+        <source>Each point&apos;s moving probability is fused with its place&apos;s in the scans before, along the sequence&apos;s poses: fewer labels that flicker from scan to scan</source>
+        <translation>Die Bewegungswahrscheinlichkeit jedes Punktes wird mit der seines Ortes in den vorherigen Scans fusioniert, entlang der Posen der Sequenz: weniger Markierungen, die von Scan zu Scan flackern</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::OverviewDock</name>

@@ -398,9 +398,18 @@ void MainWindow::buildMenus() {
   flip_average_->setToolTip(
       tr("The model also runs on each scan mirrored and the two moving probabilities are "
          "averaged: steadier labels, 1.7 times the time"));
-  for (const char* name :
-       {"trainModel", "runModel", "runStarterModel", "flipAverage", "compareOdometry"}) {
+  // On, as in the CLI (infer --no-temporal-fusion turns it off).
+  temporal_fusion_ = new QAction(tr("Fuse model labels over time"), this);
+  temporal_fusion_->setObjectName("temporalFusion");
+  temporal_fusion_->setCheckable(true);
+  temporal_fusion_->setChecked(true);
+  temporal_fusion_->setToolTip(
+      tr("Each point's moving probability is fused with its place's in the scans before, along "
+         "the sequence's poses: fewer labels that flicker from scan to scan"));
+  for (const char* name : {"trainModel", "runModel", "runStarterModel", "flipAverage",
+                           "temporalFusion", "compareOdometry"}) {
     if (flip_average_->objectName() == name) jobs->addAction(flip_average_);
+    if (temporal_fusion_->objectName() == name) jobs->addAction(temporal_fusion_);
     for (QAction* a : actions_)
       if (a->objectName() == name) jobs->addAction(a);
   }

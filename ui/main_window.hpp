@@ -111,7 +111,8 @@ class MainWindow : public QMainWindow {
   OverviewDock* overview_dock_ = nullptr;
   TrackDock* track_dock_ = nullptr;
   QAction* show_map_ = nullptr;
-  QAction* flip_average_ = nullptr;  ///< models run averaged with each scan's mirror image
+  QAction* flip_average_ = nullptr;     ///< models run averaged with each scan's mirror image
+  QAction* temporal_fusion_ = nullptr;  ///< model labels fused over the scans along the poses
   QString last_model_;
   QLabel* hover_ = nullptr;
   QComboBox* color_mode_ = nullptr;

@@ -144,6 +144,7 @@ int MainWindow::runInference(const QString& model_path) {
   const std::int64_t before = session_->shownSet();
   pipeline::InferenceOptions options;  // the poses refined for a comparing model, as the CLI's
   options.predictor.flip_average = flip_average_->isChecked();
+  options.temporal_fusion = temporal_fusion_->isChecked();
   return runner_->start(
       tr("3D-MiniNet inference"),
       inferenceJob(session_->projectPath(), session_->sequenceId(), model_path, options),

@@ -404,19 +404,27 @@ class GuiTest : public QObject {
     QVERIFY(!nlohmann::json::parse(starter_inference).value("flip_average", true));
     // ... along the poses refined by ICP, as the CLI's infer takes them.
     QVERIFY(nlohmann::json::parse(starter_inference).value("poses_refined", false));
+    // ... and fused over time, as the CLI's infer by default.
+    QVERIFY(nlohmann::json::parse(starter_inference).value("temporal_fusion", false));
     // With "Average models with each scan's mirror image" checked, it runs so.
     auto* flip_average = window_->findChild<QAction*>("flipAverage");
     QVERIFY(flip_average && flip_average->isCheckable() && !flip_average->isChecked());
+    // Unchecking "Fuse model labels over time" labels each scan on its own.
+    auto* temporal_fusion = window_->findChild<QAction*>("temporalFusion");
+    QVERIFY(temporal_fusion && temporal_fusion->isCheckable() && temporal_fusion->isChecked());
     flip_average->setChecked(true);
+    temporal_fusion->setChecked(false);
     run_starter->trigger();
     window_->jobs().waitForAll();
     flip_average->setChecked(false);
+    temporal_fusion->setChecked(true);
     const std::int64_t flipped_set = window_->session().shownSet();
     QVERIFY(flipped_set != starter_set);
     std::string flipped_inference;
     for (const auto& set : window_->session().project().labelSets(window_->session().sequenceId()))
       if (set.id == flipped_set) flipped_inference = set.params;
     QVERIFY(nlohmann::json::parse(flipped_inference).value("flip_average", false));
+    QVERIFY(!nlohmann::json::parse(flipped_inference).value("temporal_fusion", true));
     window_->session().setShownSet(shown_before);
     window_->session().setCompareSet(std::nullopt);
   }
