@@ -64,7 +64,7 @@ TEST(SensorModel, APointFallsInThePixelOfTheBeamThatMeasuredIt) {
   for (const SensorModel* sensor : {&SensorModel::os1_64(), &SensorModel::hdl_64()})
     for (const int ring : {0, 31, sensor->rings - 1})
       for (const int column : {0, 700, sensor->columns - 1}) {
-        const Eigen::Vector3f p = (12.0 * sensor->beamDirection(ring, column + 0.5)).cast<float>();
+        const Eigen::Vector3f p = (12.0 * sensor->beamDirection(ring, column)).cast<float>();
         EXPECT_EQ(sensor->pixelOf(p), ring * sensor->columns + column)
             << sensor->name << " ring " << ring << " column " << column;
       }
