@@ -65,9 +65,15 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
     const auto start = std::chrono::steady_clock::now();
     Prediction prediction = predictor.predict(scan, residuals.of(i, scan));
     if (report.temporally_fused) {
-      Scan placed = scan;  // each point where it was when measured
-      deskew(placed, sequence.trajectory());
-      fusion.fuse(placed, prediction.probability, prediction.labels, report.moving_threshold);
+      // Each point where it was when measured: a model that compares scans had it deskewed.
+      const Scan* placed = residuals.deskewedScan(i);
+      Scan deskewed;
+      if (!placed) {
+        deskewed = scan;
+        deskew(deskewed, sequence.trajectory());
+        placed = &deskewed;
+      }
+      fusion.fuse(*placed, prediction.probability, prediction.labels, report.moving_threshold);
     }
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const Label l : prediction.labels) report.moving_points += label::isMoving(l) ? 1 : 0;

@@ -81,6 +81,11 @@ Scan SequenceResiduals::deskewed(Scan scan) const {
   return scan;
 }
 
+const Scan* SequenceResiduals::deskewedScan(std::size_t index) const {
+  const auto it = kept_.find(index);
+  return it == kept_.end() ? nullptr : &it->second;
+}
+
 Eigen::Isometry3f SequenceResiduals::poseError(std::size_t index, int offset) const {
   Eigen::Isometry3f error = Eigen::Isometry3f::Identity();
   if (!noise_.any()) return error;

@@ -54,6 +54,9 @@ class SequenceResiduals {
   /// Scan `index`, read already as `current`; before the first scan the first one stands in (its
   /// residuals against itself are 0).
   RangeResiduals of(std::size_t index, const Scan& current);
+  /// Scan `index` deskewed, as `of` keeps it for the later scans; nullptr where it keeps none
+  /// (no offsets) or `of` was not asked for it.
+  const Scan* deskewedScan(std::size_t index) const;
 
  private:
   Scan deskewed(Scan scan) const;

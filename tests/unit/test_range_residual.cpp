@@ -106,11 +106,17 @@ TEST(SequenceResiduals, ComparesWithEarlierScansAndTheFirstWithItself) {
   const RangeResiduals last = residuals.of(3, scans[3]);
   EXPECT_EQ(last[0], rangeResiduals(deskewed[3], deskewed[2], sequence.sensor()));
   EXPECT_EQ(last[1], rangeResiduals(deskewed[3], deskewed[1], sequence.sensor()));
+  // The scan just compared is kept deskewed, for the fusion after the network to place.
+  ASSERT_NE(residuals.deskewedScan(3), nullptr);
+  EXPECT_EQ(residuals.deskewedScan(3)->xyz, deskewed[3].xyz);
+  EXPECT_EQ(residuals.deskewedScan(0), nullptr) << "no later scan needs it";
   // Out of order (training draws scans spread over a set) gives the same.
   SequenceResiduals fresh(sequence, {1, 2});
   EXPECT_EQ(fresh.of(3, scans[3]), last);
 
-  EXPECT_TRUE(SequenceResiduals(sequence, {}).of(2, scans[2]).empty());
+  SequenceResiduals none(sequence, {});
+  EXPECT_TRUE(none.of(2, scans[2]).empty());
+  EXPECT_EQ(none.deskewedScan(2), nullptr) << "nothing deskewed without offsets";
   EXPECT_THROW(SequenceResiduals(sequence, {0}), Error);
   const WithoutPoses unposed(SensorModel::os1_64(), scans);
   EXPECT_NO_THROW(SequenceResiduals(unposed, {}));  // a single-scan model needs none
