@@ -219,6 +219,9 @@ void addInferCommand(CLI::App& app) {
                 "Fuse each point's moving probability with its place's in the scans before, a "
                 "Bayes filter along the sequence's poses (on where the sequence has poses; "
                 "--no-temporal-fusion: each scan on its own)");
+  cmd->add_flag("!--fuse-forward-only", opt->inference.fuse_both_directions,
+                "Fuse with the scans before only, as a sensor running live would (default: "
+                "also with the scans after, a second pass from the last scan back)");
   cmd->add_option("--threads", opt->inference.predictor.threads, "Threads (0: all cores)");
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->callback([opt] {
@@ -243,13 +246,16 @@ void addInferCommand(CLI::App& app) {
                                    {"seconds_per_scan", report.network_seconds_per_scan},
                                    {"poses_refined", report.poses_refined},
                                    {"temporal_fusion", report.temporally_fused},
+                                   {"fused_both_directions", report.fused_both_directions},
                                    {"pose_summary", report.pose_summary}};
     if (opt->json)
       printJson(result);
     else
       std::cerr << "label set " << report.label_set_id << ": " << report.network_seconds_per_scan
                 << " s per scan"
-                << (report.temporally_fused ? ", fused over time" : ", scan by scan")
+                << (!report.temporally_fused       ? ", scan by scan"
+                    : report.fused_both_directions ? ", fused over time in both directions"
+                                                   : ", fused over time forwards")
                 << (report.pose_summary.empty() ? "" : "; ") << report.pose_summary << "\n";
   });
 }

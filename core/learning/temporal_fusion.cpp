@@ -25,6 +25,38 @@ void inChunks(std::size_t n, Body&& body) {
   });
 }
 
+/// A probability's log-odds as evidence for moving, counted from the model's operating point, not
+/// from 0.5: a model that decides at 0.3 calls 0.4 moving, and summing it as static evidence would
+/// erase what it finds.
+class Evidence {
+ public:
+  Evidence(float threshold, float clamp_probability)
+      : eps_(1.0f - clamp_probability),  // the network's own 0 and 1 are as sure as the clamp
+        limit_(logOdds(clamp_probability)),
+        even_(logOdds(std::clamp(threshold, eps_, 1.0f - eps_))),
+        static_up_to_(staticUpTo(threshold)) {}
+
+  /// Of the network's own probability.
+  float of(std::uint8_t probability) const {
+    return logOdds(std::clamp(probability / 255.0f, eps_, 1.0f - eps_)) - even_;
+  }
+  /// Of a probability `decide` stored: it may lie beyond the network's clamp (the clamp is
+  /// counted from the threshold); 0 and 255 stand for half a step inside.
+  float ofFused(std::uint8_t probability) const {
+    constexpr float kHalfStep = 0.5f / 255.0f;
+    return logOdds(std::clamp(probability / 255.0f, kHalfStep, 1.0f - kHalfStep)) - even_;
+  }
+  float clamped(float l) const { return std::clamp(l, -limit_, limit_); }
+  void decide(float l, std::uint8_t& probability, Label& label) const {
+    probability = storedProbability(1.0f / (1.0f + std::exp(-(l + even_))));
+    label = label::make(probability > static_up_to_ ? label::kMoving : label::kStatic);
+  }
+
+ private:
+  float eps_, limit_, even_;
+  int static_up_to_;
+};
+
 }  // namespace
 
 TemporalFusion::TemporalFusion(SensorModel sensor, TemporalFusionOptions options)
@@ -69,30 +101,39 @@ void TemporalFusion::fuse(const Scan& scan, std::vector<std::uint8_t>& probabili
       zrange[pixel] = range, zbuffer_[pixel] = static_cast<std::int32_t>(k);
   }
 
-  const float limit = logOdds(options_.clamp_probability);
-  // The network's own probabilities of 0 and 1 (stored 0 and 255) are as sure as the clamp.
-  const float eps = 1.0f - options_.clamp_probability;
-  // Evidence is counted from the model's operating point, not from 0.5: a model that decides
-  // at 0.3 calls 0.4 moving, and summing it as static evidence would erase what it finds.
-  const float even = logOdds(std::clamp(threshold, eps, 1.0f - eps));
-  const int static_up_to = staticUpTo(threshold);
+  const Evidence evidence(threshold, options_.clamp_probability);
   const Eigen::Isometry3f to_world = scan.pose.cast<float>();
   std::vector<Eigen::Vector3f> world(scan.size());
   std::vector<float> log_odds(scan.size(), std::numeric_limits<float>::quiet_NaN());
   inChunks(scan.size(), [&](std::size_t i) {
     const int pixel = sensor_.pixelOf(scan.xyz[i]);
     if (pixel < 0 || labels[i] == label::make(label::kUnlabeled)) return;
-    float l = logOdds(std::clamp(probability[i] / 255.0f, eps, 1.0f - eps)) - even;
+    float l = evidence.of(probability[i]);
     const std::int64_t before = previousNear(scan.xyz[i], pixel);
-    if (before >= 0)
-      l = std::clamp(l + previous_log_odds_[static_cast<std::size_t>(before)], -limit, limit);
-    probability[i] = storedProbability(1.0f / (1.0f + std::exp(-(l + even))));
-    labels[i] = label::make(probability[i] > static_up_to ? label::kMoving : label::kStatic);
+    if (before >= 0) l = evidence.clamped(l + previous_log_odds_[static_cast<std::size_t>(before)]);
+    evidence.decide(l, probability[i], labels[i]);
     world[i] = to_world * scan.xyz[i];
     log_odds[i] = l;
   });
   previous_world_ = std::move(world);
   previous_log_odds_ = std::move(log_odds);
+}
+
+void TemporalFusion::combineDirections(std::vector<std::uint8_t>& forward,
+                                       const std::vector<std::uint8_t>& own, Labels& labels,
+                                       float threshold) const {
+  const std::size_t n = previous_log_odds_.size();
+  if (forward.size() != n || own.size() != n || labels.size() != n)
+    fail("temporal fusion: " + std::to_string(forward.size()) + " and " +
+         std::to_string(own.size()) + " probabilities and " + std::to_string(labels.size()) +
+         " labels for the " + std::to_string(n) + " points of the scan fused last");
+  const Evidence evidence(threshold, options_.clamp_probability);
+  inChunks(n, [&](std::size_t i) {
+    const float backward = previous_log_odds_[i];
+    if (std::isnan(backward)) return;  // left out of the fusion
+    evidence.decide(evidence.clamped(evidence.ofFused(forward[i]) + backward - evidence.of(own[i])),
+                    forward[i], labels[i]);
+  });
 }
 
 }  // namespace dynalabel::learning

@@ -6,6 +6,11 @@
 // as an occupancy map's are (OctoMap: Hornung et al., 2013), so a person who starts or stops
 // walking changes label within a few scans.
 //
+// Offline, where the whole sequence is there, a second filter runs backwards from the last scan
+// and the two are combined (a forward-backward smoother: `combineDirections`), so the first
+// scans of a sequence and a person who has just started walking get the evidence of the scans
+// after them too.
+//
 // A point's place in the previous scan is the nearest of that scan's points seen from where the
 // sensor is now, in the point's pixel and the eight around it (the previous scan projected into
 // the current range image, as the range residuals do), and it must lie within a radius.
@@ -40,6 +45,14 @@ class TemporalFusion {
   /// label and take no part. The scan must be deskewed; its pose places its points in the world.
   void fuse(const Scan& scan, std::vector<std::uint8_t>& probability, Labels& labels,
             float threshold);
+
+  /// Combines the scan fused last, in the pass backwards (with the scans after it), with its
+  /// fusion forwards (with the scans before it, as `fuse` stored it in `forward`), into
+  /// `forward`: each pass counted the scan's own evidence (`own`, the network's probabilities)
+  /// once, so it is taken out once. Decides `labels` again at `threshold`; points the fusion
+  /// left out (no return, unlabeled) keep theirs. A forward-backward smoother.
+  void combineDirections(std::vector<std::uint8_t>& forward, const std::vector<std::uint8_t>& own,
+                         Labels& labels, float threshold) const;
 
  private:
   /// The previous scan's point nearest to `here` (current sensor frame) within the radius, among

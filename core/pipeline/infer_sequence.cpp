@@ -17,6 +17,39 @@ namespace dynalabel::pipeline {
 using learning::ModelInfo;
 using learning::Prediction;
 using learning::Predictor;
+namespace {
+
+/// The pass backwards of a fusion in both directions over the set `report` made, fused forwards:
+/// from the last scan back, fuses the network's `own` probabilities with the scans after each and
+/// combines that with what the pass forwards stored. Counts the moving points; returns the
+/// seconds it took, reading and storing left out.
+double fuseBackwards(store::Project& project, InferenceReport& report, const Sequence& sequence,
+                     std::vector<std::vector<std::uint8_t>> own, const jobs::JobContext& context) {
+  learning::TemporalFusion backwards(sequence.sensor());
+  double seconds = 0.0;
+  for (std::size_t i = sequence.size(); i-- > 0;) {
+    context.throwIfCancelled();
+    Scan scan = sequence.readScan(i);
+    auto forward = project.loadFlags(report.label_set_id, i);
+    auto labels = project.loadLabels(report.label_set_id, i);
+    if (!forward || !labels) fail("inference: scan " + std::to_string(i) + " was not stored");
+    const auto start = std::chrono::steady_clock::now();
+    deskew(scan, sequence.trajectory());
+    std::vector<std::uint8_t> backward = own[i];
+    Labels backward_labels = *labels;
+    backwards.fuse(scan, backward, backward_labels, report.moving_threshold);
+    backwards.combineDirections(*forward, own[i], *labels, report.moving_threshold);
+    own[i] = {};  // done with
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const Label l : *labels) report.moving_points += label::isMoving(l) ? 1 : 0;
+    project.storeLabels(report.label_set_id, i, *labels);
+    project.storeFlags(report.label_set_id, i, *forward);
+    context.report("fuse backwards", sequence.size() - i, sequence.size());
+  }
+  return seconds;
+}
+
+}  // namespace
 
 InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                               const std::string& model_path, const InferenceOptions& options,
@@ -43,6 +76,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
   SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
   report.moving_threshold = predictor.movingThreshold();
   report.temporally_fused = options.temporal_fusion && !sequence.trajectory().empty();
+  report.fused_both_directions = report.temporally_fused && options.fuse_both_directions;
   report.model_id =
       project.registerModel(model_path, learning::toString(info.variant), info.training.dump());
   const nlohmann::json params = {{"model", model_path},
@@ -53,17 +87,22 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                                  {"residual_offsets", info.residual_offsets},
                                  {"refine_poses", options.refine_poses},
                                  {"poses_refined", report.poses_refined},
-                                 {"temporal_fusion", report.temporally_fused}};
+                                 {"temporal_fusion", report.temporally_fused},
+                                 {"fused_both_directions", report.fused_both_directions}};
   report.label_set_id = project.createLabelSet(
       sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),
       author, params.dump(), std::nullopt, report.model_id);
   learning::TemporalFusion fusion(sequence.sensor());
+  // The network's own probabilities, for the pass backwards.
+  std::vector<std::vector<std::uint8_t>> own;
+  if (report.fused_both_directions) own.reserve(sequence.size());
   double seconds = 0.0;
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     context.throwIfCancelled();
     const Scan scan = sequence.readScan(i);
     const auto start = std::chrono::steady_clock::now();
     Prediction prediction = predictor.predict(scan, residuals.of(i, scan));
+    if (report.fused_both_directions) own.push_back(prediction.probability);
     if (report.temporally_fused) {
       // Each point where it was when measured: a model that compares scans had it deskewed.
       const Scan* placed = residuals.deskewedScan(i);
@@ -76,12 +115,16 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
       fusion.fuse(*placed, prediction.probability, prediction.labels, report.moving_threshold);
     }
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const Label l : prediction.labels) report.moving_points += label::isMoving(l) ? 1 : 0;
+    if (!report.fused_both_directions)
+      for (const Label l : prediction.labels) report.moving_points += label::isMoving(l) ? 1 : 0;
+    // Stored at once, so that a pass backwards cancelled halfway leaves labels fused forwards.
     project.storeLabels(report.label_set_id, i, prediction.labels);
     project.storeFlags(report.label_set_id, i, prediction.probability);
     ++report.scans;
     context.report("infer", i + 1, sequence.size());
   }
+  if (report.fused_both_directions)
+    seconds += fuseBackwards(project, report, sequence, std::move(own), context);
   report.network_seconds_per_scan =
       report.scans ? seconds / static_cast<double>(report.scans) : 0.0;
   return report;

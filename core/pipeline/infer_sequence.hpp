@@ -24,6 +24,10 @@ struct InferenceOptions {
   /// Fuses each point's probability with its place's in the scans before (temporal_fusion.hpp)
   /// where the sequence has poses; a sequence without them is labelled scan by scan.
   bool temporal_fusion = true;
+  /// With the fusion, fuses in both directions: a second pass from the last scan back combines
+  /// each point's past with its future (a forward-backward smoother; the network runs once per
+  /// scan, its probabilities are kept, one byte per point, for the second pass).
+  bool fuse_both_directions = true;
 };
 
 struct InferenceReport {
@@ -35,7 +39,8 @@ struct InferenceReport {
   double network_seconds_per_scan = 0.0;  ///< the network and its pre/post-processing
   bool poses_refined = false;
   bool temporally_fused = false;  ///< InferenceOptions::temporal_fusion and the sequence has poses
-  std::string pose_summary;       ///< empty where the poses were not checked
+  bool fused_both_directions = false;  ///< and InferenceOptions::fuse_both_directions
+  std::string pose_summary;            ///< empty where the poses were not checked
 };
 
 /// Throws Error when the model does not fit the sequence's range image size, or compares scans

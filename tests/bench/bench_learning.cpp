@@ -115,24 +115,31 @@ BENCHMARK(BM_InferenceKnnVote)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
+/// Made-up network output for a scan: some points moving, most static.
+void syntheticPrediction(std::size_t n, std::vector<std::uint8_t>& probability, Labels& labels) {
+  const int static_up_to = learning::staticUpTo(0.5f);
+  probability.resize(n);
+  labels.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    probability[i] = static_cast<std::uint8_t>((i * 37) % 256 < 40 ? 230 : 20);
+    labels[i] = label::make(probability[i] > static_up_to ? label::kMoving : label::kStatic);
+  }
+}
+
 /// The temporal fusion after the network as infer runs it (the scan deskewed, then each point
 /// fused with the nearest point of the scan before); its baseline is BM_InferenceKnnVote, the
 /// network it follows. The crowd's scans in turn, each against the one fused before it.
 void BM_TemporalFusion(benchmark::State& state) {
   const InMemorySequence& sequence = crowdSequence();
   learning::TemporalFusion fusion(sequence.sensor());
-  const int static_up_to = learning::staticUpTo(0.5f);
   std::size_t next = 0;
   for (auto _ : state) {
     state.PauseTiming();
     Scan scan = sequence.readScan(next);
     next = (next + 1) % sequence.size();
-    std::vector<std::uint8_t> probability(scan.size());
-    Labels labels(scan.size());
-    for (std::size_t i = 0; i < scan.size(); ++i) {  // some moving, most static
-      probability[i] = static_cast<std::uint8_t>((i * 37) % 256 < 40 ? 230 : 20);
-      labels[i] = label::make(probability[i] > static_up_to ? label::kMoving : label::kStatic);
-    }
+    std::vector<std::uint8_t> probability;
+    Labels labels;
+    syntheticPrediction(scan.size(), probability, labels);
     state.ResumeTiming();
     deskew(scan, sequence.trajectory());
     fusion.fuse(scan, probability, labels, 0.5f);
@@ -140,6 +147,31 @@ void BM_TemporalFusion(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TemporalFusion)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// What fusing in both directions adds per scan, in infer's pass backwards: the scan deskewed
+/// again, fused with the scan after it, and combined with its fusion forwards (baseline:
+/// BM_TemporalFusion, the pass forwards).
+void BM_TemporalFusionBackwards(benchmark::State& state) {
+  const InMemorySequence& sequence = crowdSequence();
+  learning::TemporalFusion fusion(sequence.sensor());
+  std::size_t next = sequence.size() - 1;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Scan scan = sequence.readScan(next);
+    next = (next + sequence.size() - 1) % sequence.size();
+    std::vector<std::uint8_t> own;
+    Labels labels;
+    syntheticPrediction(scan.size(), own, labels);
+    std::vector<std::uint8_t> forward = own, backward = own;  // the network's, in turn fused
+    Labels backward_labels = labels;
+    state.ResumeTiming();
+    deskew(scan, sequence.trajectory());
+    fusion.fuse(scan, backward, backward_labels, 0.5f);
+    fusion.combineDirections(forward, own, labels, 0.5f);
+    benchmark::DoNotOptimize(labels.data());
+  }
+}
+BENCHMARK(BM_TemporalFusionBackwards)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// Arg: how many earlier scans the last scan of the crowd is compared with (residuals of scans
 /// taken in order, as infer does: each earlier scan read and deskewed once, kept).

@@ -1,6 +1,7 @@
 // Temporal fusion after the network: a point's moving probability adds, in log-odds, to what
 // its place said in the scan before, so one scan's flicker does not flip a label that the
-// scans before agree on, while a lasting change still comes through within a few scans.
+// scans before agree on, while a lasting change still comes through within a few scans; fused in
+// both directions, the scans after a point's count too.
 #include <cmath>
 #include <vector>
 
@@ -110,12 +111,80 @@ TEST(TemporalFusion, EvidenceCountsFromTheModelsOwnThreshold) {
     EXPECT_EQ(fuseOne(other, scan, 0.2f, 0.3f).label, label::make(label::kStatic)) << "scan " << t;
 }
 
+/// The labels of a place whose network probabilities over the scans are `p`, fused forwards and
+/// then backwards and combined, as infer does offline.
+std::vector<Label> fusedBothWays(const std::vector<float>& p, float threshold = 0.5f) {
+  const Scan scan = scanAt(kPlace, {0, 0, 0});
+  const auto n = p.size();
+  std::vector<std::vector<std::uint8_t>> own(n), forward(n);
+  std::vector<Labels> labels(n);
+  TemporalFusion forwards(SensorModel::os1_64()), backwards(SensorModel::os1_64());
+  for (std::size_t t = 0; t < n; ++t) {
+    own[t] = {storedProbability(p[t]), 0};
+    labels[t] = {label::make(p[t] > threshold ? label::kMoving : label::kStatic),
+                 label::make(label::kUnlabeled)};
+    forward[t] = own[t];
+    forwards.fuse(scan, forward[t], labels[t], threshold);
+  }
+  std::vector<Label> result(n);
+  for (std::size_t t = n; t-- > 0;) {
+    std::vector<std::uint8_t> backward = own[t];
+    Labels backward_labels = labels[t];
+    backwards.fuse(scan, backward, backward_labels, threshold);
+    backwards.combineDirections(forward[t], own[t], labels[t], threshold);
+    EXPECT_EQ(labels[t][1], label::make(label::kUnlabeled)) << "a point without a return stays so";
+    result[t] = labels[t][0];
+  }
+  return result;
+}
+
+TEST(TemporalFusionBothWays, TheScansAfterMendWhatTheFirstScanMissed) {
+  // Someone starts walking: the network is unsure in the first scan and sure after it. Fused
+  // forwards, the first scan has nothing before it and stays static.
+  const std::vector<float> p{0.4f, 0.8f, 0.8f, 0.8f};
+  const auto both = fusedBothWays(p);
+  for (std::size_t t = 0; t < p.size(); ++t)
+    EXPECT_EQ(both[t], label::make(label::kMoving)) << "scan " << t;
+}
+
+TEST(TemporalFusionBothWays, OneScansFlickerIsOutweighedFromBothSides) {
+  const std::vector<float> p{0.1f, 0.1f, 0.9f, 0.1f, 0.1f};
+  for (const Label l : fusedBothWays(p)) EXPECT_EQ(l, label::make(label::kStatic));
+}
+
+TEST(TemporalFusionBothWays, EachScansOwnEvidenceCountsOnce) {
+  // The last scan's fusion backwards is its own evidence alone: combined, it keeps its fusion
+  // forwards (and the first scan, whose fusion forwards is its own, its fusion backwards).
+  const Scan scan = scanAt(kPlace, {0, 0, 0});
+  for (const float own_p : {0.3f, 0.6f, 0.9f}) {
+    for (const float fused_p : {0.1f, 0.55f, 0.95f}) {
+      TemporalFusion backwards(SensorModel::os1_64());
+      const std::vector<std::uint8_t> own{storedProbability(own_p), 0};
+      fuseOne(backwards, scan, own_p);  // the last scan: nothing after it
+      std::vector<std::uint8_t> forward{storedProbability(fused_p), 0};
+      Labels labels{label::make(label::kStatic), label::make(label::kUnlabeled)};
+      backwards.combineDirections(forward, own, labels, 0.5f);
+      EXPECT_NEAR(forward[0], storedProbability(fused_p), 1) << own_p << " " << fused_p;
+      EXPECT_EQ(labels[0], label::make(fused_p > 0.5f ? label::kMoving : label::kStatic));
+      EXPECT_EQ(labels[1], label::make(label::kUnlabeled)) << "left out of the fusion";
+    }
+  }
+}
+
 TEST(TemporalFusion, ProbabilitiesOrLabelsThatDoNotMatchTheScanAreRefused) {
   TemporalFusion fusion(SensorModel::os1_64());
   const Scan scan = scanAt(kPlace, {0, 0, 0});
   std::vector<std::uint8_t> probability(1, 0);
   Labels labels(2, label::make(label::kStatic));
   EXPECT_THROW(fusion.fuse(scan, probability, labels, 0.5f), Error);
+  // Combined with the scan fused last, whose size it must have.
+  fuseOne(fusion, scan, 0.5f);
+  std::vector<std::uint8_t> two(2, 0);
+  Labels two_labels(2, label::make(label::kStatic));
+  EXPECT_NO_THROW(fusion.combineDirections(two, two, two_labels, 0.5f));
+  EXPECT_THROW(fusion.combineDirections(two, probability, two_labels, 0.5f), Error);
+  Labels one_label(1, label::make(label::kStatic));
+  EXPECT_THROW(fusion.combineDirections(two, two, one_label, 0.5f), Error);
 }
 
 }  // namespace
