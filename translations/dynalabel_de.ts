@@ -993,8 +993,8 @@
         <translation>Modellmarkierungen über die Zeit fusionieren</translation>
     </message>
     <message>
-        <source>Each point&apos;s moving probability is fused with its place&apos;s in the scans before, along the sequence&apos;s poses: fewer labels that flicker from scan to scan</source>
-        <translation>Die Bewegungswahrscheinlichkeit jedes Punktes wird mit der seines Ortes in den vorherigen Scans fusioniert, entlang der Posen der Sequenz: weniger Markierungen, die von Scan zu Scan flackern</translation>
+        <source>Each point&apos;s moving probability is fused with its place&apos;s in the scans before and after, along the sequence&apos;s poses: fewer labels that flicker from scan to scan</source>
+        <translation>Die Bewegungswahrscheinlichkeit jedes Punktes wird mit der seines Ortes in den vorherigen und folgenden Scans fusioniert, entlang der Posen der Sequenz: weniger Markierungen, die von Scan zu Scan flackern</translation>
     </message>
 </context>
 <context>

@@ -404,8 +404,8 @@ void MainWindow::buildMenus() {
   temporal_fusion_->setCheckable(true);
   temporal_fusion_->setChecked(true);
   temporal_fusion_->setToolTip(
-      tr("Each point's moving probability is fused with its place's in the scans before, along "
-         "the sequence's poses: fewer labels that flicker from scan to scan"));
+      tr("Each point's moving probability is fused with its place's in the scans before and "
+         "after, along the sequence's poses: fewer labels that flicker from scan to scan"));
   for (const char* name : {"trainModel", "runModel", "runStarterModel", "flipAverage",
                            "temporalFusion", "compareOdometry"}) {
     if (flip_average_->objectName() == name) jobs->addAction(flip_average_);

@@ -404,8 +404,9 @@ class GuiTest : public QObject {
     QVERIFY(!nlohmann::json::parse(starter_inference).value("flip_average", true));
     // ... along the poses refined by ICP, as the CLI's infer takes them.
     QVERIFY(nlohmann::json::parse(starter_inference).value("poses_refined", false));
-    // ... and fused over time, as the CLI's infer by default.
+    // ... and fused over time in both directions, as the CLI's infer by default.
     QVERIFY(nlohmann::json::parse(starter_inference).value("temporal_fusion", false));
+    QVERIFY(nlohmann::json::parse(starter_inference).value("fused_both_directions", false));
     // With "Average models with each scan's mirror image" checked, it runs so.
     auto* flip_average = window_->findChild<QAction*>("flipAverage");
     QVERIFY(flip_average && flip_average->isCheckable() && !flip_average->isChecked());
