@@ -103,7 +103,9 @@ double SensorModel::azimuthOfColumn(double column) const {
 double SensorModel::columnCoordinate(double azimuth) const {
   double u = (clockwise ? kPi - azimuth : azimuth + kPi) / (2.0 * kPi);
   u -= std::floor(u);
-  return std::min(u * columns, std::nextafter(static_cast<double>(columns), 0.0));
+  const double c = u * columns;
+  // Just below 1, u * columns can round up to columns; nextafter only then (it is a call).
+  return c < columns ? c : std::nextafter(static_cast<double>(columns), 0.0);
 }
 
 int SensorModel::columnOfAzimuth(double azimuth) const {
@@ -111,13 +113,25 @@ int SensorModel::columnOfAzimuth(double azimuth) const {
 }
 
 int SensorModel::nearestRing(double elevation) const {
-  // Elevations decrease with the ring index.
-  const auto it = std::lower_bound(elevation_rad.begin(), elevation_rad.end(), elevation,
-                                   [](double a, double b) { return a > b; });
-  if (it == elevation_rad.begin()) return 0;
-  if (it == elevation_rad.end()) return rings - 1;
-  const int hi = static_cast<int>(it - elevation_rad.begin());
-  return (elevation_rad[hi - 1] - elevation < elevation - elevation_rad[hi]) ? hi - 1 : hi;
+  // Elevations decrease with the ring index. `hi` is the first ring at or below `elevation`
+  // (what a binary search finds), walked to from where evenly spaced rings would put it: a step
+  // or two for real sensors, whose spacing is nearly even, instead of a search on every point.
+  const int n = static_cast<int>(elevation_rad.size());
+  if (n == 0 || std::isnan(elevation)) return 0;
+  const double top = elevation_rad.front(), bottom = elevation_rad.back();
+  int hi = 0;
+  if (n > 1 && top > bottom) {
+    const double guess = std::ceil((top - elevation) / (top - bottom) * (n - 1));
+    hi = static_cast<int>(std::clamp(guess, 0.0, static_cast<double>(n)));
+  }
+  while (hi > 0 && elevation_rad[static_cast<std::size_t>(hi - 1)] <= elevation) --hi;
+  while (hi < n && elevation_rad[static_cast<std::size_t>(hi)] > elevation) ++hi;
+  if (hi == 0) return 0;
+  if (hi == n) return rings - 1;
+  return (elevation_rad[static_cast<std::size_t>(hi - 1)] - elevation <
+          elevation - elevation_rad[static_cast<std::size_t>(hi)])
+             ? hi - 1
+             : hi;
 }
 
 int SensorModel::pixelOf(const Eigen::Vector3f& p) const {

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -58,6 +60,42 @@ TEST(SensorModel, ColumnsRunClockwiseFromTheBackAndInvertAzimuth) {
     EXPECT_EQ(s.nearestRing(s.elevation_rad[static_cast<std::size_t>(r)] + 1e-4), r);
   EXPECT_EQ(s.nearestRing(1.0), 0);
   EXPECT_EQ(s.nearestRing(-1.0), 63);
+}
+
+/// The ring nearest to `elevation` by a binary search over the elevations (top first).
+int nearestRingBySearch(const SensorModel& s, double elevation) {
+  const auto it = std::lower_bound(s.elevation_rad.begin(), s.elevation_rad.end(), elevation,
+                                   [](double a, double b) { return a > b; });
+  if (it == s.elevation_rad.begin()) return 0;
+  if (it == s.elevation_rad.end()) return s.rings - 1;
+  const auto hi = static_cast<std::size_t>(it - s.elevation_rad.begin());
+  return static_cast<int>(
+      s.elevation_rad[hi - 1] - elevation < elevation - s.elevation_rad[hi] ? hi - 1 : hi);
+}
+
+TEST(SensorModel, TheNearestRingIsTheOneABinarySearchFindsForEvenAndUnevenBeams) {
+  // A sensor whose beams bunch near the horizon, as KITTI's HDL-64 and real elevation tables do.
+  SensorModel uneven = SensorModel::hdl_64();
+  for (std::size_t r = 0; r < uneven.elevation_rad.size(); ++r) {
+    const double t = static_cast<double>(r) / (uneven.elevation_rad.size() - 1);
+    uneven.elevation_rad[r] = (3.0 - 27.0 * t * t * t) * M_PI / 180.0;
+  }
+  std::mt19937 rng(5);
+  for (const SensorModel* s :
+       {&SensorModel::os1_64(), &SensorModel::hdl_64(), static_cast<const SensorModel*>(&uneven)}) {
+    const double top = s->elevation_rad.front(), bottom = s->elevation_rad.back();
+    std::uniform_real_distribution<double> elevation(bottom - 0.2, top + 0.2);
+    for (int k = 0; k < 20000; ++k) {
+      const double e = elevation(rng);
+      ASSERT_EQ(s->nearestRing(e), nearestRingBySearch(*s, e)) << s->name << " at " << e;
+    }
+    for (std::size_t r = 0; r + 1 < s->elevation_rad.size(); ++r) {  // on and between the beams
+      const double on = s->elevation_rad[r], mid = 0.5 * (on + s->elevation_rad[r + 1]);
+      EXPECT_EQ(s->nearestRing(on), static_cast<int>(r)) << s->name;
+      EXPECT_EQ(s->nearestRing(mid), nearestRingBySearch(*s, mid)) << s->name;
+    }
+  }
+  EXPECT_EQ(SensorModel::os1_64().nearestRing(std::nan("")), 0);
 }
 
 TEST(SensorModel, APointFallsInThePixelOfTheBeamThatMeasuredIt) {
