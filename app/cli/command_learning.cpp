@@ -216,9 +216,9 @@ void addInferCommand(CLI::App& app) {
                   "(never)")
       ->capture_default_str();
   cmd->add_flag("--temporal-fusion,!--no-temporal-fusion", opt->inference.temporal_fusion,
-                "Fuse each point's moving probability with its place's in the scans before, a "
-                "Bayes filter along the sequence's poses (on where the sequence has poses; "
-                "--no-temporal-fusion: each scan on its own)");
+                "Fuse each point's moving probability with its place's in the scans before and "
+                "after, a Bayes filter along the sequence's poses (on where the sequence has "
+                "poses; --no-temporal-fusion: each scan on its own)");
   cmd->add_flag("!--fuse-forward-only", opt->inference.fuse_both_directions,
                 "Fuse with the scans before only, as a sensor running live would (default: "
                 "also with the scans after, a second pass from the last scan back)");
