@@ -22,30 +22,49 @@ namespace {
 /// The pass backwards of a fusion in both directions over the set `report` made, fused forwards:
 /// from the last scan back, fuses the network's `own` probabilities with the scans after each and
 /// combines that with what the pass forwards stored. Counts the moving points; returns the
-/// seconds it took, reading and storing left out.
+/// seconds it took, reading and storing left out. The set's parameters (`params`, as created)
+/// say how many of its last scans were fused backwards, also where it is cancelled or fails
+/// halfway; a process killed in it leaves them saying none.
 double fuseBackwards(store::Project& project, InferenceReport& report, const Sequence& sequence,
-                     std::vector<std::vector<std::uint8_t>> own, const jobs::JobContext& context) {
+                     std::vector<std::vector<std::uint8_t>> own, nlohmann::json params,
+                     const jobs::JobContext& context) {
   learning::TemporalFusion backwards(sequence.sensor());
+  const auto record = [&](std::size_t fused) {
+    params["fused_both_directions"] = fused == sequence.size();
+    params["scans_fused_backwards"] = fused;
+    project.updateLabelSetParams(report.label_set_id, params.dump());
+  };
   double seconds = 0.0;
-  for (std::size_t i = sequence.size(); i-- > 0;) {
-    context.throwIfCancelled();
-    Scan scan = sequence.readScan(i);
-    auto forward = project.loadFlags(report.label_set_id, i);
-    auto labels = project.loadLabels(report.label_set_id, i);
-    if (!forward || !labels) fail("inference: scan " + std::to_string(i) + " was not stored");
-    const auto start = std::chrono::steady_clock::now();
-    deskew(scan, sequence.trajectory());
-    std::vector<std::uint8_t> backward = own[i];
-    Labels backward_labels = *labels;
-    backwards.fuse(scan, backward, backward_labels, report.moving_threshold);
-    backwards.combineDirections(*forward, own[i], *labels, report.moving_threshold);
-    own[i] = {};  // done with
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const Label l : *labels) report.moving_points += label::isMoving(l) ? 1 : 0;
-    project.storeLabels(report.label_set_id, i, *labels);
-    project.storeFlags(report.label_set_id, i, *forward);
-    context.report("fuse backwards", sequence.size() - i, sequence.size());
+  std::size_t fused = 0;
+  try {
+    for (std::size_t i = sequence.size(); i-- > 0;) {
+      context.throwIfCancelled();
+      Scan scan = sequence.readScan(i);
+      auto forward = project.loadFlags(report.label_set_id, i);
+      auto labels = project.loadLabels(report.label_set_id, i);
+      if (!forward || !labels) fail("inference: scan " + std::to_string(i) + " was not stored");
+      const auto start = std::chrono::steady_clock::now();
+      deskew(scan, sequence.trajectory());
+      std::vector<std::uint8_t> backward = own[i];
+      Labels backward_labels = *labels;
+      backwards.fuse(scan, backward, backward_labels, report.moving_threshold);
+      backwards.combineDirections(*forward, own[i], *labels, report.moving_threshold);
+      own[i] = {};  // done with
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      for (const Label l : *labels) report.moving_points += label::isMoving(l) ? 1 : 0;
+      project.storeLabels(report.label_set_id, i, *labels);
+      project.storeFlags(report.label_set_id, i, *forward);
+      ++fused;
+      context.report("fuse backwards", fused, sequence.size());
+    }
+  } catch (...) {
+    try {
+      record(fused);
+    } catch (const std::exception&) {  // what stopped the pass is what the caller needs to hear
+    }
+    throw;
   }
+  record(fused);
   return seconds;
 }
 
@@ -88,7 +107,8 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                                  {"refine_poses", options.refine_poses},
                                  {"poses_refined", report.poses_refined},
                                  {"temporal_fusion", report.temporally_fused},
-                                 {"fused_both_directions", report.fused_both_directions}};
+                                 // Until the pass backwards has gone through every scan.
+                                 {"fused_both_directions", false}};
   report.label_set_id = project.createLabelSet(
       sequence_id, store::LabelSetKind::Model, project.uniqueSetName(sequence_id, "3D-MiniNet"),
       author, params.dump(), std::nullopt, report.model_id);
@@ -124,7 +144,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
     context.report("infer", i + 1, sequence.size());
   }
   if (report.fused_both_directions)
-    seconds += fuseBackwards(project, report, sequence, std::move(own), context);
+    seconds += fuseBackwards(project, report, sequence, std::move(own), params, context);
   report.network_seconds_per_scan =
       report.scans ? seconds / static_cast<double>(report.scans) : 0.0;
   return report;

@@ -1,7 +1,10 @@
 // Inference over a sequence in the project: fused in both directions, the pass forwards stores
 // each scan as it goes, so a job cancelled in the pass backwards leaves every scan labelled (the
-// scans it had not reached as fused forwards), and nothing is lost.
+// scans it had not reached as fused forwards), and nothing is lost; the set's parameters say how
+// far the pass backwards came.
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
 #include "core/learning/starter_model.hpp"
@@ -40,8 +43,15 @@ TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
   EXPECT_THROW(inferSequence(project, id, *sequence, model, InferenceOptions{}, "t", context),
                Cancelled);
   std::int64_t cancelled_set = 0;
-  for (const auto& s : project.labelSets(id)) cancelled_set = std::max(cancelled_set, s.id);
+  nlohmann::json cancelled_params;
+  for (const auto& s : project.labelSets(id))
+    if (s.id > cancelled_set) {
+      cancelled_set = s.id;
+      cancelled_params = nlohmann::json::parse(s.params);
+    }
   ASSERT_GT(cancelled_set, forwards.label_set_id);
+  EXPECT_FALSE(cancelled_params.at("fused_both_directions").get<bool>());
+  EXPECT_EQ(cancelled_params.at("scans_fused_backwards").get<std::size_t>(), 2U);
   for (std::size_t i = 0; i < config.scans; ++i) {
     const auto labels = project.loadLabels(cancelled_set, i);
     const auto probability = project.loadFlags(cancelled_set, i);
@@ -53,6 +63,29 @@ TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
       EXPECT_EQ(*probability, *project.loadFlags(forwards.label_set_id, i)) << "scan " << i;
     }
   }
+}
+
+TEST(InferSequence, ASetFusedInBothDirectionsThroughoutSaysSo) {
+  test::TempDir tmp;
+  sim::SimulationConfig config;
+  config.scenario = sim::Scenario::Crowd;
+  config.seed = 942;
+  config.scans = 4;
+  const auto simulated = sim::simulateSequence(config, tmp / "crowd");
+  store::Project project((tmp / "p.dlproj").string(), store::Project::Mode::CreateOrOpen);
+  const auto sequence = openSequence(simulated.sequence_path);
+  const std::int64_t id = importSequence(project, *sequence, "crowd", std::nullopt).sequence_id;
+  const std::string model = learning::findStarterModel({}, /*compares_scans=*/true).string();
+
+  const InferenceReport both =
+      inferSequence(project, id, *sequence, model, InferenceOptions{}, "t");
+  ASSERT_TRUE(both.fused_both_directions);
+  nlohmann::json params;
+  for (const auto& s : project.labelSets(id))
+    if (s.id == both.label_set_id) params = nlohmann::json::parse(s.params);
+  ASSERT_TRUE(params.is_object());
+  EXPECT_TRUE(params.at("fused_both_directions").get<bool>());
+  EXPECT_EQ(params.at("scans_fused_backwards").get<std::size_t>(), config.scans);
 }
 
 }  // namespace
