@@ -1051,6 +1051,18 @@
         <source>%1 scans</source>
         <translation>%1 Scans</translation>
     </message>
+    <message>
+        <source>Recall by distance</source>
+        <translation>Trefferquote nach Entfernung</translation>
+    </message>
+    <message>
+        <source>Recall of the points in each band of distance from the sensor: whether what the labels miss lies near the sensor or far from it</source>
+        <translation>Trefferquote der Punkte in jedem Entfernungsband vom Sensor: ob das, was die Labels verfehlen, nahe am Sensor oder weit entfernt liegt</translation>
+    </message>
+    <message>
+        <source>%1-%2 m %3</source>
+        <translation>%1–%2 m %3</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::PointCloudView</name>

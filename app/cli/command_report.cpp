@@ -78,6 +78,7 @@ void addReportCommand(CLI::App& app) {
              {"truth_set_id", r.truth_set_id},
              {"mean_iou", r.mean_iou ? nlohmann::json(*r.mean_iou) : nlohmann::json()},
              {"pooled_iou", r.pooled_iou ? nlohmann::json(*r.pooled_iou) : nlohmann::json()},
+             {"pooled_by_range", evaluation::toJson(r.pooled_by_range)},
              {"accepted", r.accepted},
              {"rejected", r.rejected},
              {"in_review", r.in_review},

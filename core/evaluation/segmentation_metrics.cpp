@@ -128,6 +128,21 @@ EvalOptions protocolOptions(const nlohmann::json& protocol) {
   return o;
 }
 
+nlohmann::json toJson(const std::vector<RangeBandConfusion>& bands) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [band, c] : bands)
+    out.push_back({{"from_m", band.from_m},
+                   {"to_m", band.to_m},
+                   {"iou", c.iou()},
+                   {"precision", c.precision()},
+                   {"recall", c.recall()},
+                   {"tp", c.tp},
+                   {"fp", c.fp},
+                   {"fn", c.fn},
+                   {"tn", c.tn}});
+  return out;
+}
+
 nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool per_scan) {
   nlohmann::json j = {
       {"protocol", protocolJson(options)},
@@ -146,19 +161,7 @@ nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool
       {"unlabeled_predictions", m.unlabeled_predictions},
       {"unlabeled_moving", m.unlabeled_moving},
       {"slow_moving_left_out", m.slow_moving}};
-  nlohmann::json by_range = nlohmann::json::array();
-  for (const auto& [band, c] : m.pooled_by_range) {
-    by_range.push_back({{"from_m", band.from_m},
-                        {"to_m", band.to_m},
-                        {"iou", c.iou()},
-                        {"precision", c.precision()},
-                        {"recall", c.recall()},
-                        {"tp", c.tp},
-                        {"fp", c.fp},
-                        {"fn", c.fn},
-                        {"tn", c.tn}});
-  }
-  j["pooled_by_range"] = by_range;
+  j["pooled_by_range"] = toJson(m.pooled_by_range);
   if (per_scan) {
     nlohmann::json scans = nlohmann::json::array();
     for (const auto& s : m.scans)

@@ -105,6 +105,8 @@ ScanMetrics evaluateScan(const Scan& scan, const Labels& predicted, const Labels
 
 SequenceMetrics summarize(std::vector<ScanMetrics> scans);
 
+/// Each band's counts and IoU, precision and recall (`pooled_by_range` of eval's report).
+nlohmann::json toJson(const std::vector<RangeBandConfusion>& bands);
 nlohmann::json toJson(const SequenceMetrics& m, const EvalOptions& options, bool per_scan = true);
 /// The protocol as stored beside metrics, and back (missing fields keep their defaults).
 nlohmann::json protocolJson(const EvalOptions& options);

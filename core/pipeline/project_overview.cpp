@@ -40,7 +40,23 @@ std::string markdownCell(const std::string& s) {
   return out;
 }
 
+std::string metres(double m) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", m);
+  return buffer;
+}
+
 }  // namespace
+
+std::string recallByRange(const std::vector<evaluation::RangeBandConfusion>& bands,
+                          const char* sep) {
+  std::string out;
+  for (const auto& [band, counts] : bands) {
+    if (!out.empty()) out += sep;
+    out += metres(band.from_m) + "-" + metres(band.to_m) + " m " + number(counts.recall());
+  }
+  return out;
+}
 
 std::vector<OverviewRow> projectOverview(store::Project& project) {
   std::vector<OverviewRow> rows;
@@ -76,6 +92,7 @@ std::vector<OverviewRow> projectOverview(store::Project& project) {
         }
         if (!row.iou_per_scan.empty())
           row.mean_iou = sum / static_cast<double>(row.iou_per_scan.size());
+        row.pooled_by_range = project.pooledByRange(set.id, truth.id);
         break;
       }
       for (std::size_t i = 0; i < sequence.scans; ++i) {
@@ -108,14 +125,16 @@ std::vector<OverviewRow> projectOverview(store::Project& project) {
 std::string overviewMarkdown(const std::vector<OverviewRow>& rows, std::size_t scans_listed) {
   std::ostringstream out;
   out << "| sequence | scans | label set | kind | mean IoU | pooled IoU | precision | recall | "
-         "accepted | rejected | in review | to do | to look at (worst first) |\n"
-      << "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+         "recall by distance | accepted | rejected | in review | to do | to look at (worst "
+         "first) |\n"
+      << "|---|---:|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|\n";
   for (const auto& r : rows)
     out << "| " << markdownCell(r.sequence) << " | " << r.scans << " | "
         << markdownCell(std::to_string(r.set_id) + ": " + r.set_name) << " | " << r.set_kind
         << " | " << number(r.mean_iou) << " | " << number(r.pooled_iou) << " | "
-        << number(r.pooled_precision) << " | " << number(r.pooled_recall) << " | " << r.accepted
-        << " | " << r.rejected << " | " << r.in_review << " | " << r.to_do << " | "
+        << number(r.pooled_precision) << " | " << number(r.pooled_recall) << " | "
+        << recallByRange(r.pooled_by_range, ", ") << " | " << r.accepted << " | " << r.rejected
+        << " | " << r.in_review << " | " << r.to_do << " | "
         << scanList(r.to_look_at, scans_listed, ", ") << " |\n";
   return out.str();
 }
@@ -123,14 +142,16 @@ std::string overviewMarkdown(const std::vector<OverviewRow>& rows, std::size_t s
 std::string overviewCsv(const std::vector<OverviewRow>& rows) {
   std::ostringstream out;
   out << "sequence_id,sequence,scans,set_id,set_name,kind,truth_set_id,mean_iou,pooled_iou,"
-         "pooled_precision,pooled_recall,accepted,rejected,in_review,to_do,to_look_at\n";
+         "pooled_precision,pooled_recall,accepted,rejected,in_review,to_do,to_look_at,"
+         "recall_by_range\n";
   for (const auto& r : rows)
     out << r.sequence_id << ',' << csvField(r.sequence) << ',' << r.scans << ',' << r.set_id << ','
         << csvField(r.set_name) << ',' << r.set_kind << ',' << r.truth_set_id << ','
         << number(r.mean_iou) << ',' << number(r.pooled_iou) << ',' << number(r.pooled_precision)
         << ',' << number(r.pooled_recall) << ',' << r.accepted << ',' << r.rejected << ','
         << r.in_review << ',' << r.to_do << ','
-        << csvField(scanList(r.to_look_at, r.to_look_at.size(), " ")) << '\n';
+        << csvField(scanList(r.to_look_at, r.to_look_at.size(), " ")) << ','
+        << csvField(recallByRange(r.pooled_by_range, "; ")) << '\n';
   return out.str();
 }
 

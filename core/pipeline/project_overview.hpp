@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/evaluation/segmentation_metrics.hpp"
+
 namespace dynalabel::store {
 class Project;
 }
@@ -23,6 +25,8 @@ struct OverviewRow {
   std::int64_t truth_set_id = 0;  ///< 0: no metrics against a ground truth stored
   std::optional<double> mean_iou, pooled_iou, pooled_precision, pooled_recall;
   std::vector<std::pair<std::size_t, double>> iou_per_scan;
+  /// Counts by distance from the sensor (empty where the metrics were stored without them).
+  std::vector<evaluation::RangeBandConfusion> pooled_by_range;
   /// Reviews are per sequence: the same counts on every row of a sequence.
   std::size_t accepted = 0, rejected = 0, in_review = 0, to_do = 0;
   /// Scans not accepted yet, worst IoU first (every scan not accepted when there are no metrics).
@@ -31,6 +35,10 @@ struct OverviewRow {
 
 /// One row per label set that is not a ground truth, sequence by sequence.
 std::vector<OverviewRow> projectOverview(store::Project& project);
+
+/// Each band's recall, "0.5-5 m 0.480" (one decimal where the bound needs it), joined by `sep`.
+std::string recallByRange(const std::vector<evaluation::RangeBandConfusion>& bands,
+                          const char* sep);
 
 /// The table as Markdown (for papers and issue threads) and as CSV (for spreadsheets); at most
 /// `scans_listed` scans to look at per row.

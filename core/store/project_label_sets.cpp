@@ -68,6 +68,11 @@ std::int64_t Project::createManualSet(std::int64_t parent, const std::string& au
                  "fn, protocol, time) SELECT ?1, truth_set, scan, iou, precision, recall, tp, fp, "
                  "fn, protocol, time FROM metrics WHERE pred_set = ?2");
   copy.bind(1, id).bind(2, parent).run();
+  Statement copy_bands(db_,
+                       "INSERT INTO metric_bands(pred_set, truth_set, scan, from_m, to_m, tp, fp, "
+                       "fn, tn) SELECT ?1, truth_set, scan, from_m, to_m, tp, fp, fn, tn FROM "
+                       "metric_bands WHERE pred_set = ?2");
+  copy_bands.bind(1, id).bind(2, parent).run();
   t.commit();
   return id;
 }

@@ -22,6 +22,25 @@ void insertMetric(Statement& q, std::int64_t pred_set, std::int64_t truth_set,
   q.reset();
 }
 
+constexpr const char* kInsertBand =
+    "INSERT INTO metric_bands(pred_set, truth_set, scan, from_m, to_m, tp, fp, fn, tn) "
+    "VALUES (?,?,?,?,?,?,?,?,?)";
+
+/// The rows of `metric_bands` of one scan through a prepared kInsertBand.
+void insertBands(Statement& q, std::int64_t pred_set, std::int64_t truth_set,
+                 const evaluation::ScanMetrics& s) {
+  for (const auto& [band, c] : s.by_range) {
+    q.bind(1, pred_set).bind(2, truth_set).bind(3, static_cast<std::int64_t>(s.scan));
+    q.bind(4, band.from_m).bind(5, band.to_m);
+    q.bind(6, static_cast<std::int64_t>(c.tp))
+        .bind(7, static_cast<std::int64_t>(c.fp))
+        .bind(8, static_cast<std::int64_t>(c.fn))
+        .bind(9, static_cast<std::int64_t>(c.tn))
+        .run();
+    q.reset();
+  }
+}
+
 }  // namespace
 
 void Project::setReview(std::int64_t sequence_id, std::size_t scan, ReviewStatus status,
@@ -69,14 +88,39 @@ void Project::storeMetrics(std::int64_t pred_set, std::int64_t truth_set,
   requireSet(pred_set);
   requireSet(truth_set);
   Transaction t(db_);
-  Statement clear(db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ?");
-  clear.bind(1, pred_set).bind(2, truth_set).run();
+  for (const char* table : {"metrics", "metric_bands"}) {
+    Statement clear(db_,
+                    std::string("DELETE FROM ") + table + " WHERE pred_set = ? AND truth_set = ?");
+    clear.bind(1, pred_set).bind(2, truth_set).run();
+  }
   Statement q(db_, kInsertMetric);
-  for (const auto& s : m.scans)
+  Statement bands(db_, kInsertBand);
+  for (const auto& s : m.scans) {
     insertMetric(q, pred_set, truth_set, static_cast<std::int64_t>(s.scan), s.confusion,
                  protocol_json);
+    insertBands(bands, pred_set, truth_set, s);
+  }
   insertMetric(q, pred_set, truth_set, std::nullopt, m.pooled, protocol_json);
   t.commit();
+}
+
+std::vector<evaluation::RangeBandConfusion> Project::pooledByRange(std::int64_t pred_set,
+                                                                   std::int64_t truth_set) {
+  std::vector<evaluation::RangeBandConfusion> out;
+  Statement q(db_,
+              "SELECT from_m, MAX(to_m), SUM(tp), SUM(fp), SUM(fn), SUM(tn) FROM metric_bands "
+              "WHERE pred_set = ? AND truth_set = ? GROUP BY from_m ORDER BY from_m");
+  q.bind(1, pred_set).bind(2, truth_set);
+  while (q.step()) {
+    evaluation::RangeBandConfusion b;
+    b.band = {q.real(0), q.real(1)};
+    b.confusion.tp = static_cast<std::uint64_t>(q.int64(2));
+    b.confusion.fp = static_cast<std::uint64_t>(q.int64(3));
+    b.confusion.fn = static_cast<std::uint64_t>(q.int64(4));
+    b.confusion.tn = static_cast<std::uint64_t>(q.int64(5));
+    out.push_back(b);
+  }
+  return out;
 }
 
 std::vector<MetricRecord> Project::metrics(std::int64_t pred_set, std::int64_t truth_set) {
@@ -121,12 +165,18 @@ void Project::updateScanMetrics(std::int64_t pred_set, std::int64_t truth_set,
   const std::string protocol = metricProtocol(pred_set, truth_set).value_or("{}");
   Transaction t(db_);
   Statement clear(db_, "DELETE FROM metrics WHERE pred_set = ? AND truth_set = ? AND scan = ?");
+  Statement clear_bands(
+      db_, "DELETE FROM metric_bands WHERE pred_set = ? AND truth_set = ? AND scan = ?");
   Statement insert(db_, kInsertMetric);
+  Statement insert_bands(db_, kInsertBand);
   for (const auto& s : scans) {
-    clear.bind(1, pred_set).bind(2, truth_set).bind(3, s.scan).run();
-    clear.reset();
+    for (Statement* c : {&clear, &clear_bands}) {
+      c->bind(1, pred_set).bind(2, truth_set).bind(3, s.scan).run();
+      c->reset();
+    }
     insertMetric(insert, pred_set, truth_set, static_cast<std::int64_t>(s.scan), s.confusion,
                  protocol);
+    insertBands(insert_bands, pred_set, truth_set, s);
   }
   // The pooled summary is the sum of every scan's counts.
   Statement sum(db_,

@@ -134,6 +134,19 @@ CREATE TABLE track_points (
 );
 )sql";
 
+// Version 4 keeps the metrics' counts by distance from the sensor (the evaluation's range bands)
+// for every scan, so the review shows where an evaluated set misses without evaluating again.
+constexpr const char* kMigrate3To4 = R"sql(
+CREATE TABLE metric_bands (
+  pred_set INTEGER NOT NULL REFERENCES label_sets(id) ON DELETE CASCADE,
+  truth_set INTEGER NOT NULL REFERENCES label_sets(id) ON DELETE CASCADE,
+  scan INTEGER NOT NULL,
+  from_m REAL NOT NULL, to_m REAL NOT NULL,
+  tp INTEGER NOT NULL, fp INTEGER NOT NULL, fn INTEGER NOT NULL, tn INTEGER NOT NULL,
+  PRIMARY KEY (pred_set, truth_set, scan, from_m)
+);
+)sql";
+
 }  // namespace
 
 const char* schemaVersion1() {
@@ -171,6 +184,10 @@ void migrate(Database& db) {
   if (version == 2) {
     db.exec(kMigrate2To3);
     version = 3;
+  }
+  if (version == 3) {
+    db.exec(kMigrate3To4);
+    version = 4;
   }
   db.exec("PRAGMA user_version = " + std::to_string(version));
   t.commit();

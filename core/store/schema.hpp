@@ -6,7 +6,7 @@ namespace dynalabel::store {
 
 class Database;
 
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 /// The schema of version 1 (kept so tests can build an old project and migrate it).
 const char* schemaVersion1();

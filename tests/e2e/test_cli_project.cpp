@@ -100,6 +100,14 @@ TEST_F(ProjectWorkflow, ReportTablesEverySetWithItsReviewAndPlotsIouPerScan) {
       worst_scan = s["scan"].get<std::size_t>();
     }
   EXPECT_EQ(look.front(), worst_scan);
+  // The counts by distance the evaluation stored, as eval reported them.
+  ASSERT_EQ(hall["pooled_by_range"].size(), eval["pooled_by_range"].size());
+  ASSERT_FALSE(hall["pooled_by_range"].empty());
+  for (std::size_t k = 0; k < eval["pooled_by_range"].size(); ++k)
+    for (const char* field : {"from_m", "to_m", "tp", "fp", "fn", "tn", "recall"})
+      EXPECT_EQ(hall["pooled_by_range"][k][field], eval["pooled_by_range"][k][field])
+          << field << " of band " << k;
+  EXPECT_TRUE(plaza["pooled_by_range"].empty());
   EXPECT_TRUE(plaza["mean_iou"].is_null());  // never evaluated
   EXPECT_EQ(plaza["to_look_at"].size(), 10u);
   // The same table as Markdown and CSV, one plot for the evaluated set.
@@ -108,9 +116,15 @@ TEST_F(ProjectWorkflow, ReportTablesEverySetWithItsReviewAndPlotsIouPerScan) {
   std::snprintf(mean, sizeof mean, "%.3f", eval["mean_iou"].get<double>());
   EXPECT_NE(md.find("| hall | 12 | " + std::to_string(auto_hall_) + ": "), std::string::npos) << md;
   EXPECT_NE(md.find(mean), std::string::npos) << md;
+  char near[32];
+  std::snprintf(near, sizeof near, "0.5-5 m %.3f",
+                eval["pooled_by_range"][0]["recall"].get<double>());
+  EXPECT_NE(md.find(near), std::string::npos) << md;
   const std::string csv = readTextFile(out + "/overview.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(csv.find(",hall,12," + std::to_string(auto_hall_) + ","), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",recall_by_range\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(near), std::string::npos) << csv;
   const std::string png =
       readTextFile(out + "/iou_sequence1_set" + std::to_string(auto_hall_) + ".png");
   ASSERT_GT(png.size(), 2000u);

@@ -412,13 +412,20 @@ class AnnotatorLoopTest : public QObject {
     for (int row = 0; row < overview->rows(); ++row)
       if (overview->cell(row, 1).startsWith(QString("%1:").arg(manual))) manual_row = row;
     QVERIFY(manual_row >= 0);
-    QCOMPARE(overview->cell(manual_row, 6), QString("1"));  // scan 2 accepted
+    QCOMPARE(overview->cell(manual_row, 7), QString("1"));  // scan 2 accepted
     const auto stored = project().metrics(manual, truth_set_);
     QCOMPARE(overview->cell(manual_row, 3), QString::number(stored.back().iou, 'f', 3));
+    // Recall by distance, from the counts the evaluation stored with the metrics.
+    const auto bands = project().pooledByRange(manual, truth_set_);
+    QVERIFY(!bands.empty());
+    QVERIFY2(overview->cell(manual_row, 6)
+                 .startsWith(QString("0.5-5 m %1").arg(bands[0].confusion.recall(), 0, 'f', 2)),
+             qPrintable(overview->cell(manual_row, 6)));
+    QCOMPARE(overview->cell(manual_row, 6).count(" m "), static_cast<int>(bands.size()));
     window_->session().setShownSet(auto_set_);
     overview->openRow(manual_row);
     QCOMPARE(window_->session().shownSet(), manual);
-    const QString first = overview->cell(manual_row, 9).section(',', 0, 0);
+    const QString first = overview->cell(manual_row, 10).section(',', 0, 0);
     QCOMPARE(window_->session().currentScan(), static_cast<std::size_t>(first.toULongLong()));
   }
 

@@ -201,6 +201,45 @@ TEST(Project, AManualCopyStartsWithItsParentsMetricsAndEditedScansAreRecounted) 
   EXPECT_DOUBLE_EQ(p.metrics(a, truth)[1].iou, 0.25);  // the parent keeps its own
 }
 
+TEST(Project, MetricsKeepTheirCountsByDistanceThroughCopiesAndEdits) {
+  Fixture f;
+  Project p(f.project_path, Project::Mode::CreateOrOpen);
+  const auto seq = p.addSequence(*f.sequence, "");
+  const auto a = p.createLabelSet(seq, LabelSetKind::Auto, "auto", "", "{}");
+  const auto truth = p.createLabelSet(seq, LabelSetKind::GroundTruth, "truth", "", "{}");
+  const evaluation::RangeBand near{0.5, 5.0}, far{5.0, 10.0};
+  evaluation::ScanMetrics s0, s1;
+  s0.scan = 0;
+  s0.by_range = {{near, {3, 0, 1, 5}}, {far, {0, 1, 2, 5}}};
+  s1.scan = 1;
+  s1.by_range = {{near, {2, 0, 0, 5}}, {far, {1, 0, 3, 5}}};
+  p.storeMetrics(a, truth, evaluation::summarize({s0, s1}), "{}");
+  auto bands = p.pooledByRange(a, truth);
+  ASSERT_EQ(bands.size(), 2u);
+  EXPECT_DOUBLE_EQ(bands[0].band.from_m, 0.5);
+  EXPECT_DOUBLE_EQ(bands[0].band.to_m, 5.0);
+  EXPECT_EQ(bands[0].confusion.tp, 5u);
+  EXPECT_EQ(bands[0].confusion.fn, 1u);
+  EXPECT_DOUBLE_EQ(bands[1].confusion.recall(), 1.0 / 6.0);
+  EXPECT_TRUE(p.pooledByRange(a, a).empty());  // no metrics against itself
+  // A manual copy starts with them; an edit of scan 1 recounts its bands only.
+  const auto manual = p.createManualSet(a, "ann");
+  EXPECT_EQ(p.pooledByRange(manual, truth)[1].confusion.fn, 5u);
+  s1.by_range = {{near, {2, 0, 0, 5}}, {far, {4, 0, 0, 5}}};
+  p.updateScanMetrics(manual, truth, {s1});
+  bands = p.pooledByRange(manual, truth);
+  ASSERT_EQ(bands.size(), 2u);
+  EXPECT_EQ(bands[1].confusion.tp, 4u);
+  EXPECT_EQ(bands[1].confusion.fn, 2u);
+  EXPECT_EQ(bands[0].confusion.tp, 5u);
+  EXPECT_EQ(p.pooledByRange(a, truth)[1].confusion.tp, 1u);  // the parent keeps its own
+  // Evaluated again, the pair's bands are those of the new evaluation only.
+  p.storeMetrics(manual, truth, evaluation::summarize({s0}), "{}");
+  EXPECT_EQ(p.pooledByRange(manual, truth)[1].confusion.fn, 2u);
+  p.deleteLabelSet(manual);  // they go with their set
+  EXPECT_TRUE(p.pooledByRange(manual, truth).empty());
+}
+
 TEST(Project, AnEditOfSeveralScansIsOneStep) {
   Fixture f;
   Project p(f.project_path, Project::Mode::CreateOrOpen);
@@ -271,6 +310,7 @@ TEST(Project, MigratesAVersionOneProject) {
   EXPECT_NO_THROW(p.createJob("label", "{}"));  // a table version 1 did not have
   EXPECT_NO_THROW(p.storeTracks(1, "[]"));      // ... nor version 2
   EXPECT_EQ(p.loadTracks(1), std::optional<std::string>("[]"));
+  EXPECT_TRUE(p.pooledByRange(1, 1).empty());  // ... nor version 3
   EXPECT_TRUE(p.integrityOk());
 }
 

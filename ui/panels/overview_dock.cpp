@@ -16,6 +16,7 @@ enum Column {
   kPooled,
   kPrecision,
   kRecall,
+  kRecallByRange,
   kAccepted,
   kRejected,
   kToDo,
@@ -31,11 +32,15 @@ QString number(const std::optional<double>& v) {
 OverviewDock::OverviewDock(ProjectSession& session, QWidget* parent)
     : QDockWidget(tr("Project overview"), parent), session_(session) {
   setObjectName("overviewDock");
-  table_ = new QTableWidget(0, 10, this);
+  table_ = new QTableWidget(0, kLook + 1, this);
   table_->setObjectName("overviewTable");
-  table_->setHorizontalHeaderLabels(
-      {tr("Sequence"), tr("Label set"), tr("Mean IoU"), tr("Pooled IoU"), tr("Precision"),
-       tr("Recall"), tr("Accepted"), tr("Rejected"), tr("To do"), tr("To look at")});
+  table_->setHorizontalHeaderLabels({tr("Sequence"), tr("Label set"), tr("Mean IoU"),
+                                     tr("Pooled IoU"), tr("Precision"), tr("Recall"),
+                                     tr("Recall by distance"), tr("Accepted"), tr("Rejected"),
+                                     tr("To do"), tr("To look at")});
+  table_->horizontalHeaderItem(kRecallByRange)
+      ->setToolTip(tr("Recall of the points in each band of distance from the sensor: whether "
+                      "what the labels miss lies near the sensor or far from it"));
   table_->horizontalHeaderItem(kLook)->setToolTip(
       tr("Scans not accepted yet, the worst IoU first"));
   table_->verticalHeader()->hide();
@@ -69,9 +74,19 @@ void OverviewDock::refresh() {
     auto* to_look = new QTableWidgetItem(look.join(", "));
     to_look->setData(Qt::UserRole,
                      r.to_look_at.empty() ? -1 : static_cast<qlonglong>(r.to_look_at.front()));
-    const QString cells[] = {number(r.mean_iou),          number(r.pooled_iou),
-                             number(r.pooled_precision),  number(r.pooled_recall),
-                             QString::number(r.accepted), QString::number(r.rejected),
+    QStringList by_range;
+    for (const auto& [band, counts] : r.pooled_by_range)
+      by_range << tr("%1-%2 m %3")
+                      .arg(band.from_m, 0, 'g', 4)
+                      .arg(band.to_m, 0, 'g', 4)
+                      .arg(counts.recall(), 0, 'f', 2);
+    const QString cells[] = {number(r.mean_iou),
+                             number(r.pooled_iou),
+                             number(r.pooled_precision),
+                             number(r.pooled_recall),
+                             by_range.isEmpty() ? QStringLiteral("–") : by_range.join(", "),
+                             QString::number(r.accepted),
+                             QString::number(r.rejected),
                              QString::number(r.to_do)};
     table_->setItem(row, kSequence, sequence);
     table_->setItem(row, kSet, set);
