@@ -188,8 +188,8 @@ class Project {
   void storeMetrics(std::int64_t pred_set, std::int64_t truth_set,
                     const evaluation::SequenceMetrics& m, const std::string& protocol_json);
   std::vector<MetricRecord> metrics(std::int64_t pred_set, std::int64_t truth_set);
-  /// The pair's counts by distance from the sensor, summed over its scans; empty for metrics
-  /// stored before the project kept them.
+  /// The pair's counts by distance from the sensor, summed over its scans; empty unless every
+  /// scan with metrics has them (metrics stored before the project kept them do not).
   std::vector<evaluation::RangeBandConfusion> pooledByRange(std::int64_t pred_set,
                                                             std::int64_t truth_set);
   /// The protocol (JSON) the metrics of a pair were counted under; nullopt without metrics.

@@ -107,6 +107,14 @@ void Project::storeMetrics(std::int64_t pred_set, std::int64_t truth_set,
 std::vector<evaluation::RangeBandConfusion> Project::pooledByRange(std::int64_t pred_set,
                                                                    std::int64_t truth_set) {
   std::vector<evaluation::RangeBandConfusion> out;
+  // Metrics stored before schema 4 have none; once a few of their scans are recounted after an
+  // edit, those scans alone would not stand for the set.
+  Statement covered(db_,
+                    "SELECT (SELECT COUNT(*) FROM metrics WHERE pred_set = ?1 AND truth_set = ?2 "
+                    "AND scan IS NOT NULL), (SELECT COUNT(DISTINCT scan) FROM metric_bands WHERE "
+                    "pred_set = ?1 AND truth_set = ?2)");
+  covered.bind(1, pred_set).bind(2, truth_set);
+  if (!covered.step() || covered.int64(0) != covered.int64(1)) return out;
   Statement q(db_,
               "SELECT from_m, MAX(to_m), SUM(tp), SUM(fp), SUM(fn), SUM(tn) FROM metric_bands "
               "WHERE pred_set = ? AND truth_set = ? GROUP BY from_m ORDER BY from_m");

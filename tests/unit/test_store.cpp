@@ -238,6 +238,18 @@ TEST(Project, MetricsKeepTheirCountsByDistanceThroughCopiesAndEdits) {
   EXPECT_EQ(p.pooledByRange(manual, truth)[1].confusion.fn, 2u);
   p.deleteLabelSet(manual);  // they go with their set
   EXPECT_TRUE(p.pooledByRange(manual, truth).empty());
+  // Metrics without bands (as stored before schema 4): a recount of one edited scan does not
+  // stand for the others.
+  evaluation::ScanMetrics old0 = s0, old1 = s1;
+  old0.by_range.clear();
+  old1.by_range.clear();
+  const auto b = p.createLabelSet(seq, LabelSetKind::Auto, "older", "", "{}");
+  p.storeMetrics(b, truth, evaluation::summarize({old0, old1}), "{}");
+  EXPECT_TRUE(p.pooledByRange(b, truth).empty());
+  p.updateScanMetrics(b, truth, {s1});
+  EXPECT_TRUE(p.pooledByRange(b, truth).empty());
+  p.updateScanMetrics(b, truth, {s0});
+  EXPECT_EQ(p.pooledByRange(b, truth).size(), 2u);  // every scan recounted
 }
 
 TEST(Project, AnEditOfSeveralScansIsOneStep) {
