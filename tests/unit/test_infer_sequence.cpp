@@ -17,17 +17,34 @@
 namespace dynalabel::pipeline {
 namespace {
 
-TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
+/// A simulated crowd imported into a fresh project, and the comparing starter to run on it.
+struct CrowdProject {
   test::TempDir tmp;
-  sim::SimulationConfig config;
-  config.scenario = sim::Scenario::Crowd;
-  config.seed = 941;
-  config.scans = 6;
-  const auto simulated = sim::simulateSequence(config, tmp / "crowd");
-  store::Project project((tmp / "p.dlproj").string(), store::Project::Mode::CreateOrOpen);
-  const auto sequence = openSequence(simulated.sequence_path);
-  const std::int64_t id = importSequence(project, *sequence, "crowd", std::nullopt).sequence_id;
-  const std::string model = learning::findStarterModel({}, /*compares_scans=*/true).string();
+  std::size_t scans;
+  std::unique_ptr<store::Project> project;
+  std::unique_ptr<Sequence> sequence;
+  std::int64_t id = 0;
+  std::string model = learning::findStarterModel({}, /*compares_scans=*/true).string();
+
+  CrowdProject(std::uint64_t seed, std::size_t scan_count) : scans(scan_count) {
+    sim::SimulationConfig config;
+    config.scenario = sim::Scenario::Crowd;
+    config.seed = seed;
+    config.scans = scan_count;
+    const auto simulated = sim::simulateSequence(config, tmp / "crowd");
+    project = std::make_unique<store::Project>((tmp / "p.dlproj").string(),
+                                               store::Project::Mode::CreateOrOpen);
+    sequence = openSequence(simulated.sequence_path);
+    id = importSequence(*project, *sequence, "crowd", std::nullopt).sequence_id;
+  }
+};
+
+TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
+  CrowdProject crowd(941, 6);
+  store::Project& project = *crowd.project;
+  const Sequence* sequence = crowd.sequence.get();
+  const std::int64_t id = crowd.id;
+  const std::string& model = crowd.model;
 
   InferenceOptions forwards_only;
   forwards_only.fuse_both_directions = false;
@@ -52,13 +69,13 @@ TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
   ASSERT_GT(cancelled_set, forwards.label_set_id);
   EXPECT_FALSE(cancelled_params.at("fused_both_directions").get<bool>());
   EXPECT_EQ(cancelled_params.at("scans_fused_backwards").get<std::size_t>(), 2U);
-  for (std::size_t i = 0; i < config.scans; ++i) {
+  for (std::size_t i = 0; i < crowd.scans; ++i) {
     const auto labels = project.loadLabels(cancelled_set, i);
     const auto probability = project.loadFlags(cancelled_set, i);
     ASSERT_TRUE(labels && probability) << "scan " << i;
     ASSERT_EQ(labels->size(), sequence->readScan(i).size());
     // The last two scans were fused backwards; the scans before them kept their fusion forwards.
-    if (i + 2 < config.scans) {
+    if (i + 2 < crowd.scans) {
       EXPECT_EQ(*labels, *project.loadLabels(forwards.label_set_id, i)) << "scan " << i;
       EXPECT_EQ(*probability, *project.loadFlags(forwards.label_set_id, i)) << "scan " << i;
     }
@@ -66,16 +83,11 @@ TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
 }
 
 TEST(InferSequence, ASetFusedInBothDirectionsThroughoutSaysSo) {
-  test::TempDir tmp;
-  sim::SimulationConfig config;
-  config.scenario = sim::Scenario::Crowd;
-  config.seed = 942;
-  config.scans = 4;
-  const auto simulated = sim::simulateSequence(config, tmp / "crowd");
-  store::Project project((tmp / "p.dlproj").string(), store::Project::Mode::CreateOrOpen);
-  const auto sequence = openSequence(simulated.sequence_path);
-  const std::int64_t id = importSequence(project, *sequence, "crowd", std::nullopt).sequence_id;
-  const std::string model = learning::findStarterModel({}, /*compares_scans=*/true).string();
+  CrowdProject crowd(942, 4);
+  store::Project& project = *crowd.project;
+  const Sequence* sequence = crowd.sequence.get();
+  const std::int64_t id = crowd.id;
+  const std::string& model = crowd.model;
 
   const InferenceReport both =
       inferSequence(project, id, *sequence, model, InferenceOptions{}, "t");
@@ -85,7 +97,7 @@ TEST(InferSequence, ASetFusedInBothDirectionsThroughoutSaysSo) {
     if (s.id == both.label_set_id) params = nlohmann::json::parse(s.params);
   ASSERT_TRUE(params.is_object());
   EXPECT_TRUE(params.at("fused_both_directions").get<bool>());
-  EXPECT_EQ(params.at("scans_fused_backwards").get<std::size_t>(), config.scans);
+  EXPECT_EQ(params.at("scans_fused_backwards").get<std::size_t>(), crowd.scans);
 }
 
 }  // namespace
