@@ -32,10 +32,6 @@
         <translation>Markierungssatz %1: 3D-MiniNet, %2 s pro Scan, Scans entlang ihrer per ICP verfeinerten Posen verglichen</translation>
     </message>
     <message>
-        <source>%1-%2 m %3</source>
-        <translation>%1–%2 m %3</translation>
-    </message>
-    <message>
         <source>mean IoU %1, pooled IoU %2; recall by distance: %3</source>
         <translation>mittlerer IoU %1, gesamter IoU %2; Trefferquote nach Entfernung: %3</translation>
     </message>
@@ -367,6 +363,13 @@
     <message>
         <source>Tracks: standing still is static, even if validated</source>
         <translation>Spuren: Stillstand ist statisch, auch wenn bestätigt</translation>
+    </message>
+</context>
+<context>
+    <name>RecallByDistance</name>
+    <message>
+        <source>%1-%2 m %3</source>
+        <translation>%1–%2 m %3</translation>
     </message>
 </context>
 <context>
@@ -1058,10 +1061,6 @@
     <message>
         <source>Recall of the points in each band of distance from the sensor: whether what the labels miss lies near the sensor or far from it</source>
         <translation>Trefferquote der Punkte in jedem Entfernungsband vom Sensor: ob das, was die Labels verfehlen, nahe am Sensor oder weit entfernt liegt</translation>
-    </message>
-    <message>
-        <source>%1-%2 m %3</source>
-        <translation>%1–%2 m %3</translation>
     </message>
 </context>
 <context>

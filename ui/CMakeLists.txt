@@ -8,6 +8,7 @@ add_library(dynalabel_ui STATIC
   translations.cpp
   label_colors.cpp
   class_names.cpp
+  recall_by_distance.cpp
   session/scan_cache.cpp
   session/project_session.cpp
   session/edit_command.cpp

@@ -12,6 +12,7 @@
 #include "core/scan/sequence.hpp"
 #include "core/store/project.hpp"
 #include "ui/demo.hpp"
+#include "ui/recall_by_distance.hpp"
 
 namespace dynalabel::ui {
 
@@ -35,16 +36,10 @@ JobRunner::Work evaluationJob(const QString& project_path, std::int64_t pred, st
     store::Project project(project_path.toStdString(), store::Project::Mode::Open);
     const auto m = pipeline::evaluateSets(project, pred, truth, options, context);
     // Recall by distance tells an annotator where the labels miss: near the sensor or far off.
-    QStringList by_range;
-    for (const auto& [band, counts] : m.pooled_by_range)
-      by_range << QCoreApplication::translate("Jobs", "%1-%2 m %3")
-                      .arg(band.from_m, 0, 'g', 4)
-                      .arg(band.to_m, 0, 'g', 4)
-                      .arg(counts.recall(), 0, 'f', 2);
     return QCoreApplication::translate("Jobs", "mean IoU %1, pooled IoU %2; recall by distance: %3")
         .arg(m.iou.mean, 0, 'f', 3)
         .arg(m.pooled.iou(), 0, 'f', 3)
-        .arg(by_range.join(QStringLiteral(", ")));
+        .arg(recallByDistance(m.pooled_by_range));
   };
 }
 

@@ -4,6 +4,7 @@
 #include <QTableWidget>
 
 #include "core/pipeline/project_overview.hpp"
+#include "ui/recall_by_distance.hpp"
 #include "ui/session/project_session.hpp"
 
 namespace dynalabel::ui {
@@ -74,17 +75,12 @@ void OverviewDock::refresh() {
     auto* to_look = new QTableWidgetItem(look.join(", "));
     to_look->setData(Qt::UserRole,
                      r.to_look_at.empty() ? -1 : static_cast<qlonglong>(r.to_look_at.front()));
-    QStringList by_range;
-    for (const auto& [band, counts] : r.pooled_by_range)
-      by_range << tr("%1-%2 m %3")
-                      .arg(band.from_m, 0, 'g', 4)
-                      .arg(band.to_m, 0, 'g', 4)
-                      .arg(counts.recall(), 0, 'f', 2);
+    const QString by_range = recallByDistance(r.pooled_by_range);
     const QString cells[] = {number(r.mean_iou),
                              number(r.pooled_iou),
                              number(r.pooled_precision),
                              number(r.pooled_recall),
-                             by_range.isEmpty() ? QStringLiteral("–") : by_range.join(", "),
+                             by_range.isEmpty() ? QStringLiteral("–") : by_range,
                              QString::number(r.accepted),
                              QString::number(r.rejected),
                              QString::number(r.to_do)};
