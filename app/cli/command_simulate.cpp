@@ -43,6 +43,9 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_option("--vehicle-speed", opt->population.vehicle_speed_mps,
                   "Speed of the car carrying the sensor (drive, m/s)")
       ->capture_default_str();
+  cmd->add_option("--walls-beside-path", opt->population.walls_beside_path,
+                  "Walls the sensor walks past 0.7-1.5 m away (square and hall)")
+      ->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print a JSON summary on stdout");
   cmd->callback([opt] {
     auto range = [](const std::string& text, const char* option, double& lo, double& hi) {
@@ -63,6 +66,7 @@ void addSimulateCommand(CLI::App& app) {
     if (opt->population.starter_fraction < 0.0 || opt->population.starter_fraction > 1.0)
       fail("--starters needs a share between 0 and 1");
     if (opt->population.vehicle_speed_mps <= 0.0) fail("--vehicle-speed must be positive");
+    if (opt->population.walls_beside_path < 0) fail("--walls-beside-path needs a count, 0 or more");
     sim::SimulationConfig config;
     config.scenario = sim::parseScenario(opt->scenario);
     config.seed = opt->seed;

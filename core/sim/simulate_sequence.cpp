@@ -98,7 +98,8 @@ SimulationSummary simulateSequence(const SimulationConfig& config, const fs::pat
          {config.population.person_height_min_m, config.population.person_height_max_m}},
         {"starter_fraction", config.population.starter_fraction},
         {"sensor_height_m", config.population.sensor_height_m},
-        {"vehicle_speed_mps", config.population.vehicle_speed_mps}}}};
+        {"vehicle_speed_mps", config.population.vehicle_speed_mps},
+        {"walls_beside_path", config.population.walls_beside_path}}}};
   writeFileAtomically(out / "simulation.json", meta.dump(2) + "\n");
   return summary;
 }

@@ -17,6 +17,9 @@ constexpr double kCarrierClearance_m = 1.0;
 constexpr double kCyclistCarrierClearance_m = 1.5;
 constexpr double kCarrierCheckStep_s = 0.1;
 constexpr double kHallHalfLength_m = 22.0, kHallHalfWidth_m = 13.0;
+/// Walls beside the path (PopulationConfig::walls_beside_path): thickness, and how near the path
+/// may come to one where it bends.
+constexpr double kWallThickness_m = 0.3, kWallPathClearance_m = 0.6;
 
 /// Axis-aligned footprints of the static obstacles, for keeping paths clear of them.
 struct Footprints {
@@ -78,6 +81,7 @@ class TownBuilder {
       addTrees();
       addParkedCars();
     }
+    addWallsBesidePath();
     world_.buildBvh();
     addActors();
   }
@@ -111,6 +115,46 @@ class TownBuilder {
                rng_.uniform(1.0, 2.4), 0.0, rng_.uniform(0.3, 0.6));  // a kiosk or stand
       }
     }
+  }
+
+  /// Walls parallel to the carrier's path, 0.7-1.5 m from it, that the path never comes within
+  /// kWallPathClearance_m of where it bends. Drawn from their own stream, so a scene without
+  /// them is the one it was.
+  void addWallsBesidePath() {
+    Random rng(config_.seed, 6000);
+    const auto at = [&](double t) -> Eigen::Vector2d {
+      return world_.sensor_path.poseAt(t).translation().head<2>();
+    };
+    for (int added = 0, tries = 0; added < pop().walls_beside_path && tries < 200; ++tries) {
+      // Beside where the sequence walks, not elsewhere on the loop.
+      const double t = rng.uniform(0.5, std::max(0.5, config_.duration_s - 0.5));
+      const Eigen::Vector2d here = at(t);
+      const Eigen::Vector2d along = (at(t + 0.5) - at(t - 0.5)).normalized();
+      const Eigen::Vector2d across(-along.y(), along.x());
+      const double side = rng.chance(0.5) ? 1.0 : -1.0;
+      const double gap = rng.uniform(0.7, 1.5), length = rng.uniform(3.0, 8.0);
+      const double height = rng.uniform(2.2, 3.5), rho = rng.uniform(0.3, 0.6);
+      const Eigen::Vector2d centre = here + side * (gap + 0.5 * kWallThickness_m) * across;
+      const double yaw = std::atan2(along.y(), along.x());
+      bool clear = true;
+      for (const auto& w : walkway_)
+        clear = clear && distanceToWall(w, centre, yaw, length) >= kWallPathClearance_m;
+      for (double u = -0.5 * length; clear && u <= 0.5 * length; u += 0.5)
+        clear = !footprints_.blocked(centre + u * along, 0.3);
+      if (!clear) continue;
+      addBox(centre.x(), centre.y(), length, kWallThickness_m, -0.2, height, yaw, rho);
+      ++added;
+    }
+  }
+
+  /// Distance in the ground plane from `p` to a wall of kWallThickness_m centred at `centre`.
+  static double distanceToWall(const Eigen::Vector2d& p, const Eigen::Vector2d& centre, double yaw,
+                               double length) {
+    const Eigen::Vector2d d = p - centre;
+    const double u = std::cos(yaw) * d.x() + std::sin(yaw) * d.y();
+    const double v = -std::sin(yaw) * d.x() + std::cos(yaw) * d.y();
+    return std::hypot(std::max(std::abs(u) - 0.5 * length, 0.0),
+                      std::max(std::abs(v) - 0.5 * kWallThickness_m, 0.0));
   }
 
   bool nearWalkway(const Eigen::Vector2d& p, double clearance) const {

@@ -31,8 +31,8 @@ enum class Scenario { Crowd, Mixed, Static, Hall, Drive };
 Scenario parseScenario(const std::string& name);
 std::string toString(Scenario scenario);
 
-/// Who is in the scene and how they move: the defaults are the town's; other values give the
-/// configurations the labeller was not tuned on.
+/// Who and what is in the scene and how they move: the defaults are the town's; other values give
+/// the configurations the labeller was not tuned on.
 struct PopulationConfig {
   double walker_speed_min_mps = 0.9, walker_speed_max_mps = 1.6;
   double person_height_min_m = 1.55, person_height_max_m = 1.92;
@@ -42,6 +42,9 @@ struct PopulationConfig {
   /// on the car).
   double sensor_height_m = 0.0;
   double vehicle_speed_mps = 10.0;  ///< the car carrying the sensor (drive)
+  /// Walls the person carrying the sensor walks past 0.7-1.5 m away, along its path (a shop
+  /// front, a corridor's side): static surfaces as near as the people who pass (square, hall).
+  int walls_beside_path = 0;
 };
 
 struct TownConfig {

@@ -1,7 +1,12 @@
 // The CLI as users run it: simulate, info, --version, and one-line errors for bad input.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/scan/sequence.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace dynalabel {
@@ -43,6 +48,38 @@ TEST(Cli, StaticScenarioHasNoMovingPoints) {
       {"simulate", "--out", tmp.path().string(), "--scenario", "static", "--scans", "2", "--json"});
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   EXPECT_EQ(nlohmann::json::parse(sim.out)["moving_points"], 0);
+}
+
+// Returns within 2 m of the sensor and within 0.5 m of its height, summed over the scans.
+std::size_t nearReturns(const std::string& path) {
+  const auto sequence = openSequence(path);
+  std::size_t near = 0;
+  for (std::size_t i = 0; i < sequence->size(); ++i) {
+    const auto scan = sequence->readScan(i);
+    for (std::size_t k = 0; k < scan.size(); ++k)
+      near += scan.hasReturn(k) && scan.range(k) < 2.0f && std::abs(scan.xyz[k].z()) < 0.5f;
+  }
+  return near;
+}
+
+TEST(Cli, WallsBesideThePathAreSeenAMetreOrSoFromTheSensor) {
+  test::TempDir tmp;
+  const std::string plain = (tmp.path() / "plain").string(),
+                    walls = (tmp.path() / "walls").string();
+  for (const auto& [out, count] : {std::pair{plain, "0"}, std::pair{walls, "2"}}) {
+    const auto sim = runCli({"simulate", "--out", out, "--scenario", "static", "--scans", "3",
+                             "--seed", "4", "--walls-beside-path", count, "--json"});
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  }
+  // A wall 0.7-1.5 m away, 3-8 m long, fills a wide share of the view at the sensor's height.
+  EXPECT_GT(nearReturns(walls), nearReturns(plain) + 3 * 10000);
+  std::ifstream recorded_file(std::filesystem::path(walls) / "simulation.json");
+  const auto recorded = nlohmann::json::parse(recorded_file);
+  EXPECT_EQ(recorded["population"]["walls_beside_path"], 2);
+  const auto bad =
+      runCli({"simulate", "--out", (tmp.path() / "bad").string(), "--walls-beside-path", "-1"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--walls-beside-path needs a count"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, BadInputExitsNonZeroWithOneLineReason) {

@@ -152,6 +152,38 @@ TEST(Simulator, PopulationKnobsShapeWhoWalksAndHow) {
   EXPECT_NEAR(sensor.z() - world->ground.height(sensor.x(), sensor.y()), 2.3, 0.1);
 }
 
+TEST(Simulator, WallsBesidePathStandNearTheWalkButNeverOnIt) {
+  PopulationConfig walls;
+  walls.walls_beside_path = 3;
+  for (Scenario scenario : {Scenario::Crowd, Scenario::Hall})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const auto plain = buildTown({scenario, seed, 15.0, {}});
+      const auto walled = buildTown({scenario, seed, 15.0, walls});
+      const std::size_t before = plain->static_surfaces.size();
+      ASSERT_EQ(walled->static_surfaces.size(), before + 3) << toString(scenario) << " " << seed;
+      // The rest of the scene is drawn as without them.
+      for (std::size_t k = 0; k < before; ++k)
+        EXPECT_TRUE(bounds(walled->static_surfaces[k].shape)
+                        .lo.isApprox(bounds(plain->static_surfaces[k].shape).lo));
+      for (std::size_t k = before; k < before + 3; ++k) {
+        const Box& wall = std::get<Box>(walled->static_surfaces[k].shape);
+        double closest = 1e9;
+        for (double t = 0.0; t <= 15.0; t += 0.02) {
+          const Eigen::Vector2d d =
+              walled->sensor_path.poseAt(t).translation().head<2>() - wall.center.head<2>();
+          const double u = std::cos(wall.yaw) * d.x() + std::sin(wall.yaw) * d.y();
+          const double v = -std::sin(wall.yaw) * d.x() + std::cos(wall.yaw) * d.y();
+          closest = std::min(closest, std::hypot(std::max(std::abs(u) - wall.half.x(), 0.0),
+                                                 std::max(std::abs(v) - wall.half.y(), 0.0)));
+        }
+        // Placed 0.7-1.5 m from a point of the path; the path, where it bends, keeps 0.6 m.
+        EXPECT_GE(closest, 0.55) << toString(scenario) << " " << seed << " wall " << k;
+        EXPECT_LE(closest, 1.5) << toString(scenario) << " " << seed << " wall " << k;
+        EXPECT_GT(wall.half.z(), 1.0) << "taller than the sensor";
+      }
+    }
+}
+
 TEST(Simulator, TheHallHasACeilingAndTheDriveMovesAtVehicleSpeed) {
   auto hall = make(Scenario::Hall, 3);
   const SimulatedScan in_hall = hall.lidar->simulate(0, 0.1);
