@@ -37,18 +37,20 @@ struct CrowdProject {
     sequence = openSequence(simulated.sequence_path);
     id = importSequence(*project, *sequence, "crowd", std::nullopt).sequence_id;
   }
+
+  /// Runs inference of the starter over the crowd, as author "t".
+  InferenceReport infer(const InferenceOptions& options, const jobs::JobContext& context = {}) {
+    return inferSequence(*project, id, *sequence, model, options, "t", context);
+  }
 };
 
 TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
   CrowdProject crowd(941, 6);
   store::Project& project = *crowd.project;
-  const Sequence* sequence = crowd.sequence.get();
-  const std::int64_t id = crowd.id;
-  const std::string& model = crowd.model;
 
   InferenceOptions forwards_only;
   forwards_only.fuse_both_directions = false;
-  const InferenceReport forwards = inferSequence(project, id, *sequence, model, forwards_only, "t");
+  const InferenceReport forwards = crowd.infer(forwards_only);
   ASSERT_FALSE(forwards.fused_both_directions);
 
   jobs::CancelToken cancel;
@@ -57,11 +59,10 @@ TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
         if (p.stage == "fuse backwards" && p.done == 2) cancel.cancel();
       },
       cancel);
-  EXPECT_THROW(inferSequence(project, id, *sequence, model, InferenceOptions{}, "t", context),
-               Cancelled);
+  EXPECT_THROW(crowd.infer(InferenceOptions{}, context), Cancelled);
   std::int64_t cancelled_set = 0;
   nlohmann::json cancelled_params;
-  for (const auto& s : project.labelSets(id))
+  for (const auto& s : project.labelSets(crowd.id))
     if (s.id > cancelled_set) {
       cancelled_set = s.id;
       cancelled_params = nlohmann::json::parse(s.params);
@@ -73,7 +74,7 @@ TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
     const auto labels = project.loadLabels(cancelled_set, i);
     const auto probability = project.loadFlags(cancelled_set, i);
     ASSERT_TRUE(labels && probability) << "scan " << i;
-    ASSERT_EQ(labels->size(), sequence->readScan(i).size());
+    ASSERT_EQ(labels->size(), crowd.sequence->readScan(i).size());
     // The last two scans were fused backwards; the scans before them kept their fusion forwards.
     if (i + 2 < crowd.scans) {
       EXPECT_EQ(*labels, *project.loadLabels(forwards.label_set_id, i)) << "scan " << i;
@@ -84,16 +85,11 @@ TEST(InferSequence, CancelledInThePassBackwardsItLeavesEveryScanLabelled) {
 
 TEST(InferSequence, ASetFusedInBothDirectionsThroughoutSaysSo) {
   CrowdProject crowd(942, 4);
-  store::Project& project = *crowd.project;
-  const Sequence* sequence = crowd.sequence.get();
-  const std::int64_t id = crowd.id;
-  const std::string& model = crowd.model;
 
-  const InferenceReport both =
-      inferSequence(project, id, *sequence, model, InferenceOptions{}, "t");
+  const InferenceReport both = crowd.infer(InferenceOptions{});
   ASSERT_TRUE(both.fused_both_directions);
   nlohmann::json params;
-  for (const auto& s : project.labelSets(id))
+  for (const auto& s : crowd.project->labelSets(crowd.id))
     if (s.id == both.label_set_id) params = nlohmann::json::parse(s.params);
   ASSERT_TRUE(params.is_object());
   EXPECT_TRUE(params.at("fused_both_directions").get<bool>());

@@ -1,7 +1,6 @@
 #include "ui/jobs/gui_jobs.hpp"
 
 #include <QCoreApplication>
-#include <QStringList>
 #include <nlohmann/json.hpp>
 
 #include "core/pipeline/evaluate_sets.hpp"
