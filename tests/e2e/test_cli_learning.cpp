@@ -35,35 +35,45 @@ json simulateGroundTruth(const std::string& dir, const std::string& project,
                   "ground_truth", "--json"});
 }
 
-TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
+/// Two auto-labelled sequences to train a tiny model on and a held-out crowd's ground truth to
+/// validate it on, with the short training's command (6 epochs).
+class CliShortTraining : public ::testing::Test {
+ protected:
   test::TempDir tmp;
-  const std::string project = (tmp / "p.dlproj").string();
-  std::vector<std::int64_t> auto_sets;
-  for (const auto& [scenario, seed] : {std::pair{"crowd", "31"}, std::pair{"mixed", "32"}})
-    auto_sets.push_back(simulateAndLabel(tmp, project, scenario, seed, "30"));
-  const std::string held_out = (tmp / "held-out").string();
-  const json imported = simulateGroundTruth(held_out, project, "15", "33");
-  const std::string truth = std::to_string(imported["label_set_id"].get<std::int64_t>());
-  const std::string model = (tmp / "tiny.pt").string();
-  const std::vector<std::string> train = {
-      "train",
-      "--project",
-      project,
-      "--train-sets",
-      std::to_string(auto_sets[0]) + "," + std::to_string(auto_sets[1]),
-      "--val-sets",
-      truth,
-      "--variant",
-      "tiny",
-      "--epochs",
-      "6",
-      "--crops-per-scan",
-      "2",
-      "--learning-rate",
-      "0.001",
-      "--out",
-      model,
-      "--json"};
+  std::string project = (tmp / "p.dlproj").string();
+  json imported;      // the held-out crowd
+  std::string truth;  // its ground truth's label set
+  std::string model = (tmp / "tiny.pt").string();
+  std::vector<std::string> train;
+
+  CliShortTraining() {
+    std::vector<std::int64_t> auto_sets;
+    for (const auto& [scenario, seed] : {std::pair{"crowd", "31"}, std::pair{"mixed", "32"}})
+      auto_sets.push_back(simulateAndLabel(tmp, project, scenario, seed, "30"));
+    imported = simulateGroundTruth((tmp / "held-out").string(), project, "15", "33");
+    truth = std::to_string(imported["label_set_id"].get<std::int64_t>());
+    train = {"train",
+             "--project",
+             project,
+             "--train-sets",
+             std::to_string(auto_sets[0]) + "," + std::to_string(auto_sets[1]),
+             "--val-sets",
+             truth,
+             "--variant",
+             "tiny",
+             "--epochs",
+             "6",
+             "--crops-per-scan",
+             "2",
+             "--learning-rate",
+             "0.001",
+             "--out",
+             model,
+             "--json"};
+  }
+};
+
+TEST_F(CliShortTraining, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   const auto run = runCli(train);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json trained = json::parse(run.out);
@@ -194,6 +204,17 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NE(other_intensity.err.find("was trained on scan_rank intensity"), std::string::npos)
       << other_intensity.err;
 
+  // A model that does not fit is a clear error.
+  test::writeText(tmp / "broken.pt", "xx");
+  const auto broken = runCli(
+      {"infer", "--project", project, "--model", (tmp / "broken.pt").string(), "--sequence", "1"});
+  EXPECT_EQ(broken.exit_code, 1);
+  EXPECT_NE(broken.err.find("not a model file"), std::string::npos) << broken.err;
+}
+
+// Two options that leave a training's draws and weights as they are: recomputing the batch
+// normalizations' statistics and averaging the last epochs' weights.
+TEST_F(CliShortTraining, BatchNormStatisticsAndWeightAveragingLeaveTheTrainingAsItIs) {
   // Recomputing the batch normalizations' statistics after each epoch draws its own crops: the
   // training's draws and weights stay as they are, so its losses are those of a run without it.
   std::vector<std::string> short_run = train;
@@ -258,13 +279,6 @@ TEST(CliLearning, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   too_many.insert(too_many.end() - 1, {"--average-last-epochs", "3"});
   EXPECT_NE(runCli(too_many).err.find("epochs to average must be between 0 and the number"),
             std::string::npos);
-
-  // A model that does not fit is a clear error.
-  test::writeText(tmp / "broken.pt", "xx");
-  const auto broken = runCli(
-      {"infer", "--project", project, "--model", (tmp / "broken.pt").string(), "--sequence", "1"});
-  EXPECT_EQ(broken.exit_code, 1);
-  EXPECT_NE(broken.err.find("not a model file"), std::string::npos) << broken.err;
 }
 
 // A model that compares each scan with earlier ones: trained and run on posed sequences, it
