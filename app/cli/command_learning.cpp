@@ -37,6 +37,7 @@ void addTrainCommand(CLI::App& app) {
     // The options that name a setting start from the core's defaults, not a second copy of them.
     std::string project, train_sets, val_sets, variant = learning::toString(config.variant), out,
                                                intensity;  // empty: see TrainConfig::intensity
+    std::string residual_form;                             // empty: see TrainConfig::residual_form
     bool json = false, no_resume = false;
   };
   auto opt = std::make_shared<Options>();
@@ -82,6 +83,11 @@ void addTrainCommand(CLI::App& app) {
                   "channel each (comma separated, e.g. 1,2,3; the sequences need poses). Tells "
                   "parked from driving cars, which one scan cannot; none by default")
       ->delimiter(',');
+  cmd->add_option("--residual-form", opt->residual_form,
+                  "How --residual-scans compares a point with an earlier scan: span (its range "
+                  "against the span of the ranges there and in the pixels around: a wall seen "
+                  "along the walk leaves none) or pixel (against the range in the same pixel). "
+                  "Default: span, or the starting model's with --init-from");
   cmd->add_option("--height-jitter", opt->config.height_jitter_m,
                   "Augmentation: sensor height varied by up to this many metres")
       ->capture_default_str();
@@ -134,6 +140,8 @@ void addTrainCommand(CLI::App& app) {
     opt->config.resume = !opt->no_resume;
     if (!opt->intensity.empty())
       opt->config.intensity = learning::parseIntensityEncoding(opt->intensity);
+    if (!opt->residual_form.empty())
+      opt->config.residual_form = parseResidualForm(opt->residual_form);
     if (!opt->config.init_from.empty())
       opt->config.init_from = learning::resolveModel(opt->config.init_from, executableDir(),
                                                      !opt->config.residual_offsets.empty());
@@ -152,6 +160,7 @@ void addTrainCommand(CLI::App& app) {
                              {"variant", opt->variant},
                              {"residual_offsets", opt->config.residual_offsets},
                              {"intensity", learning::toString(report.intensity)},
+                             {"residual_form", toString(report.residual_form)},
                              {"parameters", report.parameters},
                              {"train_scans", report.train_scans},
                              {"val_scans", report.val_scans},

@@ -20,6 +20,7 @@ void saveModel(const std::string& path, MiniNet3D& net, const ModelInfo& info) {
                          {"normalization", info.normalization.toJson()},
                          {"intensity", toString(info.intensity)},
                          {"residual_offsets", info.residual_offsets},
+                         {"residual_form", toString(info.residual_form)},
                          {"class_weights", info.class_weights},
                          {"moving_threshold", info.moving_threshold},
                          {"training", info.training}};
@@ -58,6 +59,7 @@ MiniNet3D loadModel(const std::string& path, ModelInfo& info) {
     info.residual_offsets = meta.value("residual_offsets", std::vector<int>());
     try {
       checkResidualOffsets(info.residual_offsets);
+      info.residual_form = parseResidualForm(meta.value("residual_form", "pixel"));
     } catch (const Error& e) {
       failInFile(path, std::string("damaged model metadata: ") + e.what());
     }

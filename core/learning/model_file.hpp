@@ -23,6 +23,8 @@ struct ModelInfo {
   /// The earlier scans each scan is compared with, as how many scans before it (one residual
   /// channel each, see range_residual.hpp); empty: the scan alone (files without the entry).
   std::vector<int> residual_offsets;
+  /// How the residuals compare a point with the earlier scan (files without the entry: Pixel).
+  ResidualForm residual_form = ResidualForm::Pixel;
   int inputChannels() const { return learning::inputChannels(residual_offsets.size()); }
   /// Class weights of the training loss (static, moving). A weighted loss trains the network to
   /// output posteriors scaled by them; dividing them out again gives calibrated probabilities.

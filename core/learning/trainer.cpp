@@ -35,6 +35,11 @@ std::string intensityName(const TrainConfig& config) {
   return config.init_from.empty() ? toString(kFreshTrainingIntensity) : "the starting model's";
 }
 
+std::string residualFormName(const TrainConfig& config) {
+  if (config.residual_form) return toString(*config.residual_form);
+  return config.init_from.empty() ? toString(kFreshTrainingResidualForm) : "the starting model's";
+}
+
 }  // namespace
 
 nlohmann::json TrainConfig::toJson() const {
@@ -67,8 +72,19 @@ nlohmann::json TrainConfig::toJson() const {
   if (lovasz_weight != 0.0) j["lovasz_weight"] = lovasz_weight;
   if (residual_pose_noise_m != 0.0) j["residual_pose_noise_m"] = residual_pose_noise_m;
   if (residual_pose_noise_deg != 0.0) j["residual_pose_noise_deg"] = residual_pose_noise_deg;
-  if (!residual_offsets.empty()) j["residual_refine_poses"] = residual_refine_poses;
+  if (!residual_offsets.empty()) {
+    j["residual_refine_poses"] = residual_refine_poses;
+    j["residual_form"] = residualFormName(*this);
+  }
   return j;
+}
+
+ResidualForm settledResidualForm(const TrainConfig& config) {
+  if (config.residual_form) return *config.residual_form;
+  if (config.init_from.empty()) return kFreshTrainingResidualForm;
+  ModelInfo info;
+  loadModel(config.init_from, info);
+  return info.residual_form;
 }
 
 double learningRateAt(const TrainConfig& config, int epoch) {
@@ -262,7 +278,15 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                                        std::to_string(init_info.residual_offsets.size()) +
                                        " earlier ones at other offsets; fine-tuning it needs the "
                                        "same residual offsets");
+    if (!init_info.residual_offsets.empty() && config.residual_form &&
+        *config.residual_form != init_info.residual_form)
+      failInFile(config.init_from,
+                 std::string("compares scans by their ") + toString(init_info.residual_form) +
+                     " residuals; fine-tuning it needs the same (--residual-form " +
+                     toString(init_info.residual_form) + ")");
   }
+  if (!config.residual_form)
+    config.residual_form = init_net ? init_info.residual_form : kFreshTrainingResidualForm;
   if (!config.intensity)
     config.intensity = init_net ? init_info.intensity : kFreshTrainingIntensity;
   checkResidualOffsets(config.residual_offsets);
@@ -272,6 +296,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   const auto start = std::chrono::steady_clock::now();
   TrainReport report;
   report.intensity = *config.intensity;
+  report.residual_form = *config.residual_form;
   // Epochs are validated at the threshold the run starts from (the starting model's when
   // fine-tuning); the model written gets the one its validation scans score best at.
   const float epoch_threshold = init_net ? init_info.moving_threshold : 0.5f;
@@ -458,6 +483,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   info.normalization = norm;
   info.intensity = *config.intensity;
   info.residual_offsets = config.residual_offsets;
+  info.residual_form = *config.residual_form;
   info.class_weights = weights;
   info.training = provenance.is_object() ? provenance : nlohmann::json::object();
   info.training.update({{"config", config.toJson()},

@@ -35,6 +35,10 @@ inline const std::vector<int> kComparedScanOffsets{1, 3, 5};
 /// unset: ranks work for any sensor's units, the right default for a user's own recordings.
 inline constexpr IntensityEncoding kFreshTrainingIntensity = IntensityEncoding::ScanRank;
 
+/// The residual form of a fresh training when TrainConfig::residual_form is unset: walls seen
+/// along a walk leave pixel residuals as large as a slow walker's (range_residual.hpp).
+inline constexpr ResidualForm kFreshTrainingResidualForm = ResidualForm::Span;
+
 struct TrainConfig {
   Variant variant = Variant::Small;
   int epochs = 35;
@@ -66,6 +70,9 @@ struct TrainConfig {
   /// (see range_residual.hpp); empty: the network sees each scan alone, as the paper's does.
   /// The scan sources must supply the residuals; fine-tuning must use the starting model's.
   std::vector<int> residual_offsets;
+  /// How the residuals compare (see ResidualForm). Unset: the starting model's when fine-tuning,
+  /// else kFreshTrainingResidualForm; fine-tuning refuses another form than the starting model's.
+  std::optional<ResidualForm> residual_form;
   /// Augmentation for residual_offsets (see PoseNoise in range_residual.hpp): the training scans'
   /// residuals are taken as though the poses were off by this much (normal deviations per axis),
   /// as a real sequence's are; the validation scans' with the poses as they are. 0: exact poses.
@@ -145,6 +152,7 @@ struct TrainReport {
   int resumed_from_epoch = 0;
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
   IntensityEncoding intensity = IntensityEncoding::ScanRank;  ///< as the training fed it
+  ResidualForm residual_form = kFreshTrainingResidualForm;    ///< as its residuals compared
   AverageReport average;  ///< what was written when weights were averaged
   /// The written model's operating point (see ModelInfo::moving_threshold): of thresholdGrid()
   /// (validation.hpp) the one its validation scans score best at (with none: the starting model's,
@@ -199,8 +207,13 @@ double learningRateAt(const TrainConfig& config, int epoch);
 double learningRateAt(const TrainConfig& config, int epoch, std::size_t step,
                       std::size_t steps_per_epoch);
 
+/// The residual form `config` trains with: its own, else the starting model's (read from
+/// init_from), else kFreshTrainingResidualForm. The scan sources' residuals must have it.
+ResidualForm settledResidualForm(const TrainConfig& config);
+
 /// Trains on `train`, validates on `val` (may be empty) and writes the model to `out_model`;
 /// `provenance` (where the scans came from) is recorded in the model file beside the settings.
+/// Throws Error when `config` asks for another residual form than the starting model's.
 TrainReport trainModel(const ScanSource& train, const ScanSource& val, const TrainConfig& config,
                        const std::string& out_model, const nlohmann::json& provenance,
                        const jobs::JobContext& context = {});

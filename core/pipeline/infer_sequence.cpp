@@ -92,7 +92,8 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
   report.poses_refined = poses.refined();
   report.pose_summary = poses.summary();
   const Sequence& sequence = poses.sequence();
-  SequenceResiduals residuals(sequence, info.residual_offsets);  // fails before any set is made
+  // Fails before any set is made.
+  SequenceResiduals residuals(sequence, info.residual_offsets, info.residual_form);
   report.moving_threshold = predictor.movingThreshold();
   report.temporally_fused = options.temporal_fusion && !sequence.trajectory().empty();
   report.fused_both_directions = report.temporally_fused && options.fuse_both_directions;
@@ -104,6 +105,7 @@ InferenceReport inferSequence(store::Project& project, std::int64_t sequence_id,
                                  {"flip_average", options.predictor.flip_average},
                                  {"moving_threshold", report.moving_threshold},
                                  {"residual_offsets", info.residual_offsets},
+                                 {"residual_form", toString(info.residual_form)},
                                  {"refine_poses", options.refine_poses},
                                  {"poses_refined", report.poses_refined},
                                  {"temporal_fusion", report.temporally_fused},

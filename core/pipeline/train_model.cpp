@@ -27,9 +27,10 @@ struct ScanRef {
 /// that holds both is not refined twice.
 class TrainingSequences {
  public:
-  TrainingSequences(std::vector<int> residual_offsets, std::string refine_poses,
-                    jobs::JobContext context)
+  TrainingSequences(std::vector<int> residual_offsets, ResidualForm residual_form,
+                    std::string refine_poses, jobs::JobContext context)
       : residual_offsets_(std::move(residual_offsets)),
+        residual_form_(residual_form),
         refine_poses_(std::move(refine_poses)),
         context_(std::move(context)) {}
 
@@ -45,6 +46,7 @@ class TrainingSequences {
     return o.poses->sequence();
   }
   const std::vector<int>& residualOffsets() const { return residual_offsets_; }
+  ResidualForm residualForm() const { return residual_form_; }
 
  private:
   struct Opened {
@@ -52,6 +54,7 @@ class TrainingSequences {
     std::unique_ptr<ResidualPoses> poses;
   };
   std::vector<int> residual_offsets_;
+  ResidualForm residual_form_;
   std::string refine_poses_;
   jobs::JobContext context_;
   std::map<std::string, Opened> opened_;
@@ -93,7 +96,8 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
     const Sequence& sequence = sequences->open(ref.path);
     auto& of = (*residuals)[ref.path];
     if (!of)
-      of = std::make_unique<SequenceResiduals>(sequence, sequences->residualOffsets(), pose_noise);
+      of = std::make_unique<SequenceResiduals>(sequence, sequences->residualOffsets(),
+                                               sequences->residualForm(), pose_noise);
     Scan scan = sequence.readScan(ref.scan);
     RangeResiduals scan_residuals = of->of(ref.scan, scan);
     return learning::LabelledScan{std::move(scan), std::move(*labels), std::move(scan_residuals)};
@@ -121,7 +125,8 @@ learning::TrainReport trainFromProject(store::Project& project,
   project.updateJob(job, "running", 0.0, "");
   try {
     const auto sequences = std::make_shared<TrainingSequences>(
-        config.residual_offsets, config.residual_refine_poses, context);
+        config.residual_offsets, learning::settledResidualForm(config),
+        config.residual_refine_poses, context);
     const auto report = learning::trainModel(
         labelSetScans(project, train_sets, config.max_train_scans, sequences, pose_noise),
         labelSetScans(project, val_sets, 0, sequences, {}), config, out_model,

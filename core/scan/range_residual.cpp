@@ -23,13 +23,35 @@ std::vector<int> pixelsOf(const Scan& scan, const SensorModel& sensor) {
   return pixels;
 }
 
+constexpr float kNone = std::numeric_limits<float>::infinity();
+
+/// The lowest and highest of the z-buffer's ranges in `pixel` and the eight around it (the
+/// azimuth wraps around, the rings end); `pixel` itself holds one.
+std::pair<float, float> spanAround(const std::vector<float>& nearest, int pixel,
+                                   const SensorModel& sensor) {
+  const int ring = pixel / sensor.columns;
+  const int column = pixel % sensor.columns;
+  float low = nearest[static_cast<std::size_t>(pixel)];
+  float high = low;
+  for (int r = std::max(0, ring - 1); r <= std::min(sensor.rings - 1, ring + 1); ++r) {
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int c = (column + dc + sensor.columns) % sensor.columns;
+      const float range = nearest[static_cast<std::size_t>(r) * sensor.columns + c];
+      if (range == kNone) continue;
+      low = std::min(low, range);
+      high = std::max(high, range);
+    }
+  }
+  return {low, high};
+}
+
 /// rangeResiduals with the current scan's pixels computed once for all earlier scans.
 /// `error` is applied after the poses' motion (identity: the poses as they are).
 std::vector<float> residualsAgainst(
     const Scan& current, const std::vector<int>& current_pixels, const Scan& previous,
-    const SensorModel& sensor, const Eigen::Isometry3f& error = Eigen::Isometry3f::Identity()) {
+    const SensorModel& sensor, ResidualForm form,
+    const Eigen::Isometry3f& error = Eigen::Isometry3f::Identity()) {
   // The nearest range of `previous` per pixel of the current frame (a z-buffer).
-  constexpr float kNone = std::numeric_limits<float>::infinity();
   std::vector<float> nearest(static_cast<std::size_t>(sensor.rings) * sensor.columns, kNone);
   const Eigen::Isometry3f to_current =
       error * (current.pose.inverse() * previous.pose).cast<float>();
@@ -44,19 +66,33 @@ std::vector<float> residualsAgainst(
   std::vector<float> residual(current.size(), 0.0f);
   for (std::size_t i = 0; i < current.size(); ++i) {
     if (current_pixels[i] < 0) continue;
-    const float before = nearest[static_cast<std::size_t>(current_pixels[i])];
-    if (before == kNone) continue;
+    const int pixel = current_pixels[i];
+    if (nearest[static_cast<std::size_t>(pixel)] == kNone) continue;
     const float r = current.xyz[i].norm();
-    residual[i] = std::min(1.0f, std::abs(r - before) / r);
+    const auto [low, high] = form == ResidualForm::Span
+                                 ? spanAround(nearest, pixel, sensor)
+                                 : std::pair(nearest[static_cast<std::size_t>(pixel)],
+                                             nearest[static_cast<std::size_t>(pixel)]);
+    residual[i] = std::min(1.0f, std::max({0.0f, low - r, r - high}) / r);
   }
   return residual;
 }
 
 }  // namespace
 
+const char* toString(ResidualForm form) {
+  return form == ResidualForm::Span ? "span" : "pixel";
+}
+
+ResidualForm parseResidualForm(const std::string& name) {
+  if (name == "span") return ResidualForm::Span;
+  if (name == "pixel") return ResidualForm::Pixel;
+  fail("unknown residual form '" + name + "' (pixel or span)");
+}
+
 std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
-                                  const SensorModel& sensor) {
-  return residualsAgainst(current, pixelsOf(current, sensor), previous, sensor);
+                                  const SensorModel& sensor, ResidualForm form) {
+  return residualsAgainst(current, pixelsOf(current, sensor), previous, sensor, form);
 }
 
 void checkResidualOffsets(const std::vector<int>& offsets) {
@@ -65,8 +101,8 @@ void checkResidualOffsets(const std::vector<int>& offsets) {
 }
 
 SequenceResiduals::SequenceResiduals(const Sequence& sequence, std::vector<int> offsets,
-                                     PoseNoise noise)
-    : sequence_(sequence), offsets_(std::move(offsets)), noise_(noise) {
+                                     ResidualForm form, PoseNoise noise)
+    : sequence_(sequence), offsets_(std::move(offsets)), form_(form), noise_(noise) {
   checkResidualOffsets(offsets_);
   if (!(noise_.translation_m >= 0.0 && noise_.rotation_deg >= 0.0))
     fail("pose noise deviations must not be negative");
@@ -129,9 +165,10 @@ RangeResiduals SequenceResiduals::of(std::size_t index, const Scan& current) {
   const std::vector<int> pixels = pixelsOf(here, sequence_.sensor());
   out.resize(offsets_.size());
   parallelFor(offsets_.size(), 0, [&](std::size_t k) {
-    out[k] = earlier_scans[k] ? residualsAgainst(here, pixels, *earlier_scans[k],
-                                                 sequence_.sensor(), poseError(index, offsets_[k]))
-                              : std::vector<float>(here.size(), 0.0f);
+    out[k] = earlier_scans[k]
+                 ? residualsAgainst(here, pixels, *earlier_scans[k], sequence_.sensor(), form_,
+                                    poseError(index, offsets_[k]))
+                 : std::vector<float>(here.size(), 0.0f);
   });
   kept_.insert_or_assign(index, std::move(here));
   return out;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "core/scan/scan.hpp"
@@ -19,16 +20,33 @@ class Sequence;
 /// Residuals against one earlier scan each, one value per point of the current scan.
 using RangeResiduals = std::vector<std::vector<float>>;
 
+/// What a point's range is compared with in the earlier scan.
+enum class ResidualForm {
+  /// The range the earlier scan saw in the same pixel (models trained before the span).
+  Pixel,
+  /// The span of the ranges it saw in that pixel and the eight around it: 0 inside the span, the
+  /// distance to it outside. A surface seen at a grazing angle (a wall along the walk, the ground
+  /// ahead) changes its range by a few per cent from one pixel to the next, as much as a person
+  /// walking slowly a few metres away moves in half a second; its neighbours' ranges span that
+  /// change, a person's do not (its surface faces the sensor, what was behind it lies metres away).
+  Span,
+};
+const char* toString(ResidualForm form);
+/// "pixel" or "span"; throws Error for anything else.
+ResidualForm parseResidualForm(const std::string& name);
+
 /// Throws Error unless every offset counts at least one scan back.
 void checkResidualOffsets(const std::vector<int>& offsets);
 
-/// Per point of `current`: |r - r'| / r, r' the range of the nearest point of `previous` in the
-/// same pixel. Both scans are moved into `current`'s frame by their poses and projected alike (the
+/// Per point of `current`: how far its range r lies from what `previous` saw along its beam,
+/// relative to r: |r - r'| / r with r' the range of the nearest point of `previous` in the same
+/// pixel (Pixel), or r's distance to the span of those ranges in the pixel and the eight around
+/// it (Span). Both scans are moved into `current`'s frame by their poses and projected alike (the
 /// sensor's nearest beam elevation and the azimuth), so the ring order of a file does not matter.
 /// 0 where `previous` shows nothing in that pixel and for points without a return; at most 1 (a
 /// doubling of the range says nothing more than a move does).
 std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
-                                  const SensorModel& sensor);
+                                  const SensorModel& sensor, ResidualForm form);
 
 /// For training on simulated sequences, whose poses are exact: a real sequence's poses (from
 /// odometry or SLAM) are off by centimetres, and the residuals of its static scene with them.
@@ -50,7 +68,8 @@ class SequenceResiduals {
  public:
   /// Throws Error naming the sequence when there are offsets and it has no poses: without them the
   /// residuals would measure the sensor's own motion.
-  SequenceResiduals(const Sequence& sequence, std::vector<int> offsets, PoseNoise noise = {});
+  SequenceResiduals(const Sequence& sequence, std::vector<int> offsets, ResidualForm form,
+                    PoseNoise noise = {});
   /// Scan `index`, read already as `current`; before the first scan the first one stands in (its
   /// residuals against itself are 0).
   RangeResiduals of(std::size_t index, const Scan& current);
@@ -66,6 +85,7 @@ class SequenceResiduals {
 
   const Sequence& sequence_;
   std::vector<int> offsets_;
+  ResidualForm form_;
   PoseNoise noise_;
   std::map<std::size_t, Scan> kept_;
 };

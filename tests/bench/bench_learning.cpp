@@ -173,22 +173,27 @@ void BM_TemporalFusionBackwards(benchmark::State& state) {
 }
 BENCHMARK(BM_TemporalFusionBackwards)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-/// Arg: how many earlier scans the last scan of the crowd is compared with (residuals of scans
-/// taken in order, as infer does: each earlier scan read and deskewed once, kept).
+/// Args: how many earlier scans the last scan of the crowd is compared with (residuals of scans
+/// taken in order, as infer does: each earlier scan read and deskewed once, kept), and the form
+/// (0: the pixel, the baseline; 1: the span beside it).
 void BM_SequenceResiduals(benchmark::State& state) {
   const InMemorySequence& sequence = crowdSequence();
   const std::vector<int> offsets = firstOffsets(state.range(0));
+  const ResidualForm form = state.range(1) ? ResidualForm::Span : ResidualForm::Pixel;
   const std::size_t last = sequence.size() - 1;
   const Scan current = sequence.readScan(last);
   for (auto _ : state) {
     state.PauseTiming();
-    SequenceResiduals residuals(sequence, offsets);
+    SequenceResiduals residuals(sequence, offsets, form);
     for (std::size_t k = 0; k < last; ++k) residuals.of(k, sequence.readScan(k));  // kept
     state.ResumeTiming();
     benchmark::DoNotOptimize(residuals.of(last, current).data());
   }
 }
-BENCHMARK(BM_SequenceResiduals)->Arg(1)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SequenceResiduals)
+    ->ArgsProduct({{1, 3, 8}, {0, 1}})
+    ->ArgNames({"offsets", "span"})
+    ->Unit(benchmark::kMillisecond);
 
 /// The small network given the scan and Arg residual channels (computed beforehand; 0: the scan
 /// alone, the baseline).
@@ -198,7 +203,7 @@ void BM_InferenceComparingScans(benchmark::State& state) {
   const InMemorySequence& sequence = crowdSequence();
   const std::size_t last = sequence.size() - 1;
   const Scan current = sequence.readScan(last);
-  SequenceResiduals history(sequence, offsets);
+  SequenceResiduals history(sequence, offsets, ResidualForm::Span);
   const RangeResiduals residuals = history.of(last, current);
   predictor.predict(current, residuals);  // first pass allocates
   for (auto _ : state)

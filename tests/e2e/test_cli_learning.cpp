@@ -317,6 +317,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                     "--json"};
   const json trained = runJson(train);
   EXPECT_EQ(trained["residual_offsets"], json({1, 3}));
+  EXPECT_EQ(trained["residual_form"], "span");  // a fresh training's
   const auto jobs = store::Project(project, store::Project::Mode::ReadOnly).jobs();
   ASSERT_FALSE(jobs.empty());
   const json recorded = json::parse(jobs.back().params);
@@ -357,6 +358,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                .labelSets(imported["sequence_id"].get<std::int64_t>()))
       if (set.id == run["label_set_id"].get<std::int64_t>()) {
         EXPECT_EQ(json::parse(set.params)["poses_refined"], run["poses_refined"]);
+        EXPECT_EQ(json::parse(set.params)["residual_form"], "span");  // as the model compares
       }
   }
 
@@ -377,6 +379,13 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   const auto alone = runCli(tune);
   EXPECT_EQ(alone.exit_code, 1);
   EXPECT_NE(alone.err.find("needs the same residual offsets"), std::string::npos) << alone.err;
+  // ... and the same form of residuals.
+  std::vector<std::string> by_pixel = tune;
+  by_pixel.insert(by_pixel.end(), {"--residual-scans", "1,3", "--residual-form", "pixel"});
+  const auto other_form = runCli(by_pixel);
+  EXPECT_EQ(other_form.exit_code, 1);
+  EXPECT_NE(other_form.err.find("needs the same (--residual-form span)"), std::string::npos)
+      << other_form.err;
   // Pose noise varies residuals, so it needs some.
   tune.insert(tune.end(), {"--residual-pose-noise", "0.02"});
   const auto noise_alone = runCli(tune);

@@ -86,6 +86,8 @@ TEST(StarterModel, ShipsSmallAndBeatsTheTrivialPredictorOnANewSequence) {
                             .string(),
                         starter);
     EXPECT_EQ(tuned["intensity"], learning::toString(starter.intensity));
+    // ... and compares scans as it did.
+    if (compare) EXPECT_EQ(tuned["residual_form"], toString(starter.residual_form));
   }
 }
 

@@ -305,8 +305,9 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
   ModelInfo old;
   loadModel(withMetadata("old.pt", ""), old);
   EXPECT_EQ(old.intensity, IntensityEncoding::Raw);
-  EXPECT_TRUE(old.residual_offsets.empty());  // from before residuals: the scan alone
-  EXPECT_EQ(old.moving_threshold, 0.5f);      // from before chosen thresholds
+  EXPECT_TRUE(old.residual_offsets.empty());          // from before residuals: the scan alone
+  EXPECT_EQ(old.residual_form, ResidualForm::Pixel);  // from before the span
+  EXPECT_EQ(old.moving_threshold, 0.5f);              // from before chosen thresholds
   // From before the mirror average had its own: it decides at the plain one.
   ModelInfo plain_only;
   loadModel(withMetadata("plain.pt", R"(,"moving_threshold":0.3)"), plain_only);
@@ -322,6 +323,8 @@ TEST(ModelFile, RoundTripsWeightsAndMetadataAndRejectsFilesThatDoNotFit) {
             std::string::npos);
   EXPECT_NE(message(withMetadata("odd.pt", R"(,"intensity":"log")")).find("unknown intensity"),
             std::string::npos);
+  EXPECT_NE(message(withMetadata("form.pt", R"(,"residual_form":"voxel")")).find("residual form"),
+            std::string::npos);
 }
 
 TEST(ModelFile, AModelThatComparesScansKeepsItsOffsetsAndItsWiderInput) {
@@ -330,6 +333,7 @@ TEST(ModelFile, AModelThatComparesScansKeepsItsOffsetsAndItsWiderInput) {
   net->eval();
   ModelInfo info = smallModelInfo();
   info.residual_offsets = {1, 3};
+  info.residual_form = ResidualForm::Span;
   info.normalization = Normalization::identity(7);
   info.normalization.mean[6] = 0.5f;
   const std::string path = (tmp / "residual.pt").string();
@@ -338,6 +342,7 @@ TEST(ModelFile, AModelThatComparesScansKeepsItsOffsetsAndItsWiderInput) {
   MiniNet3D loaded = loadModel(path, back);
   loaded->eval();
   EXPECT_EQ(back.residual_offsets, (std::vector<int>{1, 3}));
+  EXPECT_EQ(back.residual_form, ResidualForm::Span);
   EXPECT_EQ(back.inputChannels(), 7);
   EXPECT_EQ(back.normalization.mean[6], 0.5f);
   torch::NoGradGuard no_grad;
@@ -402,6 +407,31 @@ TEST(Trainer, ARecordedConfigNamesTheIntensityEncodingEvenBeforeItIsSettled) {
   EXPECT_EQ(config.toJson()["intensity"], "the starting model's");
   config.intensity = learning::IntensityEncoding::None;
   EXPECT_EQ(config.toJson()["intensity"], "none");
+}
+
+TEST(Trainer, TheResidualFormIsRecordedWhereScansAreComparedAndSettledFromTheStartingModel) {
+  learning::TrainConfig config;
+  EXPECT_FALSE(config.toJson().contains("residual_form"));  // the scan alone compares nothing
+  config.residual_offsets = {1, 3};
+  EXPECT_EQ(config.toJson()["residual_form"], "span");
+  EXPECT_EQ(learning::settledResidualForm(config), ResidualForm::Span);
+  config.residual_form = ResidualForm::Pixel;
+  EXPECT_EQ(config.toJson()["residual_form"], "pixel");
+  EXPECT_EQ(learning::settledResidualForm(config), ResidualForm::Pixel);
+  // Fine-tuning compares as the starting model did.
+  test::TempDir tmp;
+  MiniNet3D net(Variant::Tiny, 7);
+  ModelInfo info = smallModelInfo();
+  info.residual_offsets = {1, 3};
+  info.residual_form = ResidualForm::Pixel;
+  info.normalization = Normalization::identity(7);
+  const std::string path = (tmp / "pixel.pt").string();
+  saveModel(path, net, info);
+  learning::TrainConfig tune;
+  tune.residual_offsets = {1, 3};
+  tune.init_from = path;
+  EXPECT_EQ(tune.toJson()["residual_form"], "the starting model's");
+  EXPECT_EQ(learning::settledResidualForm(tune), ResidualForm::Pixel);
 }
 
 /// Eight 16 x 64 scans whose points on one side move; a training of them with every random

@@ -1,6 +1,7 @@
 // Range residuals against earlier scans: exact for a static scene seen from two poses, large on
 // the people who moved in between, and the sequence helper's edge cases.
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -23,9 +24,9 @@ struct Crowd {
   }
 };
 
-Crowd crowd(sim::Scenario scenario = sim::Scenario::Crowd) {
+Crowd crowd(sim::Scenario scenario = sim::Scenario::Crowd, sim::PopulationConfig population = {}) {
   Crowd c;
-  c.world = sim::buildTown({scenario, 11, 3.0, {}});
+  c.world = sim::buildTown({scenario, 11, 3.0, population});
   c.lidar =
       std::make_unique<sim::LidarSimulator>(*c.world, SensorModel::os1_64(), sim::LidarNoise{}, 11);
   return c;
@@ -46,13 +47,16 @@ TEST(RangeResidual, TheSameSceneFromAnotherPoseLeavesNoResidual) {
   elsewhere.pose = current.pose * poseFromXyzRpy(0.8, -0.3, 0.1, 0.02, 0.0, 0.3);
   const Eigen::Isometry3f into = (elsewhere.pose.inverse() * current.pose).cast<float>();
   for (auto& p : elsewhere.xyz) p = into * p;
-  const std::vector<float> residual = rangeResiduals(current, elsewhere, SensorModel::os1_64());
+  const std::vector<float> residual =
+      rangeResiduals(current, elsewhere, SensorModel::os1_64(), ResidualForm::Span);
   ASSERT_EQ(residual.size(), current.size());
   EXPECT_LT(fractionAbove(residual, 1e-4f), 0.01);
   // Without the poses' motion the same points are far off: the residual sees the sensor move.
   Scan unmoved = elsewhere;
   unmoved.pose = current.pose;
-  EXPECT_GT(fractionAbove(rangeResiduals(current, unmoved, SensorModel::os1_64()), 0.05f), 0.3);
+  EXPECT_GT(fractionAbove(
+                rangeResiduals(current, unmoved, SensorModel::os1_64(), ResidualForm::Span), 0.05f),
+            0.3);
 }
 
 TEST(SequenceResiduals, PeopleWhoMovedStandOutOfTheStaticScene) {
@@ -61,7 +65,7 @@ TEST(SequenceResiduals, PeopleWhoMovedStandOutOfTheStaticScene) {
   for (std::size_t k = 0; k <= 10; ++k) scans.push_back(c.scan(k).scan);
   const Labels labels = c.scan(10).labels;
   const InMemorySequence sequence(SensorModel::os1_64(), scans);
-  SequenceResiduals residuals(sequence, {3});
+  SequenceResiduals residuals(sequence, {3}, ResidualForm::Span);
   const std::vector<float> residual = residuals.of(10, scans[10]).at(0);
   std::vector<float> moving, still;
   for (std::size_t i = 0; i < residual.size(); ++i)
@@ -75,8 +79,60 @@ TEST(SequenceResiduals, PeopleWhoMovedStandOutOfTheStaticScene) {
   EXPECT_GT(fractionAbove(moving, 0.1f), 8.0 * fractionAbove(still, 0.1f));
   EXPECT_LT(fractionAbove(still, 0.1f), 0.05);
   // Not deskewed, the sway within each sweep is left on the static scene.
-  EXPECT_GT(fractionAbove(rangeResiduals(scans[10], scans[7], sequence.sensor()), 0.1f),
+  EXPECT_GT(fractionAbove(
+                rangeResiduals(scans[10], scans[7], sequence.sensor(), ResidualForm::Span), 0.1f),
             2.0 * fractionAbove(still, 0.1f));
+}
+
+TEST(RangeResidual, TheSpanLeavesWallsAlongTheWalkStillAndSlowWalkersMoving) {
+  // Walls a metre beside the walk, seen along their length, and people walking slowly by.
+  sim::PopulationConfig slow_by_walls;
+  slow_by_walls.walls_beside_path = 3;
+  slow_by_walls.walker_speed_min_mps = 0.5;
+  slow_by_walls.walker_speed_max_mps = 1.0;
+  const Crowd c = crowd(sim::Scenario::Crowd, slow_by_walls);
+  constexpr std::size_t kScans = 26;
+  constexpr int kOffset = 5;  // half a second
+  std::vector<Scan> scans;
+  std::vector<Labels> labels;
+  for (std::size_t k = 0; k < kScans; ++k) {
+    sim::SimulatedScan simulated = c.scan(k);
+    scans.push_back(std::move(simulated.scan));
+    labels.push_back(std::move(simulated.labels));
+  }
+  const InMemorySequence sequence(SensorModel::os1_64(), scans);
+  SequenceResiduals pixel(sequence, {kOffset}, ResidualForm::Pixel);
+  SequenceResiduals span(sequence, {kOffset}, ResidualForm::Span);
+  // Within 6 m of the sensor, where the walls stand and slow walkers move least across the beams.
+  std::vector<float> still_pixel, still_span, moving_pixel, moving_span;
+  for (std::size_t k = kOffset; k < kScans; k += 4) {
+    const std::vector<float> by_pixel = pixel.of(k, scans[k]).at(0);
+    const std::vector<float> by_span = span.of(k, scans[k]).at(0);
+    for (std::size_t i = 0; i < scans[k].size(); ++i) {
+      ASSERT_LE(by_span[i], by_pixel[i]) << "the span holds the pixel's own range";
+      if (!scans[k].hasReturn(i) || scans[k].xyz[i].norm() > 6.0f) continue;
+      const bool moving = label::isMoving(labels[k][i]);
+      (moving ? moving_pixel : still_pixel).push_back(by_pixel[i]);
+      (moving ? moving_span : still_span).push_back(by_span[i]);
+    }
+  }
+  ASSERT_GT(moving_pixel.size(), 300u);
+  ASSERT_GT(still_pixel.size(), 100000u);
+  // A few per cent of the range: what a wall at a grazing angle changes within one pixel, and a
+  // walker at 0.5-1 m/s moves in half a second three metres away.
+  constexpr float kFewPerCent = 0.02f;
+  const double still_by_pixel = fractionAbove(still_pixel, kFewPerCent);
+  const double still_by_span = fractionAbove(still_span, kFewPerCent);
+  const double moving_by_pixel = fractionAbove(moving_pixel, kFewPerCent);
+  const double moving_by_span = fractionAbove(moving_span, kFewPerCent);
+  std::printf(
+      "within 6 m, above 2 %%: still %.3f by the pixel, %.3f by the span; moving %.3f, "
+      "%.3f (%zu still points, %zu moving)\n",
+      still_by_pixel, still_by_span, moving_by_pixel, moving_by_span, still_pixel.size(),
+      moving_pixel.size());
+  // The span takes out most of what the still scene leaves and keeps most of the walkers'.
+  EXPECT_LT(still_by_span, 0.25 * still_by_pixel);
+  EXPECT_GT(moving_by_span, 0.5 * moving_by_pixel);
 }
 
 /// A sequence that knows no poses (as a folder of PCD files without a trajectory).
@@ -94,34 +150,38 @@ TEST(SequenceResiduals, ComparesWithEarlierScansAndTheFirstWithItself) {
   std::vector<Scan> scans;
   for (std::size_t k = 0; k < 4; ++k) scans.push_back(c.scan(k).scan);
   const InMemorySequence sequence(SensorModel::os1_64(), scans);
-  SequenceResiduals residuals(sequence, {1, 2});
+  SequenceResiduals residuals(sequence, {1, 2}, ResidualForm::Span);
   const RangeResiduals first = residuals.of(0, scans[0]);
   ASSERT_EQ(first.size(), 2u);
   EXPECT_EQ(*std::max_element(first[0].begin(), first[0].end()), 0.0f);
   std::vector<Scan> deskewed = scans;
   for (Scan& s : deskewed) deskew(s, sequence.trajectory());
   const RangeResiduals second = residuals.of(1, scans[1]);  // scan 0 for both offsets
-  EXPECT_EQ(second[0], rangeResiduals(deskewed[1], deskewed[0], sequence.sensor()));
+  EXPECT_EQ(second[0],
+            rangeResiduals(deskewed[1], deskewed[0], sequence.sensor(), ResidualForm::Span));
   EXPECT_EQ(second[1], second[0]);
   const RangeResiduals last = residuals.of(3, scans[3]);
-  EXPECT_EQ(last[0], rangeResiduals(deskewed[3], deskewed[2], sequence.sensor()));
-  EXPECT_EQ(last[1], rangeResiduals(deskewed[3], deskewed[1], sequence.sensor()));
+  EXPECT_EQ(last[0],
+            rangeResiduals(deskewed[3], deskewed[2], sequence.sensor(), ResidualForm::Span));
+  EXPECT_EQ(last[1],
+            rangeResiduals(deskewed[3], deskewed[1], sequence.sensor(), ResidualForm::Span));
   // The scan just compared is kept deskewed, for the fusion after the network to place.
   ASSERT_NE(residuals.deskewedScan(3), nullptr);
   EXPECT_EQ(residuals.deskewedScan(3)->xyz, deskewed[3].xyz);
   EXPECT_EQ(residuals.deskewedScan(0), nullptr) << "no later scan needs it";
   // Out of order (training draws scans spread over a set) gives the same.
-  SequenceResiduals fresh(sequence, {1, 2});
+  SequenceResiduals fresh(sequence, {1, 2}, ResidualForm::Span);
   EXPECT_EQ(fresh.of(3, scans[3]), last);
 
-  SequenceResiduals none(sequence, {});
+  SequenceResiduals none(sequence, {}, ResidualForm::Span);
   EXPECT_TRUE(none.of(2, scans[2]).empty());
   EXPECT_EQ(none.deskewedScan(2), nullptr) << "nothing deskewed without offsets";
-  EXPECT_THROW(SequenceResiduals(sequence, {0}), Error);
+  EXPECT_THROW(SequenceResiduals(sequence, {0}, ResidualForm::Span), Error);
   const WithoutPoses unposed(SensorModel::os1_64(), scans);
-  EXPECT_NO_THROW(SequenceResiduals(unposed, {}));  // a single-scan model needs none
+  EXPECT_NO_THROW(
+      SequenceResiduals(unposed, {}, ResidualForm::Span));  // a single-scan model needs none
   try {
-    SequenceResiduals(unposed, {1});
+    SequenceResiduals(unposed, {1}, ResidualForm::Span);
     ADD_FAILURE() << "residuals without poses";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("has no poses"), std::string::npos);
@@ -133,14 +193,16 @@ TEST(SequenceResiduals, PoseNoiseLeavesResidualsOnTheStaticSceneDrawnOncePerScan
   std::vector<Scan> scans;
   for (std::size_t k = 0; k <= 6; ++k) scans.push_back(c.scan(k).scan);
   const InMemorySequence sequence(SensorModel::os1_64(), scans);
-  const RangeResiduals exact = SequenceResiduals(sequence, {1, 3}).of(6, scans[6]);
+  const RangeResiduals exact =
+      SequenceResiduals(sequence, {1, 3}, ResidualForm::Pixel).of(6, scans[6]);
   // No deviation is no noise: the residuals are bit for bit those of the poses as they are.
-  EXPECT_EQ(SequenceResiduals(sequence, {1, 3}, {0.0, 0.0, 9}).of(6, scans[6]), exact);
+  EXPECT_EQ(SequenceResiduals(sequence, {1, 3}, ResidualForm::Pixel, {0.0, 0.0, 9}).of(6, scans[6]),
+            exact);
 
   // Far more than a real sequence's poses are off, so the draws stand out of the residuals the
   // simulator's range noise and the reprojection already leave on a static scene.
   const PoseNoise decimetres{0.3, 2.0, 9};
-  SequenceResiduals noisy(sequence, {1, 3}, decimetres);
+  SequenceResiduals noisy(sequence, {1, 3}, ResidualForm::Pixel, decimetres);
   const RangeResiduals off = noisy.of(6, scans[6]);
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_GT(fractionAbove(off[k], 0.1f), 2.0 * fractionAbove(exact[k], 0.1f)) << k;
@@ -148,14 +210,14 @@ TEST(SequenceResiduals, PoseNoiseLeavesResidualsOnTheStaticSceneDrawnOncePerScan
   }
   // The same seed draws the same errors, in any order the scans are read; each offset its own,
   // and another seed others.
-  SequenceResiduals again(sequence, {1, 3}, decimetres);
+  SequenceResiduals again(sequence, {1, 3}, ResidualForm::Pixel, decimetres);
   again.of(2, scans[2]);
   EXPECT_EQ(again.of(6, scans[6]), off);
-  SequenceResiduals one_offset(sequence, {3}, decimetres);
+  SequenceResiduals one_offset(sequence, {3}, ResidualForm::Pixel, decimetres);
   EXPECT_EQ(one_offset.of(6, scans[6]).at(0), off[1]);
-  SequenceResiduals other_seed(sequence, {1, 3}, {0.3, 2.0, 10});
+  SequenceResiduals other_seed(sequence, {1, 3}, ResidualForm::Pixel, {0.3, 2.0, 10});
   EXPECT_NE(other_seed.of(6, scans[6]), off);
-  EXPECT_THROW(SequenceResiduals(sequence, {1}, {-0.01, 0.0, 1}), Error);
+  EXPECT_THROW(SequenceResiduals(sequence, {1}, ResidualForm::Pixel, {-0.01, 0.0, 1}), Error);
 }
 
 }  // namespace

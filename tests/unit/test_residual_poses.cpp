@@ -40,7 +40,7 @@ std::vector<Scan> posesOff(std::vector<Scan> scans, double metres, double radian
 /// The share of the last scan's points whose residual against the scan `offset` before exceeds
 /// 0.05 (a static scene: all of them would be false motion).
 double staticResidualShare(const Sequence& sequence, int offset) {
-  SequenceResiduals residuals(sequence, {offset});
+  SequenceResiduals residuals(sequence, {offset}, ResidualForm::Span);
   const std::size_t last = sequence.size() - 1;
   const std::vector<float> r = residuals.of(last, sequence.readScan(last)).at(0);
   const auto above = std::count_if(r.begin(), r.end(), [](float v) { return v > 0.05f; });
