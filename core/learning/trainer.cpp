@@ -79,12 +79,9 @@ nlohmann::json TrainConfig::toJson() const {
   return j;
 }
 
-ResidualForm settledResidualForm(const TrainConfig& config) {
+ResidualForm settledResidualForm(const TrainConfig& config, const ModelInfo* starting_model) {
   if (config.residual_form) return *config.residual_form;
-  if (config.init_from.empty()) return kFreshTrainingResidualForm;
-  ModelInfo info;
-  loadModel(config.init_from, info);
-  return info.residual_form;
+  return starting_model ? starting_model->residual_form : kFreshTrainingResidualForm;
 }
 
 double learningRateAt(const TrainConfig& config, int epoch) {
@@ -285,8 +282,13 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                      " residuals; fine-tuning it needs the same (--residual-form " +
                      toString(init_info.residual_form) + ")");
   }
-  if (!config.residual_form)
-    config.residual_form = init_net ? init_info.residual_form : kFreshTrainingResidualForm;
+  config.residual_form = settledResidualForm(config, init_net ? &init_info : nullptr);
+  for (const ScanSource* source : {&train_source, &val_source})
+    if (!config.residual_offsets.empty() && source->size > 0 &&
+        source->residual_form != *config.residual_form)
+      fail(std::string("the scans' residuals were taken by the ") +
+           toString(source->residual_form) + ", the training compares by the " +
+           toString(*config.residual_form));
   if (!config.intensity)
     config.intensity = init_net ? init_info.intensity : kFreshTrainingIntensity;
   checkResidualOffsets(config.residual_offsets);

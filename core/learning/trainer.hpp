@@ -26,6 +26,8 @@
 
 namespace dynalabel::learning {
 
+struct ModelInfo;  // model_file.hpp
+
 /// The earlier scans a model that compares scans is given when nobody says which (the GUI's
 /// choice): the one before, for cars that move a metre per scan, and the third and fifth before,
 /// for people who move a body's width in 0.3-0.5 s.
@@ -181,6 +183,8 @@ struct ScanSource {
   int rows = 64, columns = 2048;  ///< the range image of the sensor
   /// Scan k of `size`; nullopt skips it (no labels).
   std::function<std::optional<LabelledScan>(std::size_t k)> read;
+  /// How its scans' residuals were taken; the training checks it is the form it trains with.
+  ResidualForm residual_form = ResidualForm::Pixel;
 };
 
 /// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds,
@@ -207,9 +211,10 @@ double learningRateAt(const TrainConfig& config, int epoch);
 double learningRateAt(const TrainConfig& config, int epoch, std::size_t step,
                       std::size_t steps_per_epoch);
 
-/// The residual form `config` trains with: its own, else the starting model's (read from
-/// init_from), else kFreshTrainingResidualForm. The scan sources' residuals must have it.
-ResidualForm settledResidualForm(const TrainConfig& config);
+/// The residual form `config` trains with: its own, else `starting_model`'s (the model read from
+/// init_from; null for a fresh training), else kFreshTrainingResidualForm. The scan sources'
+/// residuals must be taken by it.
+ResidualForm settledResidualForm(const TrainConfig& config, const ModelInfo* starting_model);
 
 /// Trains on `train`, validates on `val` (may be empty) and writes the model to `out_model`;
 /// `provenance` (where the scans came from) is recorded in the model file beside the settings.

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/learning/model_file.hpp"
 #include "core/pipeline/job_row.hpp"
 #include "core/pipeline/residual_poses.hpp"
 #include "core/registration/trajectory_refinement.hpp"
@@ -88,6 +89,7 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
     source.columns = first.sensor().columns;
   }
   source.size = refs.size();
+  source.residual_form = sequences->residualForm();
   source.read = [&project, refs, sequences, residuals,
                  pose_noise](std::size_t k) -> std::optional<learning::LabelledScan> {
     const ScanRef& ref = refs.at(k);
@@ -103,6 +105,16 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
     return learning::LabelledScan{std::move(scan), std::move(*labels), std::move(scan_residuals)};
   };
   return source;
+}
+
+/// The form the training compares scans by, settled before its scans are read: without one of
+/// its own, the starting model's (its file read here for that, and again by the training).
+ResidualForm trainingResidualForm(const learning::TrainConfig& config) {
+  if (config.residual_form || config.init_from.empty())
+    return learning::settledResidualForm(config, nullptr);
+  learning::ModelInfo starting_model;
+  learning::loadModel(config.init_from, starting_model);
+  return learning::settledResidualForm(config, &starting_model);
 }
 
 }  // namespace
@@ -124,9 +136,9 @@ learning::TrainReport trainFromProject(store::Project& project,
   const auto job = project.createJob("train", config.toJson().dump());
   project.updateJob(job, "running", 0.0, "");
   try {
-    const auto sequences = std::make_shared<TrainingSequences>(
-        config.residual_offsets, learning::settledResidualForm(config),
-        config.residual_refine_poses, context);
+    const auto sequences =
+        std::make_shared<TrainingSequences>(config.residual_offsets, trainingResidualForm(config),
+                                            config.residual_refine_poses, context);
     const auto report = learning::trainModel(
         labelSetScans(project, train_sets, config.max_train_scans, sequences, pose_noise),
         labelSetScans(project, val_sets, 0, sequences, {}), config, out_model,

@@ -414,24 +414,18 @@ TEST(Trainer, TheResidualFormIsRecordedWhereScansAreComparedAndSettledFromTheSta
   EXPECT_FALSE(config.toJson().contains("residual_form"));  // the scan alone compares nothing
   config.residual_offsets = {1, 3};
   EXPECT_EQ(config.toJson()["residual_form"], "span");
-  EXPECT_EQ(learning::settledResidualForm(config), ResidualForm::Span);
+  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Span);
+  // Fine-tuning compares as the starting model did, unless asked otherwise.
+  ModelInfo starting_model = smallModelInfo();
+  starting_model.residual_form = ResidualForm::Pixel;
+  config.init_from = "pixel.pt";
+  EXPECT_EQ(config.toJson()["residual_form"], "the starting model's");
+  EXPECT_EQ(learning::settledResidualForm(config, &starting_model), ResidualForm::Pixel);
+  config.residual_form = ResidualForm::Span;
+  EXPECT_EQ(config.toJson()["residual_form"], "span");
+  EXPECT_EQ(learning::settledResidualForm(config, &starting_model), ResidualForm::Span);
   config.residual_form = ResidualForm::Pixel;
-  EXPECT_EQ(config.toJson()["residual_form"], "pixel");
-  EXPECT_EQ(learning::settledResidualForm(config), ResidualForm::Pixel);
-  // Fine-tuning compares as the starting model did.
-  test::TempDir tmp;
-  MiniNet3D net(Variant::Tiny, 7);
-  ModelInfo info = smallModelInfo();
-  info.residual_offsets = {1, 3};
-  info.residual_form = ResidualForm::Pixel;
-  info.normalization = Normalization::identity(7);
-  const std::string path = (tmp / "pixel.pt").string();
-  saveModel(path, net, info);
-  learning::TrainConfig tune;
-  tune.residual_offsets = {1, 3};
-  tune.init_from = path;
-  EXPECT_EQ(tune.toJson()["residual_form"], "the starting model's");
-  EXPECT_EQ(learning::settledResidualForm(tune), ResidualForm::Pixel);
+  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Pixel);
 }
 
 /// Eight 16 x 64 scans whose points on one side move; a training of them with every random
@@ -491,6 +485,22 @@ std::string trainUninterrupted(const test::TempDir& tmp, TrainConfig config) {
   const std::string whole = (tmp / "whole.pt").string();
   trainModel(smallTrainingSource(), {}, config, whole, {});
   return whole;
+}
+
+TEST(Trainer, RefusesScansWhoseResidualsWereTakenByAnotherFormThanItCompares) {
+  test::TempDir tmp;
+  ScanSource source = smallTrainingSource();
+  source.residual_form = ResidualForm::Pixel;
+  TrainConfig config = smallTraining();
+  config.residual_offsets = {1};
+  config.residual_form = ResidualForm::Span;
+  try {
+    trainModel(source, {}, config, (tmp / "m.pt").string(), {});
+    ADD_FAILURE() << "trained on residuals of another form";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("taken by the pixel"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp / "m.pt"));
 }
 
 TEST(Trainer, ARunInterruptedAndResumedEndsWithTheWeightsOfOneThatWasNot) {
