@@ -333,10 +333,18 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
       runJson({"infer", "--project", project, "--model", model, "--sequence",
                std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
   EXPECT_EQ(inferred["scans"], 12);
-  // The residuals are taken along poses refined by ICP, and the label set says so.
-  EXPECT_TRUE(inferred["poses_refined"].get<bool>());
-  EXPECT_NE(inferred["pose_summary"].get<std::string>().find("11 scan pairs"), std::string::npos)
+  // By default ICP checks a few scan pairs against the poses and keeps the simulator's exact
+  // ones; the label set says so.
+  EXPECT_FALSE(inferred["poses_refined"].get<bool>());
+  EXPECT_NE(inferred["pose_summary"].get<std::string>().find("poses kept"), std::string::npos)
       << inferred["pose_summary"];
+  // Asked to, it refines every pair's.
+  const json refined = runJson({"infer", "--project", project, "--model", model, "--sequence",
+                                std::to_string(imported["sequence_id"].get<std::int64_t>()),
+                                "--refine-poses", "always", "--no-knn", "--json"});
+  EXPECT_TRUE(refined["poses_refined"].get<bool>());
+  EXPECT_NE(refined["pose_summary"].get<std::string>().find("11 scan pairs"), std::string::npos)
+      << refined["pose_summary"];
 
   // Asked to take the poses as they are, nothing is checked.
   const json as_given =
@@ -353,7 +361,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                              "--gt-set", truth, "--json"});
   EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
               eval["pooled_iou"].get<double>(), 0.002);
-  for (const json& run : {inferred, as_given}) {
+  for (const json& run : {inferred, refined, as_given}) {
     for (const auto& set : store::Project(project, store::Project::Mode::ReadOnly)
                                .labelSets(imported["sequence_id"].get<std::int64_t>()))
       if (set.id == run["label_set_id"].get<std::int64_t>()) {
