@@ -142,7 +142,7 @@ int MainWindow::runInference(const QString& model_path) {
     return 0;
   }
   const std::int64_t before = session_->shownSet();
-  pipeline::InferenceOptions options;  // the poses checked by ICP (auto), as the CLI's
+  pipeline::InferenceOptions options;  // the poses refined for a comparing model, as the CLI's
   options.predictor.flip_average = flip_average_->isChecked();
   options.temporal_fusion = temporal_fusion_->isChecked();
   return runner_->start(

@@ -87,7 +87,7 @@ void addTrainCommand(CLI::App& app) {
                   "How --residual-scans compares a point with an earlier scan: span (its range "
                   "against the span of the ranges there and in the pixels around: a wall seen "
                   "along the walk leaves none) or pixel (against the range in the same pixel). "
-                  "Default: span, or the starting model's with --init-from");
+                  "Default: pixel, or the starting model's with --init-from");
   cmd->add_option("--height-jitter", opt->config.height_jitter_m,
                   "Augmentation: sensor height varied by up to this many metres")
       ->capture_default_str();
@@ -112,7 +112,7 @@ void addTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--refine-poses", opt->config.residual_refine_poses,
                   "For --residual-scans: the poses refined by ICP where it finds them off "
-                  "(auto, as infer takes them by default), always refined (always), or as they "
+                  "(auto), always refined (always, as infer takes them by default), or as they "
                   "are (never: a simulator's exact poses)")
       ->capture_default_str();
   cmd->add_option("--lovasz-weight", opt->config.lovasz_weight,
@@ -221,8 +221,8 @@ void addInferCommand(CLI::App& app) {
       ->check(CLI::Range(0.01f, 0.99f));
   cmd->add_option("--refine-poses", opt->inference.refine_poses,
                   "For a model that compares scans, the poses it compares them along: refined "
-                  "by ICP where a few scan pairs disagree with them by more than 5 cm (auto), "
-                  "always refined (always), or as they are (never)")
+                  "by ICP (always), refined where ICP disagrees with them (auto), or as they are "
+                  "(never)")
       ->capture_default_str();
   cmd->add_flag("--temporal-fusion,!--no-temporal-fusion", opt->inference.temporal_fusion,
                 "Fuse each point's moving probability with its place's in the scans before and "

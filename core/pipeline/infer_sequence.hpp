@@ -18,11 +18,9 @@ namespace dynalabel::pipeline {
 struct InferenceOptions {
   learning::PredictorOptions predictor;
   /// For a model that compares scans, the poses its residuals are taken along (see
-  /// residual_poses.hpp): "auto" refined by ICP where a few scan pairs disagree with them by
-  /// > 5 cm (as the labeller and the training take them), "always" refined, "never" as they are.
-  /// The residuals by the span tolerate a recorder's centimetre; ICP's own errors on a straight
-  /// road cost more than that (SemanticKITTI clip 04).
-  std::string refine_poses = "auto";
+  /// residual_poses.hpp): "always" refined by ICP, "auto" refined where a few scan pairs disagree
+  /// with them by > 5 cm, "never" as they are.
+  std::string refine_poses = "always";
   /// Fuses each point's probability with its place's in the scans before (temporal_fusion.hpp)
   /// where the sequence has poses; a sequence without them is labelled scan by scan.
   bool temporal_fusion = true;

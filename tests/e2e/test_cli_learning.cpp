@@ -317,7 +317,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                     "--json"};
   const json trained = runJson(train);
   EXPECT_EQ(trained["residual_offsets"], json({1, 3}));
-  EXPECT_EQ(trained["residual_form"], "span");  // a fresh training's
+  EXPECT_EQ(trained["residual_form"], "pixel");  // a fresh training's
   const auto jobs = store::Project(project, store::Project::Mode::ReadOnly).jobs();
   ASSERT_FALSE(jobs.empty());
   const json recorded = json::parse(jobs.back().params);
@@ -333,18 +333,10 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
       runJson({"infer", "--project", project, "--model", model, "--sequence",
                std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-knn", "--json"});
   EXPECT_EQ(inferred["scans"], 12);
-  // By default ICP checks a few scan pairs against the poses and keeps the simulator's exact
-  // ones; the label set says so.
-  EXPECT_FALSE(inferred["poses_refined"].get<bool>());
-  EXPECT_NE(inferred["pose_summary"].get<std::string>().find("poses kept"), std::string::npos)
+  // The residuals are taken along poses refined by ICP, and the label set says so.
+  EXPECT_TRUE(inferred["poses_refined"].get<bool>());
+  EXPECT_NE(inferred["pose_summary"].get<std::string>().find("11 scan pairs"), std::string::npos)
       << inferred["pose_summary"];
-  // Asked to, it refines every pair's.
-  const json refined = runJson({"infer", "--project", project, "--model", model, "--sequence",
-                                std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                "--refine-poses", "always", "--no-knn", "--json"});
-  EXPECT_TRUE(refined["poses_refined"].get<bool>());
-  EXPECT_NE(refined["pose_summary"].get<std::string>().find("11 scan pairs"), std::string::npos)
-      << refined["pose_summary"];
 
   // Asked to take the poses as they are, nothing is checked.
   const json as_given =
@@ -361,12 +353,12 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                              "--gt-set", truth, "--json"});
   EXPECT_NEAR(trained["moving_threshold"]["val_iou"].get<double>(),
               eval["pooled_iou"].get<double>(), 0.002);
-  for (const json& run : {inferred, refined, as_given}) {
+  for (const json& run : {inferred, as_given}) {
     for (const auto& set : store::Project(project, store::Project::Mode::ReadOnly)
                                .labelSets(imported["sequence_id"].get<std::int64_t>()))
       if (set.id == run["label_set_id"].get<std::int64_t>()) {
         EXPECT_EQ(json::parse(set.params)["poses_refined"], run["poses_refined"]);
-        EXPECT_EQ(json::parse(set.params)["residual_form"], "span");  // as the model compares
+        EXPECT_EQ(json::parse(set.params)["residual_form"], "pixel");  // as the model compares
       }
   }
 
@@ -388,11 +380,11 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   EXPECT_EQ(alone.exit_code, 1);
   EXPECT_NE(alone.err.find("needs the same residual offsets"), std::string::npos) << alone.err;
   // ... and the same form of residuals.
-  std::vector<std::string> by_pixel = tune;
-  by_pixel.insert(by_pixel.end(), {"--residual-scans", "1,3", "--residual-form", "pixel"});
-  const auto other_form = runCli(by_pixel);
+  std::vector<std::string> by_span = tune;
+  by_span.insert(by_span.end(), {"--residual-scans", "1,3", "--residual-form", "span"});
+  const auto other_form = runCli(by_span);
   EXPECT_EQ(other_form.exit_code, 1);
-  EXPECT_NE(other_form.err.find("needs the same (--residual-form span)"), std::string::npos)
+  EXPECT_NE(other_form.err.find("needs the same (--residual-form pixel)"), std::string::npos)
       << other_form.err;
   // Pose noise varies residuals, so it needs some.
   tune.insert(tune.end(), {"--residual-pose-noise", "0.02"});

@@ -5,10 +5,6 @@
 // centroid travels at least 1 m within the clip (`eval --min-travel 1`); SemanticKITTI scores
 // every range, the labeller looks out to 50 m on a car, so the score covers 0-50 m.
 #include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
-#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -38,37 +34,6 @@ class RealClip : public ::testing::TestWithParam<Clip> {
     clip_ = test::sharedData(std::string("semantickitti-clips/sequences/") + GetParam().name);
     DYNALABEL_NEED_SHARED_DATA(clip_);
   }
-  /// The clip at `path` in the project of tmp_, its labels imported as ground truth.
-  json importWithTruth(const fs::path& path, const std::string& location) {
-    return runJson({"import", path.string(), "--project", project(), "--location", location,
-                    "--labels-as", "ground_truth", "--json"});
-  }
-  struct Inferred {
-    json run;
-    double iou;  ///< eval's mean IoU against the imported truth
-  };
-  /// `infer` with `options` on the sequence of `imported`, scored (and printed as `what`).
-  Inferred inferAndScore(const json& imported, const std::vector<std::string>& options,
-                         const std::string& what) {
-    std::vector<std::string> args = {"infer",
-                                     "--project",
-                                     project(),
-                                     "--sequence",
-                                     std::to_string(imported["sequence_id"].get<std::int64_t>()),
-                                     "--json"};
-    args.insert(args.end(), options.begin(), options.end());
-    Inferred inferred{runJson(args), 0.0};
-    const json eval =
-        runJson({"eval", "--project", project(), "--pred-set",
-                 std::to_string(inferred.run["label_set_id"].get<std::int64_t>()), "--gt-set",
-                 std::to_string(imported["label_set_id"].get<std::int64_t>()), "--json"});
-    std::cout << "clip " << GetParam().name << ", " << what << ": IoU " << eval["mean_iou"]
-              << " (precision " << eval["mean_precision"] << ", recall " << eval["mean_recall"]
-              << ")\n";
-    inferred.iou = eval["mean_iou"].get<double>();
-    return inferred;
-  }
-  std::string project() const { return (tmp_ / "p.dlproj").string(); }
   fs::path clip_;
   test::TempDir tmp_;
 };
@@ -120,47 +85,27 @@ TEST_P(RealClip, LoamDriftsLessThanTwoPercentFromAStandingOrAFastStart) {
   EXPECT_LE(errors["mean_translation_percent"].get<double>(), 2.0);
 }
 
-/// A copy of `clip` whose poses are shifted sideways by +-`metres`, alternately from scan to
-/// scan: a recorder's poses that disagree with its scans.
-fs::path withJitteredPoses(const fs::path& clip, const fs::path& out, double metres) {
-  fs::copy(clip, out, fs::copy_options::recursive);
-  std::ifstream in(clip / "poses.txt");
-  std::ostringstream jittered;
-  std::string line;
-  for (int k = 0; std::getline(in, line); ++k) {
-    std::istringstream row(line);
-    std::vector<double> m(12);
-    for (double& v : m) row >> v;
-    m[3] += (k % 2 == 0 ? metres : -metres);  // the camera frame's x: to the car's side
-    for (int i = 0; i < 12; ++i) jittered << (i ? " " : "") << m[i];
-    jittered << "\n";
-  }
-  test::writeText(out / "poses.txt", jittered.str());
-  return out;
-}
-
-TEST_P(RealClip, TheComparingStarterTakesThePosesAsGivenAndRefinesThemWhereTheyAreOff) {
-  // The clips' poses agree with their scans to about a centimetre, which the residuals by the
-  // span tolerate: infer checks them (auto) and keeps them. Poses 15 cm off from scan to scan
-  // make the static scene look moving; those infer finds off and refines by ICP.
-  const json given = importWithTruth(clip_, "given");
-  const Inferred as_given = inferAndScore(given, {}, "poses as given");
-  EXPECT_FALSE(as_given.run["poses_refined"].get<bool>()) << as_given.run["pose_summary"];
-  // Moving objects found on a real street (the scan-alone starter is near trivial there).
-  EXPECT_GT(as_given.iou, 0.7);
-
-  const json off = importWithTruth(withJitteredPoses(clip_, tmp_ / "jittered", 0.15), "jittered");
-  const Inferred refined = inferAndScore(off, {}, "poses 15 cm off, refined");
-  EXPECT_TRUE(refined.run["poses_refined"].get<bool>()) << refined.run["pose_summary"];
-  EXPECT_GT(refined.iou,
-            inferAndScore(off, {"--refine-poses", "never"}, "poses 15 cm off, as given").iou + 0.1);
-}
-
-TEST_P(RealClip, TheComparingStarterFusedForwardsFindsMoreThanScanByScan) {
-  // As a sensor running live: each scan fused with the scans before it only.
-  const json imported = importWithTruth(clip_, "given");
-  const double alone = inferAndScore(imported, {"--no-temporal-fusion"}, "scan by scan").iou;
-  EXPECT_GT(inferAndScore(imported, {"--fuse-forward-only"}, "fused forwards").iou, alone + 0.02);
+TEST_P(RealClip, TheComparingStarterFindsMoreWithItsResidualsAlongRefinedPoses) {
+  // The clips' poses are off by about a centimetre from scan to scan, which the residuals feel
+  // on the static scene as motion; refined by ICP first, fewer parked cars and walls are flagged.
+  const std::string project = (tmp_ / "p.dlproj").string();
+  const json imported = runJson(
+      {"import", clip_.string(), "--project", project, "--labels-as", "ground_truth", "--json"});
+  auto iouWith = [&](const std::string& refine) {
+    const json inferred = runJson({"infer", "--project", project, "--sequence",
+                                   std::to_string(imported["sequence_id"].get<std::int64_t>()),
+                                   "--refine-poses", refine, "--json"});
+    const json eval =
+        runJson({"eval", "--project", project, "--pred-set",
+                 std::to_string(inferred["label_set_id"].get<std::int64_t>()), "--gt-set",
+                 std::to_string(imported["label_set_id"].get<std::int64_t>()), "--json"});
+    std::cout << "clip " << GetParam().name << ", poses " << refine << ": IoU " << eval["mean_iou"]
+              << " (precision " << eval["mean_precision"] << ", recall " << eval["mean_recall"]
+              << ")\n";
+    return eval["mean_iou"].get<double>();
+  };
+  const double as_given = iouWith("never");
+  EXPECT_GT(iouWith("always"), as_given + 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(SemanticKitti, RealClip,

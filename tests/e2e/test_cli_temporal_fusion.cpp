@@ -1,9 +1,8 @@
 // `infer` fuses each point's moving probability with its place's in the scans before, along
 // the sequence's poses (learning/temporal_fusion.hpp): on a sequence the starter's recipe never
 // saw it flags fewer static points and scores a higher IoU than the same model scan by scan,
-// and higher fused in both directions than forwards only; a sequence without poses is labelled
-// scan by scan. (Forwards only gains on real streets, test_cli_real_clips; among this hall's slow
-// walkers it does not with the starter by the span: 0.783 against 0.796 scan by scan.)
+// higher still fused in both directions than forwards only, and a sequence without poses is
+// labelled scan by scan.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -52,6 +51,7 @@ TEST(InferTemporalFusion, InferFusesAlongThePosesAndScoresHigherThanScanByScan) 
   std::cout << "fused forwards only: IoU " << w["mean_iou"] << " (recall " << w["mean_recall"]
             << "), both directions: " << f["mean_iou"] << " (" << f["mean_recall"] << ")\n";
   EXPECT_GT(f["mean_iou"].get<double>(), w["mean_iou"].get<double>());
+  EXPECT_GT(w["mean_iou"].get<double>(), a["mean_iou"].get<double>());
 
   // Without poses there is no place to fuse at: the starter that sees each scan alone runs.
   std::filesystem::copy(tmp / "hall", tmp / "unposed", std::filesystem::copy_options::recursive);

@@ -402,9 +402,8 @@ class GuiTest : public QObject {
     QVERIFY(QString::fromStdString(nlohmann::json::parse(starter_inference).value("model", ""))
                 .endsWith("starter-tiny-compare.pt"));
     QVERIFY(!nlohmann::json::parse(starter_inference).value("flip_average", true));
-    // ... along the poses checked by ICP and refined where they are off, as the CLI's infer.
-    QCOMPARE(nlohmann::json::parse(starter_inference).value("refine_poses", ""),
-             std::string("auto"));
+    // ... along the poses refined by ICP, as the CLI's infer takes them.
+    QVERIFY(nlohmann::json::parse(starter_inference).value("poses_refined", false));
     // ... and fused over time in both directions, as the CLI's infer by default.
     QVERIFY(nlohmann::json::parse(starter_inference).value("temporal_fusion", false));
     QVERIFY(nlohmann::json::parse(starter_inference).value("fused_both_directions", false));

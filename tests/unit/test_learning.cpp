@@ -413,19 +413,19 @@ TEST(Trainer, TheResidualFormIsRecordedWhereScansAreComparedAndSettledFromTheSta
   learning::TrainConfig config;
   EXPECT_FALSE(config.toJson().contains("residual_form"));  // the scan alone compares nothing
   config.residual_offsets = {1, 3};
-  EXPECT_EQ(config.toJson()["residual_form"], "span");
-  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Span);
+  EXPECT_EQ(config.toJson()["residual_form"], "pixel");
+  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Pixel);
   // Fine-tuning compares as the starting model did, unless asked otherwise.
   ModelInfo starting_model = smallModelInfo();
-  starting_model.residual_form = ResidualForm::Pixel;
-  config.init_from = "pixel.pt";
+  starting_model.residual_form = ResidualForm::Span;
+  config.init_from = "span.pt";
   EXPECT_EQ(config.toJson()["residual_form"], "the starting model's");
-  EXPECT_EQ(learning::settledResidualForm(config, &starting_model), ResidualForm::Pixel);
-  config.residual_form = ResidualForm::Span;
-  EXPECT_EQ(config.toJson()["residual_form"], "span");
   EXPECT_EQ(learning::settledResidualForm(config, &starting_model), ResidualForm::Span);
   config.residual_form = ResidualForm::Pixel;
-  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Pixel);
+  EXPECT_EQ(config.toJson()["residual_form"], "pixel");
+  EXPECT_EQ(learning::settledResidualForm(config, &starting_model), ResidualForm::Pixel);
+  config.residual_form = ResidualForm::Span;
+  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Span);
 }
 
 /// Eight 16 x 64 scans whose points on one side move; a training of them with every random
