@@ -112,6 +112,7 @@ add_library(dynalabel_learning STATIC
   learning/model_file.cpp
   learning/lovasz_loss.cpp
   learning/trainer.cpp
+  learning/training_start.cpp
   learning/training_samples.cpp
   learning/moving_probability.cpp
   learning/validation.cpp

@@ -21,6 +21,7 @@
 #include "core/learning/sensor_height_view.hpp"
 #include "core/learning/training_checkpoint.hpp"
 #include "core/learning/training_samples.hpp"
+#include "core/learning/training_start.hpp"
 #include "core/learning/validation.hpp"
 #include "core/learning/weight_average.hpp"
 
@@ -29,15 +30,13 @@ namespace F = torch::nn::functional;
 
 namespace {
 
-/// The encoding a training feeds, also before it has read the starting model (a job's record).
-std::string intensityName(const TrainConfig& config) {
-  if (config.intensity) return toString(*config.intensity);
-  return config.init_from.empty() ? toString(kFreshTrainingIntensity) : "the starting model's";
-}
-
-std::string residualFormName(const TrainConfig& config) {
-  if (config.residual_form) return toString(*config.residual_form);
-  return config.init_from.empty() ? toString(kFreshTrainingResidualForm) : "the starting model's";
+/// A setting as a job records it, also before the starting model is read: the config's own,
+/// else the fresh training's default, else the starting model's.
+template <typename Setting>
+std::string settingName(const std::optional<Setting>& own, Setting fresh,
+                        const TrainConfig& config) {
+  if (own) return toString(*own);
+  return config.init_from.empty() ? toString(fresh) : "the starting model's";
 }
 
 }  // namespace
@@ -51,7 +50,7 @@ nlohmann::json TrainConfig::toJson() const {
                       {"crops_per_scan", crops_per_scan},
                       {"label_smoothing", label_smoothing},
                       {"flip_probability", flip_probability},
-                      {"intensity", intensityName(*this)},
+                      {"intensity", settingName(intensity, kFreshTrainingIntensity, *this)},
                       {"residual_offsets", residual_offsets},
                       {"height_jitter_m", height_jitter_m},
                       {"height_jitter_reprojects", height_jitter_reprojects},
@@ -74,14 +73,9 @@ nlohmann::json TrainConfig::toJson() const {
   if (residual_pose_noise_deg != 0.0) j["residual_pose_noise_deg"] = residual_pose_noise_deg;
   if (!residual_offsets.empty()) {
     j["residual_refine_poses"] = residual_refine_poses;
-    j["residual_form"] = residualFormName(*this);
+    j["residual_form"] = settingName(residual_form, kFreshTrainingResidualForm, *this);
   }
   return j;
-}
-
-ResidualForm settledResidualForm(const TrainConfig& config, const ModelInfo* starting_model) {
-  if (config.residual_form) return *config.residual_form;
-  return starting_model ? starting_model->residual_form : kFreshTrainingResidualForm;
 }
 
 double learningRateAt(const TrainConfig& config, int epoch) {
@@ -242,55 +236,40 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
 TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_source,
                        const TrainConfig& requested, const std::string& out_model,
                        const nlohmann::json& provenance, const jobs::JobContext& context) {
-  TrainConfig config = requested;  // with the intensity encoding settled below
+  // Read first: a wrong file fails before minutes of loading scans.
+  const std::optional<StartingModel> starting = readStartingModel(requested);
+  return trainModel(train_source, val_source, requested, starting ? &*starting : nullptr, out_model,
+                    provenance, context);
+}
+
+TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_source,
+                       const TrainConfig& requested, const StartingModel* starting,
+                       const std::string& out_model, const nlohmann::json& provenance,
+                       const jobs::JobContext& context) {
   if (train_source.size == 0) fail("no scans to train on");
   if (val_source.size > 0 &&
       (val_source.rows != train_source.rows || val_source.columns != train_source.columns))
     fail("the validation scans have another range image size than the training scans");
-  if (config.epochs < 1 || config.batch < 1 || config.crop_columns < 16 ||
-      config.crop_columns % 16 != 0)
+  if (requested.epochs < 1 || requested.batch < 1 || requested.crop_columns < 16 ||
+      requested.crop_columns % 16 != 0)
     fail("epochs and batch must be positive, crop columns a positive multiple of 16");
-  if (!(config.final_learning_rate_fraction > 0.0 && config.final_learning_rate_fraction <= 1.0))
+  if (!(requested.final_learning_rate_fraction > 0.0 &&
+        requested.final_learning_rate_fraction <= 1.0))
     fail("the final learning rate fraction must be in (0, 1]");
-  if (config.batchnorm_crops < 0) fail("the batch normalization crops must not be negative");
-  if (config.average_last_epochs < 0 || config.average_last_epochs > config.epochs)
+  if (requested.batchnorm_crops < 0) fail("the batch normalization crops must not be negative");
+  if (requested.average_last_epochs < 0 || requested.average_last_epochs > requested.epochs)
     fail("the epochs to average must be between 0 and the number of epochs");
-  if (!(config.warmup_epochs >= 0.0) || config.warmup_epochs > config.epochs)
+  if (!(requested.warmup_epochs >= 0.0) || requested.warmup_epochs > requested.epochs)
     fail("the warm-up must be between 0 and the number of epochs");
-  // Read the starting model first: a wrong file fails before minutes of loading scans.
-  ModelInfo init_info;
-  std::optional<MiniNet3D> init_net;
-  if (!config.init_from.empty()) {
-    init_net = loadModel(config.init_from, init_info);
-    if (init_info.variant != config.variant)
-      failInFile(config.init_from, "is a '" + toString(init_info.variant) +
-                                       "' model; the training is for '" + toString(config.variant) +
-                                       "'");
-    if (requested.intensity && *requested.intensity != init_info.intensity)
-      failInFile(config.init_from, "was trained on " + toString(init_info.intensity) +
-                                       " intensity; fine-tuning it needs the same (--intensity " +
-                                       toString(init_info.intensity) + ")");
-    if (init_info.residual_offsets != config.residual_offsets)
-      failInFile(config.init_from, "compares each scan with " +
-                                       std::to_string(init_info.residual_offsets.size()) +
-                                       " earlier ones at other offsets; fine-tuning it needs the "
-                                       "same residual offsets");
-    if (!init_info.residual_offsets.empty() && config.residual_form &&
-        *config.residual_form != init_info.residual_form)
-      failInFile(config.init_from,
-                 std::string("compares scans by their ") + toString(init_info.residual_form) +
-                     " residuals; fine-tuning it needs the same (--residual-form " +
-                     toString(init_info.residual_form) + ")");
-  }
-  config.residual_form = settledResidualForm(config, init_net ? &init_info : nullptr);
+  if (starting) checkContinuable(requested, starting->info);
+  const ModelInfo* init_info = starting ? &starting->info : nullptr;
+  const TrainConfig config = settledConfig(requested, init_info);
   for (const ScanSource* source : {&train_source, &val_source})
     if (!config.residual_offsets.empty() && source->size > 0 &&
         source->residual_form != *config.residual_form)
       fail(std::string("the scans' residuals were taken by the ") +
            toString(source->residual_form) + ", the training compares by the " +
            toString(*config.residual_form));
-  if (!config.intensity)
-    config.intensity = init_net ? init_info.intensity : kFreshTrainingIntensity;
   checkResidualOffsets(config.residual_offsets);
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));
@@ -301,7 +280,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.residual_form = *config.residual_form;
   // Epochs are validated at the threshold the run starts from (the starting model's when
   // fine-tuning); the model written gets the one its validation scans score best at.
-  const float epoch_threshold = init_net ? init_info.moving_threshold : 0.5f;
+  const float epoch_threshold = init_info ? init_info->moving_threshold : 0.5f;
   const int rows = train_source.rows, cols = train_source.columns;
   evaluation::EvalOptions protocol;
   protocol.min_range_m = config.val_min_range_m;
@@ -318,10 +297,10 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     sample_inputs.push_back({train[k].image, train[k].mask, RangeImage()});
   // A starting model's weights expect the inputs scaled as in its own training.
   const Normalization norm =
-      init_net ? init_info.normalization : estimateNormalization(sample_inputs);
-  if (init_net && (init_info.rows != rows || init_info.columns != cols))
-    failInFile(config.init_from, "was trained on " + std::to_string(init_info.rows) + " x " +
-                                     std::to_string(init_info.columns) + " scans; these are " +
+      init_info ? init_info->normalization : estimateNormalization(sample_inputs);
+  if (init_info && (init_info->rows != rows || init_info->columns != cols))
+    failInFile(config.init_from, "was trained on " + std::to_string(init_info->rows) + " x " +
+                                     std::to_string(init_info->columns) + " scans; these are " +
                                      std::to_string(rows) + " x " + std::to_string(cols));
   normalize(train, norm);
   normalize(val, norm);
@@ -330,8 +309,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.train_scans = train.size();
   report.val_scans = val.size();
 
-  MiniNet3D net = init_net
-                      ? *init_net
+  MiniNet3D net = starting
+                      ? starting->net
                       : MiniNet3D(config.variant, inputChannels(config.residual_offsets.size()));
   report.parameters = net->parameterCount();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
@@ -462,7 +441,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.moving_threshold = epoch_threshold;
   // Without validation scans both thresholds stay the starting model's.
   std::optional<float> flip_average_threshold =
-      init_net ? init_info.flip_average_threshold : std::nullopt;
+      init_info ? init_info->flip_average_threshold : std::nullopt;
   report.flip_average_threshold = flip_average_threshold.value_or(epoch_threshold);
   if (!val.empty()) {
     const std::vector<float> grid = thresholdGrid();

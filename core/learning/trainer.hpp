@@ -26,7 +26,8 @@
 
 namespace dynalabel::learning {
 
-struct ModelInfo;  // model_file.hpp
+struct ModelInfo;      // model_file.hpp
+struct StartingModel;  // training_start.hpp
 
 /// The earlier scans a model that compares scans is given when nobody says which (the GUI's
 /// choice): the one before, for cars that move a metre per scan, and the third and fifth before,
@@ -213,16 +214,19 @@ double learningRateAt(const TrainConfig& config, int epoch);
 double learningRateAt(const TrainConfig& config, int epoch, std::size_t step,
                       std::size_t steps_per_epoch);
 
-/// The residual form `config` trains with: its own, else `starting_model`'s (the model read from
-/// init_from; null for a fresh training), else kFreshTrainingResidualForm. The scan sources'
-/// residuals must be taken by it.
-ResidualForm settledResidualForm(const TrainConfig& config, const ModelInfo* starting_model);
-
 /// Trains on `train`, validates on `val` (may be empty) and writes the model to `out_model`;
 /// `provenance` (where the scans came from) is recorded in the model file beside the settings.
-/// Throws Error when `config` asks for another residual form than the starting model's.
+/// Reads the starting model (init_from) by readStartingModel, which refuses one it cannot
+/// continue; the sources' residuals must be taken by the form settledConfig settles on.
 TrainReport trainModel(const ScanSource& train, const ScanSource& val, const TrainConfig& config,
                        const std::string& out_model, const nlohmann::json& provenance,
                        const jobs::JobContext& context = {});
+
+/// The same with the starting model already read from `config.init_from` (null for a fresh
+/// training), for callers that needed its settings before they read the scans. Its network is
+/// trained further in place.
+TrainReport trainModel(const ScanSource& train, const ScanSource& val, const TrainConfig& config,
+                       const StartingModel* starting, const std::string& out_model,
+                       const nlohmann::json& provenance, const jobs::JobContext& context = {});
 
 }  // namespace dynalabel::learning

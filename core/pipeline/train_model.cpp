@@ -2,11 +2,12 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
-#include "core/learning/model_file.hpp"
+#include "core/learning/training_start.hpp"
 #include "core/pipeline/job_row.hpp"
 #include "core/pipeline/residual_poses.hpp"
 #include "core/registration/trajectory_refinement.hpp"
@@ -107,16 +108,6 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
   return source;
 }
 
-/// The form the training compares scans by, settled before its scans are read: without one of
-/// its own, the starting model's (its file read here for that, and again by the training).
-ResidualForm trainingResidualForm(const learning::TrainConfig& config) {
-  if (config.residual_form || config.init_from.empty())
-    return learning::settledResidualForm(config, nullptr);
-  learning::ModelInfo starting_model;
-  learning::loadModel(config.init_from, starting_model);
-  return learning::settledResidualForm(config, &starting_model);
-}
-
 }  // namespace
 
 learning::TrainReport trainFromProject(store::Project& project,
@@ -136,12 +127,16 @@ learning::TrainReport trainFromProject(store::Project& project,
   const auto job = project.createJob("train", config.toJson().dump());
   project.updateJob(job, "running", 0.0, "");
   try {
-    const auto sequences =
-        std::make_shared<TrainingSequences>(config.residual_offsets, trainingResidualForm(config),
-                                            config.residual_refine_poses, context);
+    // The starting model settles the form the scans are compared by before any is read.
+    const std::optional<learning::StartingModel> starting = learning::readStartingModel(config);
+    const learning::StartingModel* start = starting ? &*starting : nullptr;
+    const ResidualForm form =
+        *learning::settledConfig(config, start ? &start->info : nullptr).residual_form;
+    const auto sequences = std::make_shared<TrainingSequences>(
+        config.residual_offsets, form, config.residual_refine_poses, context);
     const auto report = learning::trainModel(
         labelSetScans(project, train_sets, config.max_train_scans, sequences, pose_noise),
-        labelSetScans(project, val_sets, 0, sequences, {}), config, out_model,
+        labelSetScans(project, val_sets, 0, sequences, {}), config, start, out_model,
         nlohmann::json({{"train_sets", train_sets}, {"val_sets", val_sets}}), context);
     project.registerModel(out_model, learning::toString(config.variant), report.model_training);
     project.updateJob(job, "done", 1.0, "");

@@ -14,6 +14,7 @@
 #include "core/learning/network_input.hpp"
 #include "core/learning/predictor.hpp"
 #include "core/learning/trainer.hpp"
+#include "core/learning/training_start.hpp"
 #include "core/learning/weight_average.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -414,18 +415,64 @@ TEST(Trainer, TheResidualFormIsRecordedWhereScansAreComparedAndSettledFromTheSta
   EXPECT_FALSE(config.toJson().contains("residual_form"));  // the scan alone compares nothing
   config.residual_offsets = {1, 3};
   EXPECT_EQ(config.toJson()["residual_form"], "pixel");
-  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Pixel);
+  EXPECT_EQ(learning::settledConfig(config, nullptr).residual_form, ResidualForm::Pixel);
   // Fine-tuning compares as the starting model did, unless asked otherwise.
   ModelInfo starting_model = smallModelInfo();
   starting_model.residual_form = ResidualForm::Span;
   config.init_from = "span.pt";
   EXPECT_EQ(config.toJson()["residual_form"], "the starting model's");
-  EXPECT_EQ(learning::settledResidualForm(config, &starting_model), ResidualForm::Span);
+  EXPECT_EQ(learning::settledConfig(config, &starting_model).residual_form, ResidualForm::Span);
   config.residual_form = ResidualForm::Pixel;
   EXPECT_EQ(config.toJson()["residual_form"], "pixel");
-  EXPECT_EQ(learning::settledResidualForm(config, &starting_model), ResidualForm::Pixel);
+  EXPECT_EQ(learning::settledConfig(config, &starting_model).residual_form, ResidualForm::Pixel);
   config.residual_form = ResidualForm::Span;
-  EXPECT_EQ(learning::settledResidualForm(config, nullptr), ResidualForm::Span);
+  EXPECT_EQ(learning::settledConfig(config, nullptr).residual_form, ResidualForm::Span);
+}
+
+TEST(Trainer, SettlesTheIntensityAsTheResidualForm) {
+  learning::TrainConfig config;
+  EXPECT_EQ(learning::settledConfig(config, nullptr).intensity, learning::kFreshTrainingIntensity);
+  ModelInfo starting_model = smallModelInfo();
+  starting_model.intensity = learning::IntensityEncoding::None;
+  EXPECT_EQ(learning::settledConfig(config, &starting_model).intensity,
+            learning::IntensityEncoding::None);
+  config.intensity = learning::IntensityEncoding::Raw;
+  EXPECT_EQ(learning::settledConfig(config, &starting_model).intensity,
+            learning::IntensityEncoding::Raw);
+}
+
+/// What checkContinuable says refusing `starting` for `config` ("" when it accepts).
+std::string refusalOf(const learning::TrainConfig& config, const ModelInfo& starting) {
+  try {
+    learning::checkContinuable(config, starting);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Trainer, RefusesToContinueAModelWithOtherSettingsThanTheConfigNames) {
+  learning::TrainConfig config;
+  config.variant = smallModelInfo().variant;
+  config.init_from = "starter.pt";
+  ModelInfo starting_model = smallModelInfo();
+  starting_model.intensity = learning::IntensityEncoding::None;
+  EXPECT_EQ(refusalOf(config, starting_model), "");
+  config.intensity = learning::IntensityEncoding::ScanRank;
+  EXPECT_NE(refusalOf(config, starting_model).find("needs the same (--intensity none)"),
+            std::string::npos);
+  config.intensity.reset();
+  config.residual_offsets = {1};
+  EXPECT_NE(refusalOf(config, starting_model).find("the same residual offsets"), std::string::npos);
+  starting_model.residual_offsets = {1};
+  starting_model.residual_form = ResidualForm::Span;
+  config.residual_form = ResidualForm::Pixel;
+  EXPECT_NE(refusalOf(config, starting_model).find("needs the same (--residual-form span)"),
+            std::string::npos);
+  config.residual_form.reset();
+  EXPECT_EQ(refusalOf(config, starting_model), "");
+  config.variant = Variant::Small;
+  EXPECT_NE(refusalOf(config, starting_model).find("is a 'tiny' model"), std::string::npos);
 }
 
 /// Eight 16 x 64 scans whose points on one side move; a training of them with every random
