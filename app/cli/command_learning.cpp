@@ -84,9 +84,10 @@ void addTrainCommand(CLI::App& app) {
                   "parked from driving cars, which one scan cannot; none by default")
       ->delimiter(',');
   cmd->add_option("--residual-form", opt->residual_form,
-                  "How --residual-scans compares a point with an earlier scan: span (its range "
-                  "against the span of the ranges there and in the pixels around: a wall seen "
-                  "along the walk leaves none) or pixel (against the range in the same pixel). "
+                  "How --residual-scans compares a point with an earlier scan: pixel (its range "
+                  "against the range in the same pixel), span (against the span of the ranges "
+                  "there and in the pixels around: a wall seen along the walk leaves none, nor "
+                  "does much of a slow walker) or both (the two channels for each earlier scan). "
                   "Default: pixel, or the starting model's with --init-from");
   cmd->add_option("--height-jitter", opt->config.height_jitter_m,
                   "Augmentation: sensor height varied by up to this many metres")

@@ -25,7 +25,9 @@ struct ModelInfo {
   std::vector<int> residual_offsets;
   /// How the residuals compare a point with the earlier scan (files without the entry: Pixel).
   ResidualForm residual_form = ResidualForm::Pixel;
-  int inputChannels() const { return learning::inputChannels(residual_offsets.size()); }
+  int inputChannels() const {
+    return learning::inputChannels(residualChannels(residual_offsets.size(), residual_form));
+  }
   /// Class weights of the training loss (static, moving). A weighted loss trains the network to
   /// output posteriors scaled by them; dividing them out again gives calibrated probabilities.
   std::array<float, 2> class_weights{1.0f, 1.0f};

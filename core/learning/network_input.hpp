@@ -17,7 +17,7 @@ namespace dynalabel::learning {
 
 /// The channels every model sees; residual channels follow them.
 inline constexpr int kScanChannels = 5;
-/// The scan's channels and one per residual.
+/// The scan's channels and one per residual channel (see residualChannels).
 inline int inputChannels(std::size_t residuals) {
   return kScanChannels + static_cast<int>(residuals);
 }

@@ -28,9 +28,11 @@ std::int64_t Predictor::parameters() const {
 }
 
 Prediction Predictor::predict(const Scan& scan, const RangeResiduals& residuals) const {
-  if (residuals.size() != info_.residual_offsets.size())
+  const std::size_t channels = residualChannels(info_.residual_offsets.size(), info_.residual_form);
+  if (residuals.size() != channels)
     fail("the model compares each scan with " + std::to_string(info_.residual_offsets.size()) +
-         " earlier ones; given " + std::to_string(residuals.size()));
+         " earlier ones (residual form " + toString(info_.residual_form) + ", " +
+         std::to_string(channels) + " channels); given " + std::to_string(residuals.size()));
   torch::NoGradGuard no_grad;
   const NetworkInput in =
       makeInput(scan, info_.rows, info_.columns, info_.intensity, &info_.normalization, residuals);

@@ -309,9 +309,10 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.train_scans = train.size();
   report.val_scans = val.size();
 
-  MiniNet3D net = starting
-                      ? starting->net
-                      : MiniNet3D(config.variant, inputChannels(config.residual_offsets.size()));
+  MiniNet3D net = starting ? starting->net
+                           : MiniNet3D(config.variant,
+                                       inputChannels(residualChannels(
+                                           config.residual_offsets.size(), *config.residual_form)));
   report.parameters = net->parameterCount();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
   const std::string checkpoint = out_model + ".checkpoint";

@@ -42,14 +42,16 @@ std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& con
                                 const jobs::JobContext& context, const std::string& stage) {
   const PredictorOptions knn;  // infer's vote
   std::vector<Sample> out;
+  const ResidualForm form = config.residual_form.value_or(kFreshTrainingResidualForm);
   for (std::size_t k = 0; k < source.size; ++k) {
     context.throwIfCancelled();
     const auto s = source.read(k);
     if (!s || s->labels.size() != s->scan.size()) continue;
-    if (s->residuals.size() != config.residual_offsets.size())
+    if (s->residuals.size() != residualChannels(config.residual_offsets.size(), form))
       fail("a scan to learn from comes with " + std::to_string(s->residuals.size()) +
            " residual channels; the training compares each scan with " +
-           std::to_string(config.residual_offsets.size()) + " earlier ones");
+           std::to_string(config.residual_offsets.size()) + " earlier ones (residual form " +
+           toString(form) + ")");
     NetworkInput in =
         makeInput(s->scan, source.rows, source.columns, *config.intensity, nullptr, s->residuals);
     torch::Tensor target = makeTarget(s->labels, in.pixels);

@@ -45,12 +45,12 @@ std::pair<float, float> spanAround(const std::vector<float>& nearest, int pixel,
   return {low, high};
 }
 
-/// rangeResiduals with the current scan's pixels computed once for all earlier scans.
-/// `error` is applied after the poses' motion (identity: the poses as they are).
-std::vector<float> residualsAgainst(
-    const Scan& current, const std::vector<int>& current_pixels, const Scan& previous,
-    const SensorModel& sensor, ResidualForm form,
-    const Eigen::Isometry3f& error = Eigen::Isometry3f::Identity()) {
+/// The residual channels of `current` against `previous` by `form` (PixelAndSpan: two from one
+/// z-buffer), with the current scan's pixels computed once for all earlier scans. `error` is
+/// applied after the poses' motion (identity: the poses as they are).
+RangeResiduals residualsAgainst(const Scan& current, const std::vector<int>& current_pixels,
+                                const Scan& previous, const SensorModel& sensor, ResidualForm form,
+                                const Eigen::Isometry3f& error = Eigen::Isometry3f::Identity()) {
   // The nearest range of `previous` per pixel of the current frame (a z-buffer).
   std::vector<float> nearest(static_cast<std::size_t>(sensor.rings) * sensor.columns, kNone);
   const Eigen::Isometry3f to_current =
@@ -63,36 +63,61 @@ std::vector<float> residualsAgainst(
     float& slot = nearest[static_cast<std::size_t>(pixel)];
     slot = std::min(slot, p.norm());
   }
-  std::vector<float> residual(current.size(), 0.0f);
+  const bool by_pixel = form != ResidualForm::Span;
+  const bool by_span = form != ResidualForm::Pixel;
+  RangeResiduals out;
+  std::vector<float>* pixel_channel = nullptr;
+  std::vector<float>* span_channel = nullptr;
+  out.reserve(2);  // the channels' pointers stay valid
+  if (by_pixel) pixel_channel = &out.emplace_back(current.size(), 0.0f);
+  if (by_span) span_channel = &out.emplace_back(current.size(), 0.0f);
   for (std::size_t i = 0; i < current.size(); ++i) {
     if (current_pixels[i] < 0) continue;
     const int pixel = current_pixels[i];
-    if (nearest[static_cast<std::size_t>(pixel)] == kNone) continue;
+    const float there = nearest[static_cast<std::size_t>(pixel)];
+    if (there == kNone) continue;
     const float r = current.xyz[i].norm();
-    const auto [low, high] = form == ResidualForm::Span
-                                 ? spanAround(nearest, pixel, sensor)
-                                 : std::pair(nearest[static_cast<std::size_t>(pixel)],
-                                             nearest[static_cast<std::size_t>(pixel)]);
-    residual[i] = std::min(1.0f, std::max({0.0f, low - r, r - high}) / r);
+    // r's distance to [low, high], relative to r, at most 1.
+    const auto outside = [r](float low, float high) {
+      return std::min(1.0f, std::max({0.0f, low - r, r - high}) / r);
+    };
+    if (pixel_channel) (*pixel_channel)[i] = outside(there, there);
+    if (span_channel) {
+      const auto [low, high] = spanAround(nearest, pixel, sensor);
+      (*span_channel)[i] = outside(low, high);
+    }
   }
-  return residual;
+  return out;
 }
 
 }  // namespace
 
 const char* toString(ResidualForm form) {
-  return form == ResidualForm::Span ? "span" : "pixel";
+  switch (form) {
+    case ResidualForm::Span:
+      return "span";
+    case ResidualForm::PixelAndSpan:
+      return "both";
+    case ResidualForm::Pixel:
+      break;
+  }
+  return "pixel";
 }
 
 ResidualForm parseResidualForm(const std::string& name) {
   if (name == "span") return ResidualForm::Span;
   if (name == "pixel") return ResidualForm::Pixel;
-  fail("unknown residual form '" + name + "' (pixel or span)");
+  if (name == "both") return ResidualForm::PixelAndSpan;
+  fail("unknown residual form '" + name + "' (pixel, span or both)");
 }
 
 std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
                                   const SensorModel& sensor, ResidualForm form) {
-  return residualsAgainst(current, pixelsOf(current, sensor), previous, sensor, form);
+  return residualsAgainst(current, pixelsOf(current, sensor), previous, sensor, form).front();
+}
+
+std::size_t residualChannels(std::size_t offsets, ResidualForm form) {
+  return form == ResidualForm::PixelAndSpan ? 2 * offsets : offsets;
 }
 
 void checkResidualOffsets(const std::vector<int>& offsets) {
@@ -163,12 +188,14 @@ RangeResiduals SequenceResiduals::of(std::size_t index, const Scan& current) {
     earlier_scans.push_back(&it->second);
   }
   const std::vector<int> pixels = pixelsOf(here, sequence_.sensor());
-  out.resize(offsets_.size());
+  const std::size_t per_scan = residualChannels(1, form_);
+  out.resize(offsets_.size() * per_scan);
   parallelFor(offsets_.size(), 0, [&](std::size_t k) {
-    out[k] = earlier_scans[k]
-                 ? residualsAgainst(here, pixels, *earlier_scans[k], sequence_.sensor(), form_,
-                                    poseError(index, offsets_[k]))
-                 : std::vector<float>(here.size(), 0.0f);
+    RangeResiduals channels =
+        earlier_scans[k] ? residualsAgainst(here, pixels, *earlier_scans[k], sequence_.sensor(),
+                                            form_, poseError(index, offsets_[k]))
+                         : RangeResiduals(per_scan, std::vector<float>(here.size(), 0.0f));
+    for (std::size_t j = 0; j < per_scan; ++j) out[k * per_scan + j] = std::move(channels[j]);
   });
   kept_.insert_or_assign(index, std::move(here));
   return out;

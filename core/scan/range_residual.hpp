@@ -17,7 +17,8 @@ namespace dynalabel {
 struct SensorModel;
 class Sequence;
 
-/// Residuals against one earlier scan each, one value per point of the current scan.
+/// Residual channels against earlier scans (one each, two by the pixel and the span), one value
+/// per point of the current scan.
 using RangeResiduals = std::vector<std::vector<float>>;
 
 /// What a point's range is compared with in the earlier scan.
@@ -30,10 +31,18 @@ enum class ResidualForm {
   /// walking slowly a few metres away moves in half a second; its neighbours' ranges span that
   /// change, a person's do not (its surface faces the sensor, what was behind it lies metres away).
   Span,
+  /// Both, the pixel's channel then the span's for each earlier scan: the span leaves the static
+  /// scene still but also much of what a person walking slowly leaves in the pixel's (a real
+  /// clip's walker 14 m away: 0.4 % of its points above 0.02 one scan back against 8 %), so the
+  /// network is given the two to tell a grazing wall from a slow walker.
+  PixelAndSpan,
 };
 const char* toString(ResidualForm form);
-/// "pixel" or "span"; throws Error for anything else.
+/// "pixel", "span" or "both"; throws Error for anything else.
 ResidualForm parseResidualForm(const std::string& name);
+
+/// The residual channels a comparison with `offsets` earlier scans gives by `form`.
+std::size_t residualChannels(std::size_t offsets, ResidualForm form);
 
 /// Throws Error unless every offset counts at least one scan back.
 void checkResidualOffsets(const std::vector<int>& offsets);
@@ -44,7 +53,7 @@ void checkResidualOffsets(const std::vector<int>& offsets);
 /// it (Span). Both scans are moved into `current`'s frame by their poses and projected alike (the
 /// sensor's nearest beam elevation and the azimuth), so the ring order of a file does not matter.
 /// 0 where `previous` shows nothing in that pixel and for points without a return; at most 1 (a
-/// doubling of the range says nothing more than a move does).
+/// doubling of the range says nothing more than a move does). PixelAndSpan: the pixel's.
 std::vector<float> rangeResiduals(const Scan& current, const Scan& previous,
                                   const SensorModel& sensor, ResidualForm form);
 
@@ -71,7 +80,8 @@ class SequenceResiduals {
   SequenceResiduals(const Sequence& sequence, std::vector<int> offsets, ResidualForm form,
                     PoseNoise noise = {});
   /// Scan `index`, read already as `current`; before the first scan the first one stands in (its
-  /// residuals against itself are 0).
+  /// residuals against itself are 0). residualChannels(offsets, form) channels, in the offsets'
+  /// order (PixelAndSpan: the pixel's then the span's of each).
   RangeResiduals of(std::size_t index, const Scan& current);
   /// Scan `index` deskewed, as `of` keeps it for the later scans; nullptr where it keeps none
   /// (no offsets) or `of` was not asked for it.

@@ -9,6 +9,7 @@
 // and its wider network input, against the scan alone. The temporal fusion after the network
 // against the network with its k-NN vote. The height jitter that re-projects a crop
 // against the one that moves its z. Weights are untrained: a pass takes as long either way.
+#include <array>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -175,11 +176,12 @@ BENCHMARK(BM_TemporalFusionBackwards)->Unit(benchmark::kMillisecond)->MinTime(2.
 
 /// Args: how many earlier scans the last scan of the crowd is compared with (residuals of scans
 /// taken in order, as infer does: each earlier scan read and deskewed once, kept), and the form
-/// (0: the pixel, the baseline; 1: the span beside it).
+/// (0: the pixel, the baseline; 1: the span beside it; 2: both, two channels from one z-buffer).
 void BM_SequenceResiduals(benchmark::State& state) {
   const InMemorySequence& sequence = crowdSequence();
   const std::vector<int> offsets = firstOffsets(state.range(0));
-  const ResidualForm form = state.range(1) ? ResidualForm::Span : ResidualForm::Pixel;
+  const ResidualForm form = std::array{ResidualForm::Pixel, ResidualForm::Span,
+                                       ResidualForm::PixelAndSpan}[state.range(1)];
   const std::size_t last = sequence.size() - 1;
   const Scan current = sequence.readScan(last);
   for (auto _ : state) {
@@ -191,8 +193,8 @@ void BM_SequenceResiduals(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SequenceResiduals)
-    ->ArgsProduct({{1, 3, 8}, {0, 1}})
-    ->ArgNames({"offsets", "span"})
+    ->ArgsProduct({{1, 3, 8}, {0, 1, 2}})
+    ->ArgNames({"offsets", "form"})
     ->Unit(benchmark::kMillisecond);
 
 /// The small network given the scan and Arg residual channels (computed beforehand; 0: the scan

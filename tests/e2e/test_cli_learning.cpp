@@ -419,6 +419,53 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
 
 // A sequence whose automatic labels train and whose ground truth validates is opened once: its
 // poses are refined once for both, and the training reports the refinement's progress.
+// Both forms of residuals at once: the model records the form, and fine-tuning and inference
+// compare as it does (two channels per earlier scan, which its weights would refuse otherwise)
+// without being told.
+TEST(CliLearning, AModelComparingByBothFormsIsFineTunedAndRunAsItWasTrained) {
+  test::TempDir tmp;
+  const std::string project = (tmp / "p.dlproj").string();
+  const std::int64_t auto_set = simulateAndLabel(tmp, project, "crowd", "51", "12");
+  const std::string model = (tmp / "both.pt").string();
+  std::vector<std::string> train = {"train",
+                                    "--project",
+                                    project,
+                                    "--train-sets",
+                                    std::to_string(auto_set),
+                                    "--variant",
+                                    "tiny",
+                                    "--epochs",
+                                    "1",
+                                    "--residual-scans",
+                                    "1,3",
+                                    "--residual-form",
+                                    "both",
+                                    "--no-resume",
+                                    "--out",
+                                    model,
+                                    "--json"};
+  const json trained = runJson(train);
+  EXPECT_EQ(trained["residual_form"], "both");
+
+  const std::string tuned = (tmp / "tuned.pt").string();
+  const json fine_tuned =
+      runJson({"train", "--project", project, "--train-sets", std::to_string(auto_set), "--variant",
+               "tiny", "--epochs", "1", "--residual-scans", "1,3", "--init-from", model,
+               "--no-resume", "--out", tuned, "--json"});
+  EXPECT_EQ(fine_tuned["residual_form"], "both");  // the starting model's
+
+  const std::int64_t sequence =
+      store::Project(project, store::Project::Mode::ReadOnly).labelSet(auto_set).sequence_id;
+  const json inferred = runJson({"infer", "--project", project, "--model", tuned, "--sequence",
+                                 std::to_string(sequence), "--json"});
+  EXPECT_EQ(inferred["scans"], 12);
+  for (const auto& set :
+       store::Project(project, store::Project::Mode::ReadOnly).labelSets(sequence))
+    if (set.id == inferred["label_set_id"].get<std::int64_t>()) {
+      EXPECT_EQ(json::parse(set.params)["residual_form"], "both");
+    }
+}
+
 TEST(CliLearning, ASequenceThatTrainsAndValidatesHasItsPosesRefinedOnce) {
   test::TempDir tmp;
   const std::string project = (tmp / "p.dlproj").string();

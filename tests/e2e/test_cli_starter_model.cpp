@@ -87,7 +87,9 @@ TEST(StarterModel, ShipsSmallAndBeatsTheTrivialPredictorOnANewSequence) {
                         starter);
     EXPECT_EQ(tuned["intensity"], learning::toString(starter.intensity));
     // ... and compares scans as it did.
-    if (compare) EXPECT_EQ(tuned["residual_form"], toString(starter.residual_form));
+    if (compare) {
+      EXPECT_EQ(tuned["residual_form"], toString(starter.residual_form));
+    }
   }
 }
 

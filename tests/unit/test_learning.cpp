@@ -359,6 +359,34 @@ TEST(ModelFile, AModelThatComparesScansKeepsItsOffsetsAndItsWiderInput) {
   EXPECT_EQ(predictor.predict(s, residuals).labels.size(), s.size());
 }
 
+TEST(ModelFile, AModelThatComparesByBothFormsTakesTwoChannelsPerEarlierScan) {
+  test::TempDir tmp;
+  MiniNet3D net(Variant::Tiny, 9);
+  ModelInfo info = smallModelInfo();
+  info.residual_offsets = {1, 3};
+  info.residual_form = ResidualForm::PixelAndSpan;
+  info.normalization = Normalization::identity(9);
+  EXPECT_EQ(info.inputChannels(), 9);
+  const std::string path = (tmp / "both.pt").string();
+  saveModel(path, net, info);
+  ModelInfo back;
+  loadModel(path, back);
+  EXPECT_EQ(back.residual_form, ResidualForm::PixelAndSpan);
+  EXPECT_EQ(back.inputChannels(), 9);
+  const Predictor predictor(path);
+  const Scan s = smallScan();
+  try {
+    predictor.predict(s, RangeResiduals(2, std::vector<float>(s.size(), 0.1f)));
+    ADD_FAILURE() << "one channel per earlier scan given to a model that takes two";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("(residual form both, 4 channels); given 2"),
+              std::string::npos)
+        << e.what();
+  }
+  const RangeResiduals residuals(4, std::vector<float>(s.size(), 0.1f));
+  EXPECT_EQ(predictor.predict(s, residuals).labels.size(), s.size());
+}
+
 TEST(ModelFile, CalibrationDividesOutTheLossWeights) {
   const torch::Tensor logits = torch::zeros({1, 2, 2, 3});
   // A network trained with the moving class weighted 4x more than static says "50 %" where the

@@ -188,6 +188,36 @@ TEST(SequenceResiduals, ComparesWithEarlierScansAndTheFirstWithItself) {
   }
 }
 
+TEST(SequenceResiduals, BothFormsGiveThePixelsChannelThenTheSpansForEachEarlierScan) {
+  const Crowd c = crowd();
+  std::vector<Scan> scans;
+  for (std::size_t k = 0; k < 6; ++k) scans.push_back(c.scan(k).scan);
+  const InMemorySequence sequence(SensorModel::os1_64(), scans);
+  const std::vector<int> offsets{1, 3};
+  const RangeResiduals by_pixel =
+      SequenceResiduals(sequence, offsets, ResidualForm::Pixel).of(5, scans[5]);
+  const RangeResiduals by_span =
+      SequenceResiduals(sequence, offsets, ResidualForm::Span).of(5, scans[5]);
+  const RangeResiduals both =
+      SequenceResiduals(sequence, offsets, ResidualForm::PixelAndSpan).of(5, scans[5]);
+  ASSERT_EQ(both.size(), residualChannels(offsets.size(), ResidualForm::PixelAndSpan));
+  ASSERT_EQ(both.size(), 4u);
+  EXPECT_EQ(both[0], by_pixel[0]);
+  EXPECT_EQ(both[1], by_span[0]);
+  EXPECT_EQ(both[2], by_pixel[1]);
+  EXPECT_EQ(both[3], by_span[1]);
+  EXPECT_NE(both[0], both[1]) << "the span leaves some of the pixel's residuals out";
+  // Before the first scan both channels of each offset are 0, as one is by a single form.
+  const RangeResiduals first =
+      SequenceResiduals(sequence, offsets, ResidualForm::PixelAndSpan).of(0, scans[0]);
+  ASSERT_EQ(first.size(), 4u);
+  for (const auto& channel : first)
+    EXPECT_EQ(*std::max_element(channel.begin(), channel.end()), 0.0f);
+  EXPECT_EQ(parseResidualForm("both"), ResidualForm::PixelAndSpan);
+  EXPECT_STREQ(toString(ResidualForm::PixelAndSpan), "both");
+  EXPECT_EQ(residualChannels(3, ResidualForm::Span), 3u);
+}
+
 TEST(SequenceResiduals, PoseNoiseLeavesResidualsOnTheStaticSceneDrawnOncePerScanAndOffset) {
   const Crowd c = crowd(sim::Scenario::Static);
   std::vector<Scan> scans;
