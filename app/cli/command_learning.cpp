@@ -83,12 +83,13 @@ void addTrainCommand(CLI::App& app) {
                   "channel each (comma separated, e.g. 1,2,3; the sequences need poses). Tells "
                   "parked from driving cars, which one scan cannot; none by default")
       ->delimiter(',');
-  cmd->add_option("--residual-form", opt->residual_form,
-                  "How --residual-scans compares a point with an earlier scan: pixel (its range "
-                  "against the range in the same pixel), span (against the span of the ranges "
-                  "there and in the pixels around: a wall seen along the walk leaves none, nor "
-                  "does much of a slow walker) or both (the two channels for each earlier scan). "
-                  "Default: pixel, or the starting model's with --init-from");
+  cmd->add_option(
+      "--residual-form", opt->residual_form,
+      "How --residual-scans compares a point with an earlier scan: pixel (its range "
+      "against the range in the same pixel), span (against the span of the ranges "
+      "there and in the pixels around: a wall seen along the walk leaves none, nor "
+      "does much of a slow walker) or both (the two channels for each earlier scan). "
+      "Default: both, as the comparing starter, or the starting model's with --init-from");
   cmd->add_option("--height-jitter", opt->config.height_jitter_m,
                   "Augmentation: sensor height varied by up to this many metres")
       ->capture_default_str();

@@ -267,9 +267,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   for (const ScanSource* source : {&train_source, &val_source})
     if (!config.residual_offsets.empty() && source->size > 0 &&
         source->residual_form != *config.residual_form)
-      fail(std::string("the scans' residuals were taken by the ") +
-           toString(source->residual_form) + ", the training compares by the " +
-           toString(*config.residual_form));
+      fail("the scans were compared by " + describe(source->residual_form) +
+           ", the training compares by " + describe(*config.residual_form));
   checkResidualOffsets(config.residual_offsets);
   tuneAllocatorForTensors();
   torch::set_num_threads(resolveThreads(config.threads));

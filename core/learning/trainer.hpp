@@ -38,11 +38,11 @@ inline const std::vector<int> kComparedScanOffsets{1, 3, 5};
 /// unset: ranks work for any sensor's units, the right default for a user's own recordings.
 inline constexpr IntensityEncoding kFreshTrainingIntensity = IntensityEncoding::ScanRank;
 
-/// The residual form of a fresh training when TrainConfig::residual_form is unset. The span
-/// leaves walls seen along a walk still (range_residual.hpp), but the starter recipe trained by
-/// it scored the real KITTI clips very differently by seed (clip 07: 0.79, 0.54, 0.18 for seeds
-/// 7-9), where by the pixel two seeds differed by 0.03.
-inline constexpr ResidualForm kFreshTrainingResidualForm = ResidualForm::Pixel;
+/// The residual form of a fresh training when TrainConfig::residual_form is unset, the comparing
+/// starter's. The span alone leaves walls seen along a walk still (range_residual.hpp) but also
+/// most of a slow walker's evidence: the starter recipe by it scored real KITTI clip 07 0.79,
+/// 0.54, 0.18 with seeds 7-9. By both, its seeds learnt the walls and kept the clips (README).
+inline constexpr ResidualForm kFreshTrainingResidualForm = ResidualForm::PixelAndSpan;
 
 struct TrainConfig {
   Variant variant = Variant::Small;

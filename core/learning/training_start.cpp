@@ -37,10 +37,8 @@ void checkContinuable(const TrainConfig& config, const ModelInfo& starting) {
                          " earlier ones at other offsets; fine-tuning it needs the same residual "
                          "offsets");
   if (!starting.residual_offsets.empty())
-    refuseOther(
-        config.residual_form, starting.residual_form, path,
-        std::string("compares scans by their ") + toString(starting.residual_form) + " residuals",
-        "--residual-form");
+    refuseOther(config.residual_form, starting.residual_form, path,
+                "compares scans by " + describe(starting.residual_form), "--residual-form");
 }
 
 std::optional<StartingModel> readStartingModel(const TrainConfig& config) {

@@ -104,6 +104,18 @@ const char* toString(ResidualForm form) {
   return "pixel";
 }
 
+std::string describe(ResidualForm form) {
+  switch (form) {
+    case ResidualForm::Span:
+      return "the span's residuals";
+    case ResidualForm::PixelAndSpan:
+      return "the pixel's and the span's residuals";
+    case ResidualForm::Pixel:
+      break;
+  }
+  return "the pixel's residuals";
+}
+
 ResidualForm parseResidualForm(const std::string& name) {
   if (name == "span") return ResidualForm::Span;
   if (name == "pixel") return ResidualForm::Pixel;

@@ -38,6 +38,9 @@ enum class ResidualForm {
   PixelAndSpan,
 };
 const char* toString(ResidualForm form);
+/// For messages: "the pixel's residuals", "the span's residuals" or "the pixel's and the span's
+/// residuals".
+std::string describe(ResidualForm form);
 /// "pixel", "span" or "both"; throws Error for anything else.
 ResidualForm parseResidualForm(const std::string& name);
 

@@ -317,7 +317,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                     "--json"};
   const json trained = runJson(train);
   EXPECT_EQ(trained["residual_offsets"], json({1, 3}));
-  EXPECT_EQ(trained["residual_form"], "pixel");  // a fresh training's
+  EXPECT_EQ(trained["residual_form"], "both");  // a fresh training's
   const auto jobs = store::Project(project, store::Project::Mode::ReadOnly).jobs();
   ASSERT_FALSE(jobs.empty());
   const json recorded = json::parse(jobs.back().params);
@@ -358,7 +358,7 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
                                .labelSets(imported["sequence_id"].get<std::int64_t>()))
       if (set.id == run["label_set_id"].get<std::int64_t>()) {
         EXPECT_EQ(json::parse(set.params)["poses_refined"], run["poses_refined"]);
-        EXPECT_EQ(json::parse(set.params)["residual_form"], "pixel");  // as the model compares
+        EXPECT_EQ(json::parse(set.params)["residual_form"], "both");  // as the model compares
       }
   }
 
@@ -384,7 +384,9 @@ TEST(CliLearning, AModelWithResidualsComparesScansAlongTheirPoses) {
   by_span.insert(by_span.end(), {"--residual-scans", "1,3", "--residual-form", "span"});
   const auto other_form = runCli(by_span);
   EXPECT_EQ(other_form.exit_code, 1);
-  EXPECT_NE(other_form.err.find("needs the same (--residual-form pixel)"), std::string::npos)
+  EXPECT_NE(other_form.err.find("compares scans by the pixel's and the span's residuals; "
+                                "fine-tuning it needs the same (--residual-form both)"),
+            std::string::npos)
       << other_form.err;
   // Pose noise varies residuals, so it needs some.
   tune.insert(tune.end(), {"--residual-pose-noise", "0.02"});

@@ -442,8 +442,8 @@ TEST(Trainer, TheResidualFormIsRecordedWhereScansAreComparedAndSettledFromTheSta
   learning::TrainConfig config;
   EXPECT_FALSE(config.toJson().contains("residual_form"));  // the scan alone compares nothing
   config.residual_offsets = {1, 3};
-  EXPECT_EQ(config.toJson()["residual_form"], "pixel");
-  EXPECT_EQ(learning::settledConfig(config, nullptr).residual_form, ResidualForm::Pixel);
+  EXPECT_EQ(config.toJson()["residual_form"], "both");  // a fresh training's, the starter's
+  EXPECT_EQ(learning::settledConfig(config, nullptr).residual_form, ResidualForm::PixelAndSpan);
   // Fine-tuning compares as the starting model did, unless asked otherwise.
   ModelInfo starting_model = smallModelInfo();
   starting_model.residual_form = ResidualForm::Span;
@@ -573,7 +573,10 @@ TEST(Trainer, RefusesScansWhoseResidualsWereTakenByAnotherFormThanItCompares) {
     trainModel(source, {}, config, (tmp / "m.pt").string(), {});
     ADD_FAILURE() << "trained on residuals of another form";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("taken by the pixel"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the scans were compared by the pixel's residuals, the "
+                                         "training compares by the span's residuals"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(tmp / "m.pt"));
 }
