@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -14,11 +15,13 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
 #include "core/learning/starter_model.hpp"
+#include "core/learning/trainer.hpp"
 #include "core/scan/label_table.hpp"
 #include "core/scan/sequence.hpp"
 #include "tests/ui/gui_test_support.hpp"
@@ -428,6 +431,45 @@ class GuiTest : public QObject {
     QVERIFY(!nlohmann::json::parse(flipped_inference).value("temporal_fusion", true));
     window_->session().setShownSet(shown_before);
     window_->session().setCompareSet(std::nullopt);
+  }
+
+  void theWindowKeepsRespondingWhileATrainingRuns() {
+    // The training runs on a job's thread: the event loop turns on between its epochs, and a
+    // timer every 10 ms is never held up long enough for the window to look hung.
+    learning::TrainConfig config;
+    config.variant = learning::Variant::Tiny;
+    config.epochs = 3;
+    config.max_train_scans = 12;
+    QElapsedTimer clock;
+    qint64 last_tick = 0, longest_gap = 0;
+    int ticks = 0, epochs_reported = 0, ticks_at_first_epoch = -1;
+    QTimer timer;
+    timer.setInterval(10);
+    connect(&timer, &QTimer::timeout, [&] {
+      longest_gap = std::max(longest_gap, clock.elapsed() - last_tick);
+      last_tick = clock.elapsed();
+      ++ticks;
+    });
+    const auto epoch_reports =
+        connect(&window_->jobs(), &JobRunner::progress,
+                [&](int, const QString& stage, qint64, qint64, const QString&) {
+                  if (stage != learning::kEpochStage) return;
+                  if (++epochs_reported == 1) ticks_at_first_epoch = ticks;
+                });
+    clock.start();
+    timer.start();
+    QVERIFY(window_->trainModel({setOfKind(store::LabelSetKind::Auto)}, {}, config,
+                                dir_.filePath("models/tiny-responsive.pt")) > 0);
+    while (window_->jobs().running() > 0) QTest::qWait(5);
+    timer.stop();
+    disconnect(epoch_reports);
+    qInfo() << "training" << clock.elapsed() << "ms:" << ticks << "ticks of 10 ms, longest gap"
+            << longest_gap << "ms," << epochs_reported << "epochs reported";
+    QCOMPARE(epochs_reported, 3);
+    QVERIFY2(ticks > ticks_at_first_epoch && ticks_at_first_epoch > 0,
+             "the event loop turned before and after the first epoch");
+    QVERIFY2(ticks >= clock.elapsed() / 100, "at least one tick in ten came through");
+    QVERIFY2(longest_gap < 2000, "no gap a user would take for a hang");
   }
 
   void reopeningTheProjectFindsTheEdits() {
