@@ -90,36 +90,39 @@ RangeResiduals residualsAgainst(const Scan& current, const std::vector<int>& cur
   return out;
 }
 
+/// Each form's name (in files and on the command line) and its words in messages.
+struct ResidualFormName {
+  ResidualForm form;
+  const char* name;
+  const char* words;
+};
+constexpr ResidualFormName kResidualFormNames[] = {
+    {ResidualForm::Pixel, "pixel", "the pixel's residuals"},
+    {ResidualForm::Span, "span", "the span's residuals"},
+    {ResidualForm::PixelAndSpan, "both", "the pixel's and the span's residuals"},
+};
+
+const ResidualFormName& nameOf(ResidualForm form) {
+  for (const ResidualFormName& entry : kResidualFormNames) {
+    if (entry.form == form) return entry;
+  }
+  return kResidualFormNames[0];  // unreachable for a valid enum value
+}
+
 }  // namespace
 
 const char* toString(ResidualForm form) {
-  switch (form) {
-    case ResidualForm::Span:
-      return "span";
-    case ResidualForm::PixelAndSpan:
-      return "both";
-    case ResidualForm::Pixel:
-      break;
-  }
-  return "pixel";
+  return nameOf(form).name;
 }
 
 std::string describe(ResidualForm form) {
-  switch (form) {
-    case ResidualForm::Span:
-      return "the span's residuals";
-    case ResidualForm::PixelAndSpan:
-      return "the pixel's and the span's residuals";
-    case ResidualForm::Pixel:
-      break;
-  }
-  return "the pixel's residuals";
+  return nameOf(form).words;
 }
 
 ResidualForm parseResidualForm(const std::string& name) {
-  if (name == "span") return ResidualForm::Span;
-  if (name == "pixel") return ResidualForm::Pixel;
-  if (name == "both") return ResidualForm::PixelAndSpan;
+  for (const ResidualFormName& entry : kResidualFormNames) {
+    if (name == entry.name) return entry.form;
+  }
   fail("unknown residual form '" + name + "' (pixel, span or both)");
 }
 

@@ -2,6 +2,8 @@
 // the people who moved in between, and the sequence helper's edge cases.
 #include <algorithm>
 #include <cstdio>
+#include <set>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -216,6 +218,22 @@ TEST(SequenceResiduals, BothFormsGiveThePixelsChannelThenTheSpansForEachEarlierS
   EXPECT_EQ(parseResidualForm("both"), ResidualForm::PixelAndSpan);
   EXPECT_STREQ(toString(ResidualForm::PixelAndSpan), "both");
   EXPECT_EQ(residualChannels(3, ResidualForm::Span), 3u);
+}
+
+TEST(ResidualForm, EachFormReadsBackFromItsNameAndHasItsOwnWords) {
+  const ResidualForm forms[] = {ResidualForm::Pixel, ResidualForm::Span,
+                                ResidualForm::PixelAndSpan};
+  std::set<std::string> names, words;
+  for (ResidualForm form : forms) {
+    EXPECT_EQ(parseResidualForm(toString(form)), form);
+    names.insert(toString(form));
+    words.insert(describe(form));
+  }
+  EXPECT_EQ(names.size(), 3u);
+  EXPECT_EQ(words.size(), 3u);
+  EXPECT_EQ(describe(ResidualForm::PixelAndSpan), "the pixel's and the span's residuals");
+  EXPECT_THROW(parseResidualForm("Pixel"), Error);
+  EXPECT_THROW(parseResidualForm(""), Error);
 }
 
 TEST(SequenceResiduals, PoseNoiseLeavesResidualsOnTheStaticSceneDrawnOncePerScanAndOffset) {
