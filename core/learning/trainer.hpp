@@ -186,8 +186,9 @@ struct ScanSource {
   int rows = 64, columns = 2048;  ///< the range image of the sensor
   /// Scan k of `size`; nullopt skips it (no labels).
   std::function<std::optional<LabelledScan>(std::size_t k)> read;
-  /// How its scans' residuals were taken; the training checks it is the form it trains with.
-  ResidualForm residual_form = ResidualForm::Pixel;
+  /// How its scans' residuals were taken; the training checks it is the form it trains with
+  /// (unset: a fresh training's).
+  ResidualForm residual_form = kFreshTrainingResidualForm;
 };
 
 /// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds,
