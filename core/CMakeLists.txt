@@ -118,6 +118,7 @@ add_library(dynalabel_learning STATIC
   learning/validation.cpp
   learning/batchnorm_statistics.cpp
   learning/weight_average.cpp
+  learning/best_epoch.cpp
   learning/training_checkpoint.cpp
   learning/training_random_state.cpp
   learning/sensor_height_view.cpp

@@ -130,6 +130,9 @@ void addTrainCommand(CLI::App& app) {
                   "Write the mean of the weights after each of the last this many epochs, its "
                   "batch normalizations' statistics recomputed (0: the last epoch's weights)")
       ->capture_default_str();
+  cmd->add_flag("--keep-best-epoch", opt->config.keep_best_epoch,
+                "Write the weights of the epoch that validated best (needs --val-sets; not with "
+                "--average-last-epochs)");
   cmd->add_option("--max-train-scans", opt->config.max_train_scans,
                   "Use at most this many training scans (0: all)");
   cmd->add_option("--threads", opt->config.threads, "Threads (0: all cores)");
@@ -171,6 +174,8 @@ void addTrainCommand(CLI::App& app) {
                              {"seconds", report.seconds},
                              {"epochs", learning::epochsToJson(report.epochs)}};
     if (report.average.epochs > 0) result["average"] = learning::averageToJson(report.average);
+    if (report.best_epoch.epoch > 0)
+      result["best_epoch"] = learning::bestEpochToJson(report.best_epoch);
     result["moving_threshold"] = learning::thresholdToJson(report);
     if (opt->json) {
       printJson(result);
@@ -184,6 +189,10 @@ void addTrainCommand(CLI::App& app) {
     if (report.average.epochs > 0)
       std::cerr << "  written: the mean of the last " << report.average.epochs
                 << " epochs' weights, validation IoU " << report.average.val.iou << "\n";
+    if (report.best_epoch.epoch > 0)
+      std::cerr << "  written: epoch " << report.best_epoch.epoch
+                << "'s weights, the best validated, validation IoU " << report.best_epoch.val.iou
+                << "\n";
     std::cerr << "  moving above probability " << report.moving_threshold;
     if (report.val_scans > 0)
       std::cerr << " (validation IoU " << report.threshold_val.iou << " there); with "

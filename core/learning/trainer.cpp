@@ -69,6 +69,7 @@ nlohmann::json TrainConfig::toJson() const {
                       {"validation_knn", validation_knn}};
   // Only where it is used: a checkpoint written before the option existed still resumes.
   if (lovasz_weight != 0.0) j["lovasz_weight"] = lovasz_weight;
+  if (keep_best_epoch) j["keep_best_epoch"] = true;
   if (residual_pose_noise_m != 0.0) j["residual_pose_noise_m"] = residual_pose_noise_m;
   if (residual_pose_noise_deg != 0.0) j["residual_pose_noise_deg"] = residual_pose_noise_deg;
   if (!residual_offsets.empty()) {
@@ -199,6 +200,12 @@ nlohmann::json averageToJson(const AverageReport& average) {
   return out;
 }
 
+nlohmann::json bestEpochToJson(const BestEpochReport& best) {
+  nlohmann::json out = {{"epoch", best.epoch}};
+  addScore(out, best.val);
+  return out;
+}
+
 nlohmann::json thresholdToJson(const TrainReport& report) {
   nlohmann::json out = {{"value", report.moving_threshold}};
   if (report.val_scans == 0) return out;
@@ -259,6 +266,10 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   if (requested.batchnorm_crops < 0) fail("the batch normalization crops must not be negative");
   if (requested.average_last_epochs < 0 || requested.average_last_epochs > requested.epochs)
     fail("the epochs to average must be between 0 and the number of epochs");
+  if (requested.keep_best_epoch && requested.average_last_epochs > 0)
+    fail(
+        "keep the best epoch or average the last epochs, not both: each chooses the weights "
+        "written");
   if (!(requested.warmup_epochs >= 0.0) || requested.warmup_epochs > requested.epochs)
     fail("the warm-up must be between 0 and the number of epochs");
   if (starting) checkContinuable(requested, starting->info);
@@ -289,6 +300,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   std::vector<Sample> val =
       loadSamples(val_source, config, true, protocol, context, "load validation scans");
   if (train.empty()) fail("the training sets have no labelled scans");
+  if (config.keep_best_epoch && val.empty())
+    fail("keeping the best epoch needs validation sets with labelled scans");
   if (config.crop_columns > cols)
     fail("crop wider than the scans (" + std::to_string(cols) + " columns)");
   std::vector<NetworkInput> sample_inputs;
@@ -315,13 +328,14 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
   report.parameters = net->parameterCount();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learning_rate));
   const std::string checkpoint = out_model + ".checkpoint";
-  WeightAverage average;
+  KeptWeights kept;
+  WeightAverage& average = kept.average;
   std::mt19937_64 rng(config.seed);
   int first_epoch = 1;
   if (config.resume) {
     const auto continues = [&](const std::string& stored) { return sameTraining(stored, config); };
     if (const auto progress =
-            resumeFromCheckpoint(checkpoint, continues, *net, optimizer, average, rng)) {
+            resumeFromCheckpoint(checkpoint, continues, *net, optimizer, kept, rng)) {
       first_epoch = progress->epochs_done + 1;
       // Kept only where it covers this run's last epochs so far: the epoch count may have
       // changed since, and with it which epochs are the last.
@@ -413,6 +427,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       recalibrate((config.batchnorm_crops + config.batch - 1) / config.batch,
                   config.seed + static_cast<std::uint64_t>(epoch));
     if (!val.empty()) e.val = scoreOf(validate(net, val, weights, {epoch_threshold}).plain[0]);
+    if (config.keep_best_epoch) kept.best.offer(*net, epoch, e.val.iou);
     e.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
     const double run_seconds =
@@ -425,7 +440,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                    static_cast<std::size_t>(config.epochs),
                    epochSummary(e, val.empty(), seconds_left));
     writeCheckpoint(checkpoint, *net, optimizer, config.toJson().dump(),
-                    {epoch, epochsToJson(report.epochs)}, average, rng);
+                    {epoch, epochsToJson(report.epochs)}, kept, rng);
   }
   if (average.count() > 0) {
     // The mean weights with statistics of their own, over as many crops as an epoch has.
@@ -435,6 +450,14 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     report.average.epochs = static_cast<int>(average.count());
     if (!val.empty())
       report.average.val = scoreOf(validate(net, val, weights, {epoch_threshold}).plain[0]);
+  }
+  if (kept.best.epoch() > 0) {
+    kept.best.copyTo(*net);
+    report.best_epoch.epoch = kept.best.epoch();
+    const auto best =
+        std::find_if(report.epochs.begin(), report.epochs.end(),
+                     [&](const EpochReport& e) { return e.epoch == kept.best.epoch(); });
+    report.best_epoch.val = best != report.epochs.end() ? best->val : ValidationScore{};
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -475,6 +498,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                         {"seconds", report.seconds},
                         {"trivial_val_iou", report.trivial_val_iou}});
   if (report.average.epochs > 0) info.training["average"] = averageToJson(report.average);
+  if (report.best_epoch.epoch > 0) info.training["best_epoch"] = bestEpochToJson(report.best_epoch);
   info.training["moving_threshold"] = thresholdToJson(report);
   saveModel(out_model, net, info);
   report.model_training = info.training.dump();

@@ -111,6 +111,10 @@ struct TrainConfig {
   /// mean validated in the middle of its epochs, not above them, and scored within 0.015 of the
   /// last epoch's weights on held-out sequences.
   int average_last_epochs = 0;
+  /// The model written holds the weights of the epoch that validated best (of equals, the later)
+  /// instead of the last epoch's, its threshold chosen for them (see best_epoch.hpp). Needs
+  /// validation scans; not with average_last_epochs.
+  bool keep_best_epoch = false;
   int threads = 0;  ///< 0: all cores
   std::uint64_t seed = 1;
   bool resume = true;               ///< continue from `<model>.checkpoint` when it matches
@@ -146,6 +150,12 @@ struct AverageReport {
   ValidationScore val;
 };
 
+/// The epoch whose weights were written (TrainConfig::keep_best_epoch), validated like an epoch.
+struct BestEpochReport {
+  int epoch = 0;  ///< 0: the last epoch's weights were written
+  ValidationScore val;
+};
+
 /// The progress stage reported once per epoch, its message the epoch's summary.
 inline constexpr const char* kEpochStage = "epoch done";
 
@@ -158,7 +168,8 @@ struct TrainReport {
   double trivial_val_iou = 0.0;  ///< IoU of predicting "moving" everywhere (all-static scores 0)
   IntensityEncoding intensity = IntensityEncoding::ScanRank;  ///< as the training fed it
   ResidualForm residual_form = kFreshTrainingResidualForm;    ///< as its residuals compared
-  AverageReport average;  ///< what was written when weights were averaged
+  AverageReport average;       ///< what was written when weights were averaged
+  BestEpochReport best_epoch;  ///< what was written when the best epoch was kept
   /// The written model's operating point (see ModelInfo::moving_threshold): of thresholdGrid()
   /// (validation.hpp) the one its validation scans score best at (with none: the starting model's,
   /// or 0.5), and their score there.
@@ -201,6 +212,8 @@ EpochReport epochFromJson(const nlohmann::json& epoch);
 
 /// epochs, val_iou, val_precision, val_recall.
 nlohmann::json averageToJson(const AverageReport& average);
+/// {"epoch", "val_iou", "val_precision", "val_recall"}.
+nlohmann::json bestEpochToJson(const BestEpochReport& best);
 
 /// value (the moving threshold), and with validation val_iou, val_precision, val_recall there and
 /// flip_average: the same for the mirror average.

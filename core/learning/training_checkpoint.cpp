@@ -18,8 +18,8 @@ namespace {
 class FreshStart {
  public:
   FreshStart(const torch::nn::Module& net, const torch::optim::Optimizer& optimizer,
-             const WeightAverage& average, const std::mt19937_64& rng)
-      : average_(average), rng_(rng) {
+             const KeptWeights& kept, const std::mt19937_64& rng)
+      : kept_(kept), rng_(rng) {
     torch::serialize::OutputArchive weights;
     net.save(weights);
     weights.save_to(net_);
@@ -29,7 +29,7 @@ class FreshStart {
     torch_generator_ = generator.get_state();
   }
 
-  void restore(torch::nn::Module& net, torch::optim::Optimizer& optimizer, WeightAverage& average,
+  void restore(torch::nn::Module& net, torch::optim::Optimizer& optimizer, KeptWeights& kept,
                std::mt19937_64& rng) {
     torch::serialize::InputArchive weights;
     net_.seekg(0);
@@ -38,7 +38,7 @@ class FreshStart {
     optimizer.state().clear();
     for (std::size_t g = 0; g < options_.size(); ++g)
       optimizer.param_groups()[g].set_options(options_[g]->clone());
-    average = average_;
+    kept = kept_;
     rng = rng_;
     at::Generator generator = at::detail::getDefaultCPUGenerator();
     std::lock_guard<std::mutex> lock(generator.mutex());
@@ -48,7 +48,7 @@ class FreshStart {
  private:
   std::stringstream net_;
   std::vector<std::unique_ptr<torch::optim::OptimizerOptions>> options_;
-  WeightAverage average_;
+  KeptWeights kept_;
   std::mt19937_64 rng_;
   torch::Tensor torch_generator_;
 };
@@ -59,6 +59,7 @@ constexpr const char* kConfigKey = "config";
 constexpr const char* kEpochKey = "epoch";
 constexpr const char* kHistoryKey = "history";
 constexpr const char* kAverageKey = "average";
+constexpr const char* kBestEpochKey = "best_epoch";
 
 /// The epochs' reports; an empty list where the checkpoint has none (an older dynalabel's).
 nlohmann::json readHistory(torch::serialize::InputArchive& archive) {
@@ -83,7 +84,7 @@ nlohmann::json readHistory(torch::serialize::InputArchive& archive) {
 
 void writeCheckpoint(const std::string& path, const torch::nn::Module& net,
                      const torch::optim::Optimizer& optimizer, const std::string& config_json,
-                     const TrainingProgress& progress, const WeightAverage& average,
+                     const TrainingProgress& progress, const KeptWeights& kept,
                      const std::mt19937_64& rng) {
   torch::serialize::OutputArchive archive;
   net.save(archive);
@@ -93,7 +94,8 @@ void writeCheckpoint(const std::string& path, const torch::nn::Module& net,
   archive.write(kConfigKey, c10::IValue(config_json));
   archive.write(kEpochKey, c10::IValue(static_cast<std::int64_t>(progress.epochs_done)));
   archive.write(kHistoryKey, c10::IValue(progress.history.dump()));
-  average.save(archive, kAverageKey);
+  kept.average.save(archive, kAverageKey);
+  kept.best.save(archive, kBestEpochKey);
   saveTrainingRandomState(archive, rng);
   archive.save_to(path + ".tmp");
   std::filesystem::rename(path + ".tmp", path);
@@ -101,7 +103,7 @@ void writeCheckpoint(const std::string& path, const torch::nn::Module& net,
 
 std::optional<TrainingProgress> resumeFromCheckpoint(
     const std::string& path, const std::function<bool(const std::string&)>& continues,
-    torch::nn::Module& net, torch::optim::Optimizer& optimizer, WeightAverage& average,
+    torch::nn::Module& net, torch::optim::Optimizer& optimizer, KeptWeights& kept,
     std::mt19937_64& rng) {
   if (!std::filesystem::exists(path)) return std::nullopt;
   torch::serialize::InputArchive archive;
@@ -114,7 +116,7 @@ std::optional<TrainingProgress> resumeFromCheckpoint(
     return std::nullopt;  // not a checkpoint at all; nothing was read into the run
   }
   // Kept only for a checkpoint of this training: a copy of the network as large as the model.
-  FreshStart fresh(net, optimizer, average, rng);
+  FreshStart fresh(net, optimizer, kept, rng);
   try {
     TrainingProgress progress;
     c10::IValue epoch;
@@ -127,10 +129,11 @@ std::optional<TrainingProgress> resumeFromCheckpoint(
     archive.read(kOptimizerKey, optimizer_state);
     optimizer.load(optimizer_state);
     loadTrainingRandomState(archive, rng);  // an older checkpoint's run draws anew
-    average.load(archive, kAverageKey, net);
+    kept.average.load(archive, kAverageKey, net);
+    kept.best.load(archive, kBestEpochKey, net);  // an older checkpoint's run kept none
     return progress;
   } catch (const std::exception&) {
-    fresh.restore(net, optimizer, average, rng);  // an unreadable checkpoint: start over
+    fresh.restore(net, optimizer, kept, rng);  // an unreadable checkpoint: start over
     return std::nullopt;
   }
 }

@@ -212,9 +212,9 @@ TEST_F(CliShortTraining, ShortTrainingOnAutomaticLabelsBeatsATrivialPredictor) {
   EXPECT_NE(broken.err.find("not a model file"), std::string::npos) << broken.err;
 }
 
-// Two options that leave a training's draws and weights as they are: recomputing the batch
-// normalizations' statistics and averaging the last epochs' weights.
-TEST_F(CliShortTraining, BatchNormStatisticsAndWeightAveragingLeaveTheTrainingAsItIs) {
+// Three options that leave a training's draws and weights as they are: recomputing the batch
+// normalizations' statistics, averaging the last epochs' weights and keeping the best epoch's.
+TEST_F(CliShortTraining, BatchNormStatisticsWeightAveragingAndTheBestEpochLeaveTheTrainingAsItIs) {
   // Recomputing the batch normalizations' statistics after each epoch draws its own crops: the
   // training's draws and weights stay as they are, so its losses are those of a run without it.
   std::vector<std::string> short_run = train;
@@ -279,6 +279,48 @@ TEST_F(CliShortTraining, BatchNormStatisticsAndWeightAveragingLeaveTheTrainingAs
   too_many.insert(too_many.end() - 1, {"--average-last-epochs", "3"});
   EXPECT_NE(runCli(too_many).err.find("epochs to average must be between 0 and the number"),
             std::string::npos);
+
+  // Keeping the best epoch: the same epochs, the model written is the one of the highest
+  // validation IoU (the later of equals), and its threshold is chosen for its weights.
+  std::vector<std::string> best = short_run;
+  best[16] = (tmp / "best.pt").string();  // --out
+  best.insert(best.end() - 1, "--keep-best-epoch");
+  const json best_run = runJson(best);
+  ASSERT_EQ(best_run["epochs"].size(), 2u);
+  int best_epoch = 0;
+  double best_iou = -1.0;
+  for (std::size_t e = 0; e < 2; ++e) {
+    const json& epoch = best_run["epochs"][e];
+    EXPECT_NEAR(epoch["train_loss"].get<double>(), losses[0][e]["train_loss"].get<double>(),
+                1e-4 * losses[0][e]["train_loss"].get<double>());
+    if (epoch["val_iou"].get<double>() >= best_iou) {
+      best_iou = epoch["val_iou"].get<double>();
+      best_epoch = epoch["epoch"].get<int>();
+    }
+  }
+  ASSERT_TRUE(best_run.contains("best_epoch")) << best_run.dump();
+  EXPECT_EQ(best_run["best_epoch"]["epoch"], best_epoch);
+  EXPECT_EQ(best_run["best_epoch"]["val_iou"].get<double>(), best_iou);
+  EXPECT_GE(best_run["moving_threshold"]["val_iou"].get<double>(), best_iou - 1e-9);
+  const json best_labels =
+      runJson({"infer", "--project", project, "--model", best[16], "--sequence",
+               std::to_string(imported["sequence_id"].get<std::int64_t>()), "--no-temporal-fusion",
+               "--json"});
+  const json best_eval = runJson({"eval", "--project", project, "--pred-set",
+                                  std::to_string(best_labels["label_set_id"].get<std::int64_t>()),
+                                  "--gt-set", truth, "--json"});
+  EXPECT_NEAR(best_eval["pooled_iou"].get<double>(),
+              best_run["moving_threshold"]["val_iou"].get<double>(), 0.002);
+  std::vector<std::string> unvalidated = best;
+  unvalidated.erase(unvalidated.begin() + 5, unvalidated.begin() + 7);  // --val-sets IDS
+  const auto no_validation = runCli(unvalidated);
+  EXPECT_EQ(no_validation.exit_code, 1);
+  EXPECT_NE(no_validation.err.find("keeping the best epoch needs validation sets"),
+            std::string::npos)
+      << no_validation.err;
+  std::vector<std::string> both = best;
+  both.insert(both.end() - 1, {"--average-last-epochs", "1"});
+  EXPECT_NE(runCli(both).err.find("not both"), std::string::npos);
 }
 
 // A model that compares each scan with earlier ones: trained and run on posed sequences, it

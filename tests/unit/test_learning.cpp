@@ -2,7 +2,9 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <string>
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
@@ -601,6 +603,117 @@ TEST(Trainer, ARunInterruptedAndResumedEndsWithTheWeightsOfOneThatWasNot) {
   const TrainReport report = trainModel(source, {}, config, resumed, {});
   EXPECT_EQ(report.resumed_from_epoch, 2);
   expectSameWeights(whole, resumed);
+}
+
+/// smallTrainingSource's scans with nothing moving.
+ScanSource nothingMovingSource() {
+  ScanSource source = smallTrainingSource();
+  source.read = [read = source.read](std::size_t k) {
+    std::optional<LabelledScan> s = read(k);
+    if (s) s->labels.assign(s->scan.size(), label::make(label::kStatic));
+    return s;
+  };
+  return source;
+}
+
+/// The weights (and batch-norm statistics) the checkpoint at `path` holds, read into `net`.
+void readCheckpointInto(const std::string& path, MiniNet3D& net) {
+  torch::serialize::InputArchive archive;
+  archive.load_from(path);
+  net->load(archive);
+}
+
+// A model that learnt to find smallTrainingSource's moving side, fine-tuned to call nothing
+// moving and validated on that side: it forgets the side with every epoch, so an early epoch
+// validates best, and the run must write that epoch's weights, not the last.
+TEST(Trainer, KeepingTheBestEpochWritesTheWeightsTheRunHadAfterIt) {
+  test::TempDir tmp;
+  const ScanSource val = smallTrainingSource();
+  TrainConfig config = smallTraining();
+  config.epochs = 8;
+  config.learning_rate = 0.003;
+  config.seed = 11;
+  config.resume = false;
+  const std::string start = (tmp / "start.pt").string();
+  const TrainReport learnt = trainModel(smallTrainingSource(), val, config, start, {});
+  ASSERT_GT(learnt.threshold_val.iou, 0.3) << "the starting model finds the moving side";
+
+  config.init_from = start;
+  config.epochs = 4;
+  config.learning_rate = 0.0003;
+  // With no moving point to learn from, class weighting would weigh the moving class as though
+  // it had one.
+  config.class_weighting = false;
+  const std::string last = (tmp / "last.pt").string();
+  const TrainReport plain = trainModel(nothingMovingSource(), val, config, last, {});
+  EXPECT_EQ(plain.best_epoch.epoch, 0);
+  config.keep_best_epoch = true;
+  const std::string best = (tmp / "best.pt").string();
+  const TrainReport kept = trainModel(nothingMovingSource(), val, config, best, {});
+  // Keeping it changes nothing of the training itself.
+  ASSERT_EQ(kept.epochs.size(), plain.epochs.size());
+  int expected = 0;
+  double top = -1.0;
+  for (std::size_t i = 0; i < kept.epochs.size(); ++i) {
+    EXPECT_EQ(kept.epochs[i].train_loss, plain.epochs[i].train_loss);
+    EXPECT_EQ(kept.epochs[i].val.iou, plain.epochs[i].val.iou);
+    if (kept.epochs[i].val.iou >= top) {
+      top = kept.epochs[i].val.iou;
+      expected = kept.epochs[i].epoch;
+    }
+  }
+  EXPECT_EQ(kept.best_epoch.epoch, expected);
+  EXPECT_EQ(kept.best_epoch.val.iou, top);
+  ASSERT_LT(kept.best_epoch.epoch, config.epochs) << "the model forgets what it validates on";
+  ModelInfo info;
+  MiniNet3D written = loadModel(best, info);
+  EXPECT_EQ(info.training["best_epoch"]["epoch"], kept.best_epoch.epoch);
+  EXPECT_EQ(info.training["best_epoch"]["val_iou"], kept.best_epoch.val.iou);
+  EXPECT_FALSE(sameParameters(written, loadModel(last, info)));
+
+  // Its weights are those a run stopped in the next epoch left in its checkpoint; resumed, that
+  // run writes them too.
+  const std::string stopped = (tmp / "stopped.pt").string();
+  config.resume = true;
+  const std::string next_epoch =
+      "epoch " + std::to_string(kept.best_epoch.epoch + 1) + "/" + std::to_string(config.epochs);
+  jobs::CancelToken cancel;
+  const jobs::JobContext stop_in_next_epoch(
+      [&](const jobs::Progress& p) {
+        if (p.stage == next_epoch) cancel.cancel();
+      },
+      cancel);
+  EXPECT_THROW(trainModel(nothingMovingSource(), val, config, stopped, {}, stop_in_next_epoch),
+               Cancelled);
+  MiniNet3D after_best = loadModel(last, info);
+  readCheckpointInto(stopped + ".checkpoint", after_best);
+  EXPECT_TRUE(sameParameters(written, after_best));
+  const auto written_buffers = written->named_buffers();
+  for (const auto& item : after_best->named_buffers())
+    EXPECT_TRUE(torch::equal(item.value(), written_buffers[item.key()])) << item.key();
+  const TrainReport resumed = trainModel(nothingMovingSource(), val, config, stopped, {});
+  EXPECT_EQ(resumed.resumed_from_epoch, kept.best_epoch.epoch);
+  EXPECT_EQ(resumed.best_epoch.epoch, kept.best_epoch.epoch);
+  expectSameWeights(best, stopped);
+}
+
+TEST(Trainer, KeepingTheBestEpochNeedsValidationScansAndNoWeightAverage) {
+  test::TempDir tmp;
+  TrainConfig config = smallTraining();
+  config.epochs = 2;
+  config.keep_best_epoch = true;
+  const auto refusal = [&](const ScanSource& val) {
+    try {
+      trainModel(smallTrainingSource(), val, config, (tmp / "m.pt").string(), {});
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal({}).find("keeping the best epoch needs validation sets"), std::string::npos);
+  config.average_last_epochs = 1;
+  EXPECT_NE(refusal(smallTrainingSource()).find("not both"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(tmp / "m.pt"));
 }
 
 TEST(Trainer, ACheckpointThatFailsPartwayIsIgnoredAndTheRunStartsOverAsIfThereWereNone) {

@@ -46,7 +46,7 @@ struct RunSoFar {
   torch::nn::Sequential net = smallNetwork();
   torch::optim::Adam optimizer{net->parameters(), torch::optim::AdamOptions(0.01)};
   std::mt19937_64 rng{11};
-  WeightAverage average;
+  KeptWeights kept;
 
   RunSoFar() {
     for (int step = 0; step < 3; ++step) {
@@ -54,7 +54,8 @@ struct RunSoFar {
       net->forward(torch::rand({2, 1, 3, 3})).pow(2).sum().backward();
       optimizer.step();
     }
-    average.add(*net);
+    kept.average.add(*net);
+    kept.best.offer(*net, 2, 0.5);
     rng.discard(5);
   }
 };
@@ -64,19 +65,20 @@ struct FreshRun {
   torch::nn::Sequential net = smallNetwork();
   torch::optim::Adam optimizer{net->parameters(), torch::optim::AdamOptions(0.01)};
   std::mt19937_64 rng{11};
-  WeightAverage average;
+  KeptWeights kept;
   const std::vector<torch::Tensor> weights = stateOf(*net);  ///< as it started
   const std::mt19937_64 rng_at_start = rng;
 
   std::optional<TrainingProgress> resume(const std::string& path) {
     const auto accepts = [](const std::string&) { return true; };
-    return resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng);
+    return resumeFromCheckpoint(path, accepts, *net, optimizer, kept, rng);
   }
   /// Nothing of a checkpoint was left in it.
   void expectAsItStarted() const {
     EXPECT_TRUE(sameState(stateOf(*net), weights));
     EXPECT_TRUE(optimizer.state().empty());
-    EXPECT_EQ(average.count(), 0);
+    EXPECT_EQ(kept.average.count(), 0);
+    EXPECT_EQ(kept.best.epoch(), 0);
     EXPECT_EQ(rng, rng_at_start);
   }
 };
@@ -89,7 +91,7 @@ TEST(TrainingCheckpoint, ContinuesTheRunItWasWrittenBy) {
   TrainingProgress progress;
   progress.epochs_done = 2;
   progress.history = nlohmann::json::array({{{"epoch", 1}}, {{"epoch", 2}}});
-  writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
+  writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.kept, run.rng);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
   const torch::Tensor generator_then = torchGeneratorState();
   torch::rand({10});  // what the resuming run drew before it reads the checkpoint
@@ -97,15 +99,17 @@ TEST(TrainingCheckpoint, ContinuesTheRunItWasWrittenBy) {
   torch::nn::Sequential net = smallNetwork();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(0.01));
   std::mt19937_64 rng(11);
-  WeightAverage average;
+  KeptWeights kept;
   const auto accepts = [](const std::string& config) { return config == "config A"; };
-  const auto resumed = resumeFromCheckpoint(path, accepts, *net, optimizer, average, rng);
+  const auto resumed = resumeFromCheckpoint(path, accepts, *net, optimizer, kept, rng);
   ASSERT_TRUE(resumed.has_value());
   EXPECT_EQ(resumed->epochs_done, 2);
   EXPECT_EQ(resumed->history, progress.history);
   EXPECT_TRUE(sameState(stateOf(*net), stateOf(*run.net)));
   EXPECT_EQ(optimizer.state().size(), run.optimizer.state().size());
-  EXPECT_EQ(average.count(), 1);
+  EXPECT_EQ(kept.average.count(), 1);
+  EXPECT_EQ(kept.best.epoch(), 2);
+  EXPECT_EQ(kept.best.iou(), 0.5);
   EXPECT_EQ(rng, run.rng);
   EXPECT_TRUE(torch::equal(torchGeneratorState(), generator_then));
 
@@ -114,18 +118,18 @@ TEST(TrainingCheckpoint, ContinuesTheRunItWasWrittenBy) {
   torch::nn::Sequential other = smallNetwork();
   torch::optim::Adam other_optimizer(other->parameters(), torch::optim::AdamOptions(0.01));
   const auto before = stateOf(*other);
-  EXPECT_FALSE(resumeFromCheckpoint(path, refuses, *other, other_optimizer, average, rng));
+  EXPECT_FALSE(resumeFromCheckpoint(path, refuses, *other, other_optimizer, kept, rng));
   EXPECT_TRUE(sameState(stateOf(*other), before));
-  EXPECT_FALSE(resumeFromCheckpoint((tmp / "none").string(), accepts, *other, other_optimizer,
-                                    average, rng));
+  EXPECT_FALSE(
+      resumeFromCheckpoint((tmp / "none").string(), accepts, *other, other_optimizer, kept, rng));
 }
 
 TEST(TrainingCheckpoint, OneThatFailsPartwayLeavesTheFreshStartAsItWas) {
   test::TempDir tmp;
   const std::string path = (tmp / "run.pt.checkpoint").string();
-  // A checkpoint whose weights, optimizer and generators read, but whose weight average is of
-  // another network: reading fails after all of them were loaded.
-  {
+  // A checkpoint whose weights, optimizer and generators read, but whose weight average or best
+  // epoch is of another network: reading fails after all of them were loaded.
+  for (const char* wrong_key : {"average", "best_epoch"}) {
     RunSoFar run;
     torch::rand({10});
     torch::serialize::OutputArchive archive;
@@ -137,18 +141,21 @@ TEST(TrainingCheckpoint, OneThatFailsPartwayLeavesTheFreshStartAsItWas) {
     archive.write("epoch", c10::IValue(std::int64_t{2}));
     archive.write("history", c10::IValue(std::string("[]")));
     saveTrainingRandomState(archive, run.rng);
-    torch::serialize::OutputArchive wrong_average;
-    wrong_average.write("count", c10::IValue(std::int64_t{1}));
-    wrong_average.write("0", torch::zeros({7}));
-    archive.write("average", wrong_average);
+    torch::serialize::OutputArchive wrong;
+    wrong.write("count", c10::IValue(std::int64_t{1}));
+    wrong.write("epoch", c10::IValue(std::int64_t{1}));
+    wrong.write("iou", c10::IValue(0.5));
+    wrong.write("0", torch::zeros({7}));
+    archive.write(wrong_key, wrong);
     archive.save_to(path);
+    torch::manual_seed(3);
+    FreshRun fresh;
+    const torch::Tensor fresh_generator = torchGeneratorState();
+    EXPECT_FALSE(fresh.resume(path)) << wrong_key;
+    fresh.expectAsItStarted();
+    EXPECT_TRUE(torch::equal(torchGeneratorState(), fresh_generator));
   }
-  torch::manual_seed(3);
   FreshRun fresh;
-  const torch::Tensor fresh_generator = torchGeneratorState();
-  EXPECT_FALSE(fresh.resume(path));
-  fresh.expectAsItStarted();
-  EXPECT_TRUE(torch::equal(torchGeneratorState(), fresh_generator));
 
   // So is a file that is not an archive at all.
   std::ofstream(path) << "not a checkpoint";
@@ -165,7 +172,7 @@ TEST(TrainingCheckpoint, AReportOfALossThatDivergedStillContinues) {
   progress.epochs_done = 1;
   progress.history = nlohmann::json::array(
       {{{"epoch", 1}, {"train_loss", std::numeric_limits<double>::quiet_NaN()}}});
-  writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
+  writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.kept, run.rng);
   FreshRun fresh;
   const auto resumed = fresh.resume(path);
   ASSERT_TRUE(resumed.has_value());
@@ -185,7 +192,7 @@ TEST(TrainingCheckpoint, OneWhoseProgressCannotBeReadLeavesTheFreshStartAsItWas)
   for (const TrainingProgress& progress : {text_in_a_report, negative_count}) {
     {
       RunSoFar run;
-      writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.average, run.rng);
+      writeCheckpoint(path, *run.net, run.optimizer, "config A", progress, run.kept, run.rng);
     }
     torch::manual_seed(3);
     FreshRun fresh;
