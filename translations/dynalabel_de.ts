@@ -1651,6 +1651,18 @@
         <source>The model that ships with dynalabel (tiny: the variant is set to match): the one that compares scans when each scan is compared with earlier ones, else the one that sees each scan alone.</source>
         <translation>Das Modell, das mit dynalabel ausgeliefert wird (tiny: die Variante wird passend gesetzt): das, das Scans vergleicht, wenn jeder Scan mit früheren verglichen wird, sonst das, das jeden Scan für sich sieht.</translation>
     </message>
+    <message>
+        <source>Keep the epoch that validated best</source>
+        <translation>Die Epoche behalten, die am besten validierte</translation>
+    </message>
+    <message>
+        <source>The model file then holds the weights of the epoch with the highest validation IoU instead of the last epoch&apos;s: the validation IoU of a training on automatic labels moves from epoch to epoch. Needs label sets to validate on.</source>
+        <translation>Die Modelldatei enthält dann die Gewichte der Epoche mit der höchsten Validierungs-IoU statt derer der letzten Epoche: Die Validierungs-IoU eines Trainings auf automatischen Labels schwankt von Epoche zu Epoche. Braucht Label-Sets zum Validieren.</translation>
+    </message>
+    <message>
+        <source>Weights written</source>
+        <translation>Geschriebene Gewichte</translation>
+    </message>
 </context>
 <context>
     <name>dynalabel::ui::TrajectoryDock</name>

@@ -326,6 +326,9 @@ class GuiTest : public QObject {
     QVERIFY(!simulated.config().height_jitter_reprojects);  // the z shift unless asked
     simulated.findChild<QCheckBox*>("heightReprojection")->setChecked(true);
     QVERIFY(simulated.config().height_jitter_reprojects);
+    QVERIFY(!simulated.config().keep_best_epoch);  // the last epoch's weights unless asked
+    simulated.findChild<QCheckBox*>("keepBestEpoch")->setChecked(true);
+    QVERIFY(simulated.config().keep_best_epoch);
     QVERIFY(trainTiny(simulated.config(), dir_.filePath("models/tiny-no-intensity.pt")));
     std::string last_training;  // jobs come in the order they started
     for (const auto& job : window_->session().project().jobs())
@@ -333,6 +336,7 @@ class GuiTest : public QObject {
     const auto recorded = nlohmann::json::parse(last_training);
     QCOMPARE(recorded.value("intensity", ""), std::string("none"));
     QCOMPARE(recorded.value("height_jitter_reprojects", false), true);
+    QCOMPARE(recorded.value("keep_best_epoch", false), true);
     const std::int64_t shown_before = window_->session().shownSet();
     QVERIFY(window_->runInference(model) > 0);
     window_->jobs().waitForAll();

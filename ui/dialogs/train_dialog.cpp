@@ -102,6 +102,13 @@ TrainDialog::TrainDialog(ProjectSession& session, QWidget* parent) : QDialog(par
          "return, not only every point lower or higher. The starter models were trained so: it "
          "raised their IoU on real KITTI scans."));
   form->addRow(tr("Augmentation"), reproject_height_);
+  keep_best_epoch_ = new QCheckBox(tr("Keep the epoch that validated best"), this);
+  keep_best_epoch_->setObjectName("keepBestEpoch");
+  keep_best_epoch_->setToolTip(
+      tr("The model file then holds the weights of the epoch with the highest validation IoU "
+         "instead of the last epoch's: the validation IoU of a training on automatic labels "
+         "moves from epoch to epoch. Needs label sets to validate on."));
+  form->addRow(tr("Weights written"), keep_best_epoch_);
   auto* start_row = new QHBoxLayout;
   init_from_ = new QLineEdit(this);
   init_from_->setObjectName("initFrom");
@@ -163,6 +170,7 @@ learning::TrainConfig TrainDialog::config() const {
   const QString intensity = intensity_->currentData().toString();
   if (!intensity.isEmpty()) c.intensity = learning::parseIntensityEncoding(intensity.toStdString());
   c.height_jitter_reprojects = reproject_height_->isChecked();
+  c.keep_best_epoch = keep_best_epoch_->isChecked();
   return c;
 }
 

@@ -2,8 +2,8 @@
 // Choosing what 3D-MiniNet trains on: label sets for training (by default the automatic ones)
 // and held-out sets for validation (by default ground truth of other locations), the variant,
 // the epochs, whether each scan is compared with earlier ones, how intensity is fed, whether
-// the height augmentation re-projects the crops, an optional trained model to start from
-// (fine-tuning) and where the model goes.
+// the height augmentation re-projects the crops, whether the epoch that validated best is kept, an
+// optional trained model to start from (fine-tuning) and where the model goes.
 #include <vector>
 
 #include <QDialog>
@@ -37,6 +37,7 @@ class TrainDialog : public QDialog {
   QCheckBox* compare_scans_ = nullptr;
   QComboBox* intensity_ = nullptr;
   QCheckBox* reproject_height_ = nullptr;
+  QCheckBox* keep_best_epoch_ = nullptr;
   QLineEdit* model_ = nullptr;
   QLineEdit* init_from_ = nullptr;
 };
