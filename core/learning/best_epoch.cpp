@@ -1,8 +1,11 @@
 #include "core/learning/best_epoch.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <torch/torch.h>
 
