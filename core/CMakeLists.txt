@@ -119,6 +119,7 @@ add_library(dynalabel_learning STATIC
   learning/batchnorm_statistics.cpp
   learning/weight_average.cpp
   learning/best_epoch.cpp
+  learning/tensor_list_archive.cpp
   learning/training_checkpoint.cpp
   learning/training_random_state.cpp
   learning/sensor_height_view.cpp

@@ -9,6 +9,8 @@
 
 #include <torch/torch.h>
 
+#include "core/learning/tensor_list_archive.hpp"
+
 namespace dynalabel::learning {
 namespace {
 
@@ -51,7 +53,7 @@ void BestEpoch::save(torch::serialize::OutputArchive& archive, const std::string
   torch::serialize::OutputArchive best;
   best.write("epoch", c10::IValue(static_cast<std::int64_t>(epoch_)));
   best.write("iou", c10::IValue(iou_));
-  for (std::size_t i = 0; i < state_.size(); ++i) best.write(std::to_string(i), state_[i]);
+  writeTensorList(best, state_);
   archive.write(key, best);
 }
 
@@ -67,15 +69,7 @@ bool BestEpoch::load(torch::serialize::InputArchive& archive, const std::string&
   best.read("iou", iou);
   if (epoch.toInt() == 0) return true;  // saved before an epoch was kept
   if (epoch.toInt() < 0) throw std::invalid_argument("best epoch: a negative epoch");
-  const std::vector<torch::Tensor> shapes = stateOf(net);
-  std::vector<torch::Tensor> state;
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    torch::Tensor t;
-    best.read(std::to_string(i), t);
-    state.push_back(t);
-  }
-  checkShapes(state, shapes);
-  state_ = std::move(state);
+  state_ = readTensorList(best, stateOf(net), "best epoch");
   epoch_ = static_cast<int>(epoch.toInt());
   iou_ = iou.toDouble();
   return true;

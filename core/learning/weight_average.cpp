@@ -5,6 +5,8 @@
 
 #include <torch/torch.h>
 
+#include "core/learning/tensor_list_archive.hpp"
+
 namespace dynalabel::learning {
 
 void WeightAverage::add(const torch::nn::Module& net) {
@@ -35,7 +37,7 @@ void WeightAverage::copyTo(torch::nn::Module& net) const {
 void WeightAverage::save(torch::serialize::OutputArchive& archive, const std::string& key) const {
   torch::serialize::OutputArchive average;
   average.write("count", c10::IValue(count_));
-  for (std::size_t i = 0; i < mean_.size(); ++i) average.write(std::to_string(i), mean_[i]);
+  writeTensorList(average, mean_);
   archive.write(key, average);
 }
 
@@ -48,15 +50,7 @@ bool WeightAverage::load(torch::serialize::InputArchive& archive, const std::str
   c10::IValue count;
   average.read("count", count);
   if (count.toInt() == 0) return true;  // saved before the first epoch averaged
-  std::vector<torch::Tensor> mean;
-  for (const auto& p : net.parameters()) {
-    torch::Tensor t;
-    average.read(std::to_string(mean.size()), t);
-    if (!t.sizes().equals(p.sizes()))
-      throw std::invalid_argument("weight average: a network of another shape");
-    mean.push_back(t);
-  }
-  mean_ = std::move(mean);
+  mean_ = readTensorList(average, net.parameters(), "weight average");
   count_ = count.toInt();
   return true;
 }

@@ -6,19 +6,12 @@
 #include <torch/torch.h>
 
 #include "core/learning/best_epoch.hpp"
+#include "tests/support/filled_network.hpp"
 
 namespace dynalabel::learning {
 namespace {
 
-/// A convolution and a batch normalization, every parameter and buffer filled with `value`.
-torch::nn::Sequential network(float value) {
-  torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
-                            torch::nn::BatchNorm2d(2));
-  torch::NoGradGuard no_gradients;
-  for (auto& p : net->parameters()) p.fill_(value);
-  for (auto& b : net->buffers()) b.fill_(value);
-  return net;
-}
+using test::filledNetwork;
 
 /// Whether every parameter and floating-point buffer of `net` is `value`.
 bool holds(const torch::nn::Module& net, float value) {
@@ -32,22 +25,22 @@ bool holds(const torch::nn::Module& net, float value) {
 TEST(BestEpoch, KeepsTheWeightsAndStatisticsOfTheBestScoreTheLaterOfEquals) {
   BestEpoch best;
   EXPECT_EQ(best.epoch(), 0);
-  torch::nn::Sequential net = network(1.0f);
+  torch::nn::Sequential net = filledNetwork(1.0f);
   EXPECT_TRUE(best.offer(*net, 1, 0.4));
-  EXPECT_TRUE(best.offer(*network(2.0f), 2, 0.6));
-  EXPECT_FALSE(best.offer(*network(3.0f), 3, 0.5));
-  EXPECT_TRUE(best.offer(*network(4.0f), 4, 0.6));  // as good, and trained longer
-  EXPECT_FALSE(best.offer(*network(5.0f), 5, std::nan("")));
+  EXPECT_TRUE(best.offer(*filledNetwork(2.0f), 2, 0.6));
+  EXPECT_FALSE(best.offer(*filledNetwork(3.0f), 3, 0.5));
+  EXPECT_TRUE(best.offer(*filledNetwork(4.0f), 4, 0.6));  // as good, and trained longer
+  EXPECT_FALSE(best.offer(*filledNetwork(5.0f), 5, std::nan("")));
   EXPECT_EQ(best.epoch(), 4);
   EXPECT_EQ(best.iou(), 0.6);
   // What was kept is a copy: the network training on does not change it.
-  torch::nn::Sequential trained_on = network(6.0f);
+  torch::nn::Sequential trained_on = filledNetwork(6.0f);
   best.offer(*trained_on, 6, 0.9);
   {
     torch::NoGradGuard no_gradients;
     for (auto& p : trained_on->parameters()) p.fill_(7.0f);
   }
-  torch::nn::Sequential target = network(-1.0f);
+  torch::nn::Sequential target = filledNetwork(-1.0f);
   best.copyTo(*target);
   EXPECT_TRUE(holds(*target, 6.0f));  // the batch normalizations' statistics too
 
@@ -58,7 +51,7 @@ TEST(BestEpoch, KeepsTheWeightsAndStatisticsOfTheBestScoreTheLaterOfEquals) {
 
 TEST(BestEpoch, ReadsBackWhatACheckpointHoldsAndNothingWhereItHoldsNone) {
   BestEpoch best;
-  best.offer(*network(3.0f), 5, 0.7);
+  best.offer(*filledNetwork(3.0f), 5, 0.7);
   torch::serialize::OutputArchive out;
   best.save(out, "best_epoch");
   out.write("epoch", c10::IValue(std::int64_t{6}));
@@ -67,7 +60,7 @@ TEST(BestEpoch, ReadsBackWhatACheckpointHoldsAndNothingWhereItHoldsNone) {
   torch::serialize::InputArchive in;
   in.load_from(stored);
 
-  torch::nn::Sequential target = network(0.0f);
+  torch::nn::Sequential target = filledNetwork(0.0f);
   BestEpoch resumed;
   ASSERT_TRUE(resumed.load(in, "best_epoch", *target));
   EXPECT_EQ(resumed.epoch(), 5);
@@ -75,7 +68,7 @@ TEST(BestEpoch, ReadsBackWhatACheckpointHoldsAndNothingWhereItHoldsNone) {
   resumed.copyTo(*target);
   EXPECT_TRUE(holds(*target, 3.0f));
   // A resumed run goes on comparing with the score it left off with.
-  EXPECT_FALSE(resumed.offer(*network(4.0f), 6, 0.65));
+  EXPECT_FALSE(resumed.offer(*filledNetwork(4.0f), 6, 0.65));
 
   // A checkpoint of an older dynalabel, or of a run that kept none, has none.
   EXPECT_FALSE(resumed.load(in, "another_key", *target));

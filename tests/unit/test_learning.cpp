@@ -18,6 +18,7 @@
 #include "core/learning/trainer.hpp"
 #include "core/learning/training_start.hpp"
 #include "core/learning/weight_average.hpp"
+#include "tests/support/filled_network.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace dynalabel::learning {
@@ -899,14 +900,7 @@ TEST(BatchNormStatistics, AreThePlainAverageOfTheBatchesAndTouchNothingElse) {
 }
 
 TEST(WeightAverage, IsTheMeanOfTheAddedWeightsAndSurvivesACheckpoint) {
-  const auto network = [](float value) {
-    torch::nn::Sequential net(torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 2, 1)),
-                              torch::nn::BatchNorm2d(2));
-    torch::NoGradGuard no_gradients;
-    for (auto& p : net->parameters()) p.fill_(value);
-    for (auto& b : net->buffers()) b.fill_(value);
-    return net;
-  };
+  const auto network = test::filledNetwork;
   WeightAverage average;
   EXPECT_EQ(average.count(), 0);
   for (float value : {1.0f, 2.0f, 6.0f}) average.add(*network(value));
