@@ -119,6 +119,16 @@ ValidationScore scoreFromJson(const nlohmann::json& j) {
   return {numberOf(j, "val_iou"), numberOf(j, "val_precision"), numberOf(j, "val_recall")};
 }
 
+nlohmann::json scoresToJson(const std::vector<ValidationScore>& scores) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& score : scores) {
+    nlohmann::json j = nlohmann::json::object();
+    addScore(j, score);
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 // A checkpoint continues a run with the same settings; the number of epochs may differ (train
 // longer, or stop now with what the checkpoint has).
 bool sameTraining(const std::string& checkpoint_config, const TrainConfig& config) {
@@ -137,9 +147,13 @@ std::string fixed(double value, int digits) {
 }
 
 /// "loss 0.412, validation IoU 0.63, 41 s per epoch, 8.9 min left" (what a user watches).
-std::string epochSummary(const EpochReport& e, bool no_validation, double seconds_left) {
+std::string epochSummary(const EpochReport& e, bool no_validation,
+                         const std::vector<std::string>& set_names, double seconds_left) {
   std::string text = "loss " + fixed(e.train_loss, 4);
   text += no_validation ? ", no validation set" : ", validation IoU " + fixed(e.val.iou, 3);
+  for (std::size_t k = 0; k < e.val_by_set.size() && k < set_names.size(); ++k)
+    text += (k == 0 ? " (" : ", ") + set_names[k] + " " + fixed(e.val_by_set[k].iou, 3) +
+            (k + 1 == e.val_by_set.size() ? ")" : "");
   text +=
       ", " + fixed(e.seconds, 0) + " s per epoch, " + fixed(seconds_left / 60.0, 1) + " min left";
   return text;
@@ -206,6 +220,16 @@ nlohmann::json bestEpochToJson(const BestEpochReport& best) {
   return out;
 }
 
+nlohmann::json validationSetsToJson(const std::vector<ValidationSetReport>& sets) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& set : sets) {
+    nlohmann::json j = {{"name", set.name}, {"scans", set.scans}};
+    addScore(j, set.val);
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 nlohmann::json thresholdToJson(const TrainReport& report) {
   nlohmann::json out = {{"value", report.moving_threshold}};
   if (report.val_scans == 0) return out;
@@ -222,6 +246,9 @@ EpochReport epochFromJson(const nlohmann::json& j) {
   e.epoch = std::isfinite(epoch) ? static_cast<int>(epoch) : 0;
   e.train_loss = numberOf(j, "train_loss");
   e.val = scoreFromJson(j);
+  if (const auto by_set = j.find("val_by_set"); by_set != j.end() && by_set->is_array())
+    for (const auto& score : *by_set)
+      e.val_by_set.push_back(score.is_object() ? scoreFromJson(score) : ValidationScore{});
   e.seconds = numberOf(j, "seconds");
   e.elapsed_seconds = numberOf(j, "elapsed_seconds");
   return e;
@@ -235,6 +262,7 @@ nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs) {
                             {"seconds", e.seconds},
                             {"elapsed_seconds", e.elapsed_seconds}};
     addScore(epoch, e.val);
+    if (!e.val_by_set.empty()) epoch["val_by_set"] = scoresToJson(e.val_by_set);
     out.push_back(std::move(epoch));
   }
   return out;
@@ -320,6 +348,10 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.train_scans = train.size();
   report.val_scans = val.size();
+  const std::size_t val_sets = val_source.set_names.size();
+  std::vector<std::size_t> scans_of_set(val_sets, 0);
+  if (val_sets > 0)
+    for (const auto& s : val) ++scans_of_set.at(s.set);
 
   MiniNet3D net = starting ? starting->net
                            : MiniNet3D(config.variant,
@@ -426,7 +458,11 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     if (config.batchnorm_crops > 0)  // whole batches: the crops rounded up to a multiple
       recalibrate((config.batchnorm_crops + config.batch - 1) / config.batch,
                   config.seed + static_cast<std::uint64_t>(epoch));
-    if (!val.empty()) e.val = scoreOf(validate(net, val, weights, {epoch_threshold}).plain[0]);
+    if (!val.empty()) {
+      const ThresholdConfusions scores = validate(net, val, weights, {epoch_threshold});
+      e.val = scoreOf(scores.plain[0]);
+      if (val_sets > 1) e.val_by_set = scoresBySet(scores, 0, val_sets);
+    }
     if (config.keep_best_epoch) kept.best.offer(*net, epoch, e.val.iou);
     e.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
@@ -438,7 +474,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
         (run_seconds - load_seconds) / (epoch - first_epoch + 1) * (config.epochs - epoch);
     context.report(kEpochStage, static_cast<std::size_t>(epoch),
                    static_cast<std::size_t>(config.epochs),
-                   epochSummary(e, val.empty(), seconds_left));
+                   epochSummary(e, val.empty(), val_source.set_names, seconds_left));
     writeCheckpoint(checkpoint, *net, optimizer, config.toJson().dump(),
                     {epoch, epochsToJson(report.epochs)}, kept, rng);
   }
@@ -471,6 +507,11 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     const ThresholdConfusions scores = validate(net, val, weights, grid, &norm);
     std::tie(report.moving_threshold, report.threshold_val) =
         bestThreshold(grid, scores.plain, epoch_threshold);
+    const auto chosen = static_cast<std::size_t>(
+        std::find(grid.begin(), grid.end(), report.moving_threshold) - grid.begin());
+    const std::vector<ValidationScore> by_set = scoresBySet(scores, chosen, val_sets);
+    for (std::size_t k = 0; k < val_sets; ++k)
+      report.val_sets.push_back({val_source.set_names[k], scans_of_set[k], by_set[k]});
     // Averaged with the mirror image the probabilities are smoother, so the best threshold may
     // lie elsewhere; of equals, the one nearest the plain choice.
     std::tie(report.flip_average_threshold, report.flip_average_threshold_val) =
@@ -499,6 +540,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                         {"trivial_val_iou", report.trivial_val_iou}});
   if (report.average.epochs > 0) info.training["average"] = averageToJson(report.average);
   if (report.best_epoch.epoch > 0) info.training["best_epoch"] = bestEpochToJson(report.best_epoch);
+  if (!report.val_sets.empty()) info.training["val_sets"] = validationSetsToJson(report.val_sets);
   info.training["moving_threshold"] = thresholdToJson(report);
   saveModel(out_model, net, info);
   report.model_training = info.training.dump();

@@ -140,6 +140,8 @@ struct EpochReport {
   int epoch = 0;
   double train_loss = 0.0;
   ValidationScore val;
+  /// The same on each validation set alone (ScanSource::set_names), with two sets or more.
+  std::vector<ValidationScore> val_by_set;
   double seconds = 0.0;          ///< this epoch, validation included
   double elapsed_seconds = 0.0;  ///< since the run started (loading included): the learning curve
 };
@@ -153,6 +155,14 @@ struct AverageReport {
 /// The epoch whose weights were written (TrainConfig::keep_best_epoch), validated like an epoch.
 struct BestEpochReport {
   int epoch = 0;  ///< 0: the last epoch's weights were written
+  ValidationScore val;
+};
+
+/// A validation set on its own, at the written model's threshold: one set can dominate the
+/// pooled score, and a model chosen by it may not carry over to the others.
+struct ValidationSetReport {
+  std::string name;
+  std::size_t scans = 0;  ///< its labelled scans
   ValidationScore val;
 };
 
@@ -175,6 +185,8 @@ struct TrainReport {
   /// or 0.5), and their score there.
   float moving_threshold = 0.5f;
   ValidationScore threshold_val;
+  /// Each validation set's score there (those ScanSource::set_names names).
+  std::vector<ValidationSetReport> val_sets;
   /// The same with the validation scans averaged with their mirror images (see
   /// ModelInfo::flip_average_threshold); without validation scans the starting model's, or the
   /// plain one, and no score.
@@ -200,10 +212,15 @@ struct ScanSource {
   /// How its scans' residuals were taken; the training checks it is the form it trains with
   /// (unset: a fresh training's).
   ResidualForm residual_form = kFreshTrainingResidualForm;
+  /// The sets its scans come from, for validation scores per set: their names, and of each scan
+  /// k the index of its set in set_names (both empty: one set, scored only as the whole).
+  std::vector<std::string> set_names;
+  std::vector<std::size_t> set_of;
 };
 
 /// One object per epoch: epoch, train_loss, val_iou, val_precision, val_recall, seconds,
-/// elapsed_seconds.
+/// elapsed_seconds, and with scores per validation set val_by_set (val_iou, val_precision,
+/// val_recall of each).
 nlohmann::json epochsToJson(const std::vector<EpochReport>& epochs);
 
 /// One epoch of epochsToJson read back (a checkpoint's history); a field written as null (a NaN,
@@ -214,6 +231,9 @@ EpochReport epochFromJson(const nlohmann::json& epoch);
 nlohmann::json averageToJson(const AverageReport& average);
 /// {"epoch", "val_iou", "val_precision", "val_recall"}.
 nlohmann::json bestEpochToJson(const BestEpochReport& best);
+
+/// One object per validation set: name, scans, val_iou, val_precision, val_recall.
+nlohmann::json validationSetsToJson(const std::vector<ValidationSetReport>& sets);
 
 /// value (the moving threshold), and with validation val_iou, val_precision, val_recall there and
 /// flip_average: the same for the mirror average.

@@ -1,6 +1,7 @@
 #include "core/learning/training_samples.hpp"
 
 #include <array>
+#include <stdexcept>
 
 #include "core/common/error.hpp"
 #include "core/learning/knn_vote.hpp"
@@ -43,6 +44,14 @@ std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& con
   const PredictorOptions knn;  // infer's vote
   std::vector<Sample> out;
   const ResidualForm form = config.residual_form.value_or(kFreshTrainingResidualForm);
+  if (!source.set_of.empty() && source.set_of.size() != source.size)
+    throw std::invalid_argument("a scan source names the sets of " +
+                                std::to_string(source.set_of.size()) + " of its " +
+                                std::to_string(source.size) + " scans");
+  for (const std::size_t set : source.set_of)
+    if (set >= source.set_names.size())
+      throw std::invalid_argument("a scan source's scan is of set " + std::to_string(set) + " of " +
+                                  std::to_string(source.set_names.size()));
   for (std::size_t k = 0; k < source.size; ++k) {
     context.throwIfCancelled();
     const auto s = source.read(k);
@@ -60,6 +69,7 @@ std::vector<Sample> loadSamples(const ScanSource& source, const TrainConfig& con
     sample.image = in.image;
     sample.mask = in.mask;
     sample.target = target.to(torch::kChar);
+    if (!source.set_of.empty()) sample.set = source.set_of[k];
     if (validation)
       keepScoredPoints(*s, in.pixels, eval, config.validation_knn ? &knn : nullptr, sample);
     context.report(stage, k + 1, source.size);

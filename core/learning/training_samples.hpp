@@ -26,6 +26,7 @@ struct Sample {
   /// without the vote.
   std::vector<std::int32_t> scored_voters;
   std::vector<std::uint32_t> scored_voters_from;
+  std::size_t set = 0;  ///< the index of its set in ScanSource::set_names (0 without sets)
   bool hasVoters() const { return !scored_voters_from.empty(); }
   /// Appends the next scored point's voters (call once per scored point, in order).
   void addVoters(const std::int32_t* voters, int count);

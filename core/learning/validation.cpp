@@ -15,7 +15,8 @@ namespace {
 // pixel's probability, or with the sample's voters the k-NN vote at that threshold, stored as a
 // byte.
 void count(const Sample& s, const torch::Tensor& probability, const std::vector<float>& thresholds,
-           const std::vector<int>& static_up_to, std::vector<evaluation::Confusion>& out) {
+           const std::vector<int>& static_up_to, std::vector<evaluation::Confusion>& out,
+           std::vector<evaluation::Confusion>* of_set = nullptr) {
   const torch::Tensor flat = probability.flatten().contiguous();
   const float* p = flat.data_ptr<float>();
   const bool vote = s.hasVoters();
@@ -32,7 +33,9 @@ void count(const Sample& s, const torch::Tensor& probability, const std::vector<
     for (std::size_t t = 0; t < thresholds.size(); ++t) {
       const float moving =
           vote ? knnVote(p, voters, voting, own, thresholds[t], static_up_to[t]) : own;
-      out[t].add(storedProbability(moving) > static_up_to[t], truth);
+      const bool said_moving = storedProbability(moving) > static_up_to[t];
+      out[t].add(said_moving, truth);
+      if (of_set != nullptr) (*of_set)[t].add(said_moving, truth);
     }
   }
 }
@@ -54,10 +57,13 @@ ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
   ThresholdConfusions out;
   out.plain.resize(thresholds.size());
   if (mirror_average != nullptr) out.mirror_averaged.resize(thresholds.size());
+  for (const auto& s : samples)
+    if (s.set >= out.plain_by_set.size())
+      out.plain_by_set.resize(s.set + 1, std::vector<evaluation::Confusion>(thresholds.size()));
   for (const auto& s : samples) {
     const torch::Tensor image = s.floatImage(), mask = s.floatMask();
     const torch::Tensor plain = movingProbability(net, image, mask, class_weights, nullptr);
-    count(s, plain, thresholds, static_up_to, out.plain);
+    count(s, plain, thresholds, static_up_to, out.plain, &out.plain_by_set[s.set]);
     if (mirror_average != nullptr)
       count(s,
             mirrorAveraged(plain,
@@ -65,6 +71,16 @@ ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
             thresholds, static_up_to, out.mirror_averaged);
   }
   net->train();
+  return out;
+}
+
+std::vector<ValidationScore> scoresBySet(const ThresholdConfusions& confusions, std::size_t t,
+                                         std::size_t sets) {
+  std::vector<ValidationScore> out(sets);
+  for (std::size_t k = 0; k < sets && k < confusions.plain_by_set.size(); ++k) {
+    const evaluation::Confusion& c = confusions.plain_by_set[k].at(t);
+    if (c.tp + c.fp + c.fn + c.tn > 0) out[k] = scoreOf(c);
+  }
   return out;
 }
 

@@ -20,6 +20,9 @@ ValidationScore scoreOf(const evaluation::Confusion& c);
 /// threshold asked for (see staticUpTo).
 struct ThresholdConfusions {
   std::vector<evaluation::Confusion> plain;
+  /// plain split by the samples' sets (Sample::set): [set][threshold], as many sets as the
+  /// largest set index + 1.
+  std::vector<std::vector<evaluation::Confusion>> plain_by_set;
   /// Each scan also seen mirrored and the two averaged, as PredictorOptions::flip_average labels
   /// it (see moving_probability.hpp); empty unless asked for.
   std::vector<evaluation::Confusion> mirror_averaged;
@@ -31,6 +34,11 @@ ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
                              const std::array<float, 2>& class_weights,
                              const std::vector<float>& thresholds,
                              const Normalization* mirror_average = nullptr);
+
+/// Of each of `sets` sets, the score at threshold `t` of `confusions`; a set without a scored
+/// point scores 0, not the perfect score of an empty confusion.
+std::vector<ValidationScore> scoresBySet(const ThresholdConfusions& confusions, std::size_t t,
+                                         std::size_t sets);
 
 /// The thresholds a training chooses its model's operating point from: 0.05, 0.10, ... 0.95.
 /// Wide, because the loss moves the probabilities: with the Lovász term fine-tunings chose the

@@ -763,6 +763,82 @@ TEST(Trainer, AnEpochReportReadsBackAsWrittenEvenWithALossThatDiverged) {
   EXPECT_EQ(back.elapsed_seconds, 9.0);
 }
 
+// Validated on two sets, a training scores each set as a training validated on it alone would,
+// epoch by epoch (validation draws nothing at random, so the runs train alike), and reports
+// each set's labelled scans and score at the written threshold, in its report and model file.
+TEST(Trainer, ScoresEachValidationSetAsIfItWereTheOnlyOne) {
+  test::TempDir tmp;
+  const TrainConfig config = smallTraining();
+  // Scans 0-3 are set "side" (one side moves), 4-7 set "still" (nothing moves); scan 7 has no
+  // labels.
+  ScanSource both = smallTrainingSource();
+  both.set_names = {"side", "still"};
+  both.set_of = {0, 0, 0, 0, 1, 1, 1, 1};
+  const ScanSource still_source = nothingMovingSource();
+  both.read = [side = both.read, still = still_source.read](std::size_t k) {
+    return k < 4 ? side(k) : k == 7 ? std::nullopt : still(k);
+  };
+  const auto alone = [&](std::size_t from, std::size_t count) {
+    ScanSource one = both;
+    one.size = count;
+    one.set_names.clear();
+    one.set_of.clear();
+    one.read = [read = both.read, from](std::size_t k) { return read(from + k); };
+    return one;
+  };
+  const TrainReport pooled =
+      trainModel(smallTrainingSource(), both, config, (tmp / "both.pt").string(), {});
+  const TrainReport side =
+      trainModel(smallTrainingSource(), alone(0, 4), config, (tmp / "side.pt").string(), {});
+  const TrainReport still =
+      trainModel(smallTrainingSource(), alone(4, 4), config, (tmp / "still.pt").string(), {});
+  ASSERT_EQ(pooled.epochs.size(), side.epochs.size());
+  for (std::size_t e = 0; e < pooled.epochs.size(); ++e) {
+    ASSERT_EQ(pooled.epochs[e].val_by_set.size(), 2u);
+    EXPECT_EQ(pooled.epochs[e].train_loss, side.epochs[e].train_loss);
+    EXPECT_DOUBLE_EQ(pooled.epochs[e].val_by_set[0].iou, side.epochs[e].val.iou);
+    EXPECT_DOUBLE_EQ(pooled.epochs[e].val_by_set[0].recall, side.epochs[e].val.recall);
+    EXPECT_DOUBLE_EQ(pooled.epochs[e].val_by_set[1].precision, still.epochs[e].val.precision);
+    EXPECT_DOUBLE_EQ(pooled.epochs[e].val_by_set[1].iou, still.epochs[e].val.iou);
+    // A source without set names is scored only as a whole.
+    EXPECT_TRUE(side.epochs[e].val_by_set.empty());
+  }
+  // At the written threshold the set where something moves is found, and the one where
+  // nothing does gets false alarms (IoU 0) that pull the pooled figure below the first set's.
+  ASSERT_EQ(pooled.val_sets.size(), 2u);
+  EXPECT_GT(pooled.val_sets[0].val.iou, pooled.threshold_val.iou);
+  EXPECT_EQ(pooled.val_sets[1].val.iou, 0.0);
+  EXPECT_EQ(pooled.val_sets[0].name, "side");
+  EXPECT_EQ(pooled.val_sets[0].scans, 4u);
+  EXPECT_EQ(pooled.val_sets[1].name, "still");
+  EXPECT_EQ(pooled.val_sets[1].scans, 3u);
+  EXPECT_EQ(pooled.val_scans, 7u);
+  EXPECT_TRUE(side.val_sets.empty());
+
+  // The record: each set at the written threshold, in the model file as in the report, and the
+  // epochs' scores by set read back from it (a resumed run's history).
+  ModelInfo info;
+  loadModel((tmp / "both.pt").string(), info);
+  const nlohmann::json recorded = info.training["val_sets"];
+  ASSERT_EQ(recorded.size(), 2u);
+  EXPECT_EQ(recorded[1]["name"], "still");
+  EXPECT_EQ(recorded[1]["scans"], 3);
+  EXPECT_EQ(recorded[0]["val_iou"], pooled.val_sets[0].val.iou);
+  const EpochReport last = epochFromJson(info.training["epochs"].back());
+  ASSERT_EQ(last.val_by_set.size(), 2u);
+  EXPECT_EQ(last.val_by_set[0].iou, pooled.epochs.back().val_by_set[0].iou);
+  EXPECT_EQ(last.val_by_set[1].recall, pooled.epochs.back().val_by_set[1].recall);
+
+  // Sets named for some scans only, or a scan of a set not named, are a caller's mistake.
+  ScanSource wrong = both;
+  wrong.set_of.pop_back();
+  EXPECT_THROW(trainModel(smallTrainingSource(), wrong, config, (tmp / "w.pt").string(), {}),
+               std::invalid_argument);
+  wrong.set_of = {0, 0, 0, 0, 1, 1, 1, 2};
+  EXPECT_THROW(trainModel(smallTrainingSource(), wrong, config, (tmp / "w.pt").string(), {}),
+               std::invalid_argument);
+}
+
 // A fine-tuning without validation scans keeps both thresholds of the model it starts from, the
 // plain one and the mirror average's; one with validation scans chooses both anew.
 TEST(Trainer, ThresholdsComeFromTheValidationScansOrElseFromTheStartingModel) {

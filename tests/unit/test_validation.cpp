@@ -88,6 +88,40 @@ TEST(Validation, CountsWhatInferenceWouldLabelPlainAndAveragedWithTheMirrorImage
   EXPECT_TRUE(differ);
 }
 
+TEST(Validation, EachSetIsCountedAsIfItWereValidatedAlone) {
+  MiniNet3D net(Variant::Tiny, kScanChannels);
+  // Sets 0 and 2 have scans; set 1 has none (its scans were unlabelled).
+  std::vector<Sample> samples = {randomSample(5), randomSample(6), randomSample(7)};
+  samples[0].set = 2;
+  samples[2].set = 2;
+  const std::array<float, 2> weights = {1.0f, 3.0f};
+  const std::vector<float> thresholds = {0.3f, 0.5f, 0.7f};
+  const ThresholdConfusions got = validate(net, samples, weights, thresholds);
+  ASSERT_EQ(got.plain_by_set.size(), 3u);
+  const ThresholdConfusions first = validate(net, {samples[1]}, weights, thresholds);
+  const ThresholdConfusions third = validate(net, {samples[0], samples[2]}, weights, thresholds);
+  for (std::size_t t = 0; t < thresholds.size(); ++t) {
+    const std::string at = " at " + std::to_string(thresholds[t]);
+    expectSame(got.plain_by_set[0][t], first.plain[t], "set 0" + at);
+    expectSame(got.plain_by_set[1][t], Confusion{}, "set 1" + at);
+    expectSame(got.plain_by_set[2][t], third.plain[t], "set 2" + at);
+    Confusion pooled = got.plain_by_set[0][t];
+    pooled.tp += got.plain_by_set[2][t].tp;
+    pooled.fp += got.plain_by_set[2][t].fp;
+    pooled.fn += got.plain_by_set[2][t].fn;
+    pooled.tn += got.plain_by_set[2][t].tn;
+    expectSame(got.plain[t], pooled, "the sets pooled" + at);
+  }
+  // Scores by set: the set without scans and a fourth one no sample is of score nothing, not
+  // the perfect score of an empty confusion.
+  const std::vector<ValidationScore> scores = scoresBySet(got, 1, 4);
+  ASSERT_EQ(scores.size(), 4u);
+  EXPECT_DOUBLE_EQ(scores[0].iou, first.plain[1].iou());
+  EXPECT_DOUBLE_EQ(scores[2].recall, third.plain[1].recall());
+  EXPECT_EQ(scores[1].iou, 0.0);
+  EXPECT_EQ(scores[3].iou, 0.0);
+}
+
 TEST(Validation, WithTheirVotersItCountsTheLabelsOfTheKnnVoteAtEachThreshold) {
   MiniNet3D net(Variant::Tiny, kScanChannels);
   Sample voted = randomSample(3);
