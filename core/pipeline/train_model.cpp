@@ -1,5 +1,6 @@
 #include "core/pipeline/train_model.hpp"
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,7 +23,28 @@ struct ScanRef {
   std::string path;
   std::int64_t set;
   std::size_t scan;
+  std::size_t set_index;  ///< of the source's sets
 };
+
+/// A sequence in a few words: its location where the import named one, else its file or folder
+/// name, with the dataset's folder for a SemanticKITTI sequence (".../crowd/sequences/00":
+/// "crowd/00").
+std::string describeSequence(const store::SequenceRecord& sequence) {
+  if (!sequence.location.empty()) return sequence.location;
+  std::filesystem::path path = std::filesystem::path(sequence.path).lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();
+  const std::filesystem::path folder = path.parent_path();
+  if (folder.filename() == "sequences" && !folder.parent_path().filename().empty())
+    return (folder.parent_path().filename() / path.filename()).string();
+  return path.filename().string();
+}
+
+/// How a label set is named in scores per set: its id, its sequence and its own name (sets of
+/// different sequences are often named alike).
+std::string describeSet(const store::LabelSetRecord& set, const store::SequenceRecord& sequence) {
+  return "set " + std::to_string(set.id) + " (" + describeSequence(sequence) + ": " + set.name +
+         ")";
+}
 
 /// The sequences a training reads, each opened once on first use and its poses refined once
 /// (the refinement's progress reported), for its training and validation sets alike: a sequence
@@ -72,8 +94,11 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
   std::vector<ScanRef> refs;
   learning::ScanSource source;
   for (auto set : sets) {
-    const auto sequence = project.sequence(project.labelSet(set).sequence_id);
-    for (std::size_t i = 0; i < sequence.scans; ++i) refs.push_back({sequence.path, set, i});
+    const auto record = project.labelSet(set);
+    const auto sequence = project.sequence(record.sequence_id);
+    for (std::size_t i = 0; i < sequence.scans; ++i)
+      refs.push_back({sequence.path, set, i, source.set_names.size()});
+    source.set_names.push_back(describeSet(record, sequence));
   }
   if (limit > 0 && refs.size() > limit) {
     // Evenly spread over the sets, not the first scans of the first one.
@@ -90,6 +115,7 @@ learning::ScanSource labelSetScans(store::Project& project, const std::vector<st
     source.columns = first.sensor().columns;
   }
   source.size = refs.size();
+  for (const ScanRef& ref : refs) source.set_of.push_back(ref.set_index);
   source.residual_form = sequences->residualForm();
   source.read = [&project, refs, sequences, residuals,
                  pose_noise](std::size_t k) -> std::optional<learning::LabelledScan> {

@@ -4,7 +4,7 @@ add_test(NAME package_installs_and_runs
 set_tests_properties(package_installs_and_runs PROPERTIES LABELS e2e TIMEOUT 600)
 dynalabel_add_unit_test(test_cli_labeler test_cli_labeler.cpp LABEL e2e)
 dynalabel_add_unit_test(test_cli_project test_cli_project.cpp LABEL e2e)
-dynalabel_add_unit_test(test_cli_learning test_cli_learning.cpp LABEL e2e)
+dynalabel_add_unit_test(test_cli_learning test_cli_learning.cpp LABEL e2e LIBS dynalabel_learning)
 dynalabel_add_unit_test(test_cli_odometry test_cli_odometry.cpp LABEL e2e)
 
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/learning/model_file.hpp"
 #include "core/store/project.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -508,6 +509,71 @@ TEST(CliLearning, AModelComparingByBothFormsIsFineTunedAndRunAsItWasTrained) {
     if (set.id == inferred["label_set_id"].get<std::int64_t>()) {
       EXPECT_EQ(json::parse(set.params)["residual_form"], "both");
     }
+}
+
+// Validated on two sequences, a training scores each on its own as `eval` scores what `infer`
+// labels there, names them in its report and its epochs' summaries, and pools them as one.
+TEST(CliLearning, EachValidationSetIsScoredAsEvalScoresItsSequence) {
+  test::TempDir tmp;
+  const std::string project = (tmp / "p.dlproj").string();
+  const json crowd = simulateGroundTruth((tmp / "crowd").string(), project, "10", "51");
+  const json labelled =
+      runJson({"label", (tmp / "crowd").string(), "--project", project, "--json"});
+  const std::string dir = (tmp / "street").string();
+  runJson(
+      {"simulate", "--out", dir, "--scenario", "mixed", "--scans", "8", "--seed", "52", "--json"});
+  const json street =
+      runJson({"import", dir, "--project", project, "--labels-as", "ground_truth", "--json"});
+  const auto id = [](const json& j, const char* key) {
+    return std::to_string(j[key].get<std::int64_t>());
+  };
+  const auto run =
+      runCli({"train", "--project", project, "--train-sets", id(labelled, "label_set_id"),
+              "--val-sets", id(crowd, "label_set_id") + "," + id(street, "label_set_id"),
+              "--variant", "tiny", "--epochs", "2", "--out", (tmp / "tiny.pt").string(), "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json trained = json::parse(run.out);
+  const json& sets = trained["val_sets"];
+  ASSERT_EQ(sets.size(), 2u) << trained.dump();
+  // Named by set id, sequence and set name (imported sets of many sequences are named alike):
+  // the location given at import, else the dataset's folder and the sequence.
+  const std::string crowd_name = "set " + id(crowd, "label_set_id") + " (elsewhere: ";
+  EXPECT_EQ(sets[0]["name"].get<std::string>().rfind(crowd_name, 0), 0u) << sets[0]["name"];
+  EXPECT_EQ(sets[1]["name"].get<std::string>().rfind(
+                "set " + id(street, "label_set_id") + " (street/00: ", 0),
+            0u)
+      << sets[1]["name"];
+  EXPECT_EQ(sets[0]["scans"], 10);
+  EXPECT_EQ(sets[1]["scans"], 8);
+  EXPECT_EQ(trained["val_scans"], 18);
+  for (const auto& epoch : trained["epochs"]) EXPECT_EQ(epoch["val_by_set"].size(), 2u);
+  // Each epoch's summary on stderr names the sets' scores beside the pooled one.
+  EXPECT_NE(run.err.find("epoch done 2/2: loss"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(" (" + crowd_name), std::string::npos) << run.err;
+  // Each set at the written threshold is what eval says of infer's labels of its sequence.
+  std::vector<double> by_eval;
+  for (const json* imported : {&crowd, &street}) {
+    const json inferred =
+        runJson({"infer", "--project", project, "--model", (tmp / "tiny.pt").string(), "--sequence",
+                 id(*imported, "sequence_id"), "--no-temporal-fusion", "--json"});
+    by_eval.push_back(
+        runJson({"eval", "--project", project, "--pred-set", id(inferred, "label_set_id"),
+                 "--gt-set", id(*imported, "label_set_id"), "--json"})["pooled_iou"]
+            .get<double>());
+  }
+  std::cout << "by validation set: " << sets[0]["val_iou"] << " / " << sets[1]["val_iou"]
+            << ", eval " << by_eval[0] << " / " << by_eval[1] << ", pooled "
+            << trained["moving_threshold"]["val_iou"] << "\n";
+  EXPECT_NEAR(sets[0]["val_iou"].get<double>(), by_eval[0], 0.002);
+  EXPECT_NEAR(sets[1]["val_iou"].get<double>(), by_eval[1], 0.002);
+  // The pooled figure lies between the sets' (it is their counts added).
+  const double pooled = trained["moving_threshold"]["val_iou"].get<double>();
+  EXPECT_GE(pooled, std::min(by_eval[0], by_eval[1]) - 0.002);
+  EXPECT_LE(pooled, std::max(by_eval[0], by_eval[1]) + 0.002);
+  // The model file keeps the record.
+  learning::ModelInfo model;
+  learning::loadModel((tmp / "tiny.pt").string(), model);
+  EXPECT_EQ(model.training["val_sets"], sets);
 }
 
 TEST(CliLearning, ASequenceThatTrainsAndValidatesHasItsPosesRefinedOnce) {
