@@ -24,16 +24,20 @@
         <translation>Modell %1: %2 Epochen, keine Validierungsmenge</translation>
     </message>
     <message>
-        <source>model %1: validation IoU %2 (eval&apos;s protocol, %3-%4 m) after %5 epochs</source>
-        <translation>Modell %1: Validierungs-IoU %2 (Protokoll von eval, %3–%4 m) nach %5 Epochen</translation>
-    </message>
-    <message>
         <source>label set %1: 3D-MiniNet, %2 s per scan, scans compared along their poses refined by ICP</source>
         <translation>Markierungssatz %1: 3D-MiniNet, %2 s pro Scan, Scans entlang ihrer per ICP verfeinerten Posen verglichen</translation>
     </message>
     <message>
         <source>mean IoU %1, pooled IoU %2; recall by distance: %3</source>
         <translation>mittlerer IoU %1, gesamter IoU %2; Trefferquote nach Entfernung: %3</translation>
+    </message>
+    <message>
+        <source>model %1: validation IoU %2 at its threshold %3 (eval&apos;s protocol, %4-%5 m) after %6 epochs</source>
+        <translation>Modell %1: Validierungs-IoU %2 bei seiner Schwelle %3 (Protokoll von eval, %4–%5 m) nach %6 Epochen</translation>
+    </message>
+    <message>
+        <source>; by validation set: %1</source>
+        <translation>; je Validierungsmenge: %1</translation>
     </message>
 </context>
 <context>

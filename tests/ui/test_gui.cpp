@@ -299,17 +299,29 @@ class GuiTest : public QObject {
   void trainingAndInferenceRunAsJobs() {
     const std::int64_t auto_set = setOfKind(store::LabelSetKind::Auto);
     const std::int64_t truth = setOfKind(store::LabelSetKind::GroundTruth);
-    // A one-epoch tiny training on three scans as a job; true when the model file appeared.
-    auto trainTiny = [&](learning::TrainConfig config, const QString& file) {
+    // A one-epoch tiny training on three scans as a job, validated on `val`; true when the
+    // model file appeared.
+    auto trainTinyOn = [&](std::vector<std::int64_t> val, learning::TrainConfig config,
+                           const QString& file) {
       config.variant = learning::Variant::Tiny;
       config.epochs = 1;
       config.max_train_scans = 3;
-      if (window_->trainModel({auto_set}, {truth}, config, file) <= 0) return false;
+      if (window_->trainModel({auto_set}, val, config, file) <= 0) return false;
       window_->jobs().waitForAll();
       return QFileInfo::exists(file);
     };
+    auto trainTiny = [&](learning::TrainConfig config, const QString& file) {
+      return trainTinyOn({truth}, config, file);
+    };
+    // Validated on two sets, the job's result names each set's score beside the pooled one.
+    QSignalSpy finished(&window_->jobs(), &JobRunner::finished);
     const QString model = dir_.filePath("models/tiny.pt");
-    QVERIFY(trainTiny({}, model));
+    QVERIFY(trainTinyOn({truth, auto_set}, {}, model));
+    QVERIFY(!finished.isEmpty());
+    const QString said = finished.last().at(3).toString();
+    QVERIFY2(said.contains("validation IoU") && said.contains(QString("set %1 (").arg(truth)) &&
+                 said.contains(QString("set %1 (").arg(auto_set)),
+             qPrintable(said));
     // Fine-tuning from the dialog: the model chosen to start from reaches the training.
     TrainDialog dialog(window_->session());
     dialog.findChild<QLineEdit*>("initFrom")->setText(model);

@@ -1,6 +1,7 @@
 #include "ui/jobs/gui_jobs.hpp"
 
 #include <QCoreApplication>
+#include <QStringList>
 #include <nlohmann/json.hpp>
 
 #include "core/pipeline/evaluate_sets.hpp"
@@ -63,14 +64,27 @@ JobRunner::Work trainJob(const QString& project_path, std::vector<std::int64_t> 
       return QCoreApplication::translate("Jobs", "model %1: %2 epochs, no validation set")
           .arg(model_path)
           .arg(report.epochs.size());
-    return QCoreApplication::translate("Jobs",
-                                       "model %1: validation IoU %2 (eval's protocol, %3-%4 m) "
-                                       "after %5 epochs")
-        .arg(model_path)
-        .arg(report.epochs.back().val.iou, 0, 'f', 3)
-        .arg(config.val_min_range_m)
-        .arg(config.val_max_range_m)
-        .arg(report.epochs.size());
+    // The written model at its threshold, and each validation set alone: one set can carry the
+    // pooled figure.
+    QString message = QCoreApplication::translate("Jobs",
+                                                  "model %1: validation IoU %2 at its threshold %3 "
+                                                  "(eval's protocol, %4-%5 m) after %6 epochs")
+                          .arg(model_path)
+                          .arg(report.threshold_val.iou, 0, 'f', 3)
+                          .arg(report.moving_threshold, 0, 'f', 2)
+                          .arg(config.val_min_range_m)
+                          .arg(config.val_max_range_m)
+                          .arg(report.epochs.size());
+    if (report.val_sets.size() > 1) {
+      QStringList sets;
+      for (const auto& set : report.val_sets)
+        sets << QStringLiteral("%1 %2")
+                    .arg(QString::fromStdString(set.name))
+                    .arg(set.val.iou, 0, 'f', 3);
+      message += QCoreApplication::translate("Jobs", "; by validation set: %1")
+                     .arg(sets.join(QStringLiteral(", ")));
+    }
+    return message;
   };
 }
 
