@@ -177,8 +177,8 @@ void addTrainCommand(CLI::App& app) {
     if (report.best_epoch.epoch > 0)
       result["best_epoch"] = learning::bestEpochToJson(report.best_epoch);
     result["moving_threshold"] = learning::thresholdToJson(report);
-    if (!report.val_sets.empty())
-      result["val_sets"] = learning::validationSetsToJson(report.val_sets);
+    if (!report.val_set_scores.empty())
+      result["val_set_scores"] = learning::validationSetsToJson(report.val_set_scores);
     if (opt->json) {
       printJson(result);
       return;
@@ -201,8 +201,8 @@ void addTrainCommand(CLI::App& app) {
                 << "--flip-average above " << report.flip_average_threshold << " (validation IoU "
                 << report.flip_average_threshold_val.iou << ")";
     std::cerr << "\n";
-    if (report.val_sets.size() > 1)
-      for (const auto& set : report.val_sets)
+    if (report.val_set_scores.size() > 1)
+      for (const auto& set : report.val_set_scores)
         std::cerr << "    " << set.name << ", " << set.scans << " scans: validation IoU "
                   << set.val.iou << " (precision " << set.val.precision << ", recall "
                   << set.val.recall << ")\n";

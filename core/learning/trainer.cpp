@@ -348,9 +348,9 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.train_scans = train.size();
   report.val_scans = val.size();
-  const std::size_t val_sets = val_source.set_names.size();
-  std::vector<std::size_t> scans_of_set(val_sets, 0);
-  if (val_sets > 0)
+  const std::size_t set_count = val_source.set_names.size();
+  std::vector<std::size_t> scans_of_set(set_count, 0);
+  if (set_count > 0)
     for (const auto& s : val) ++scans_of_set.at(s.set);
 
   MiniNet3D net = starting ? starting->net
@@ -461,7 +461,7 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
     if (!val.empty()) {
       const ThresholdConfusions scores = validate(net, val, weights, {epoch_threshold});
       e.val = scoreOf(scores.plain[0]);
-      if (val_sets > 1) e.val_by_set = scoresBySet(scores, 0, val_sets);
+      if (set_count > 1) e.val_by_set = scoresBySet(scores, 0, set_count);
     }
     if (config.keep_best_epoch) kept.best.offer(*net, epoch, e.val.iou);
     e.seconds =
@@ -509,9 +509,9 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
         bestThreshold(grid, scores.plain, epoch_threshold);
     const auto chosen = static_cast<std::size_t>(
         std::find(grid.begin(), grid.end(), report.moving_threshold) - grid.begin());
-    const std::vector<ValidationScore> by_set = scoresBySet(scores, chosen, val_sets);
-    for (std::size_t k = 0; k < val_sets; ++k)
-      report.val_sets.push_back({val_source.set_names[k], scans_of_set[k], by_set[k]});
+    const std::vector<ValidationScore> by_set = scoresBySet(scores, chosen, set_count);
+    for (std::size_t k = 0; k < set_count; ++k)
+      report.val_set_scores.push_back({val_source.set_names[k], scans_of_set[k], by_set[k]});
     // Averaged with the mirror image the probabilities are smoother, so the best threshold may
     // lie elsewhere; of equals, the one nearest the plain choice.
     std::tie(report.flip_average_threshold, report.flip_average_threshold_val) =
@@ -540,7 +540,8 @@ TrainReport trainModel(const ScanSource& train_source, const ScanSource& val_sou
                         {"trivial_val_iou", report.trivial_val_iou}});
   if (report.average.epochs > 0) info.training["average"] = averageToJson(report.average);
   if (report.best_epoch.epoch > 0) info.training["best_epoch"] = bestEpochToJson(report.best_epoch);
-  if (!report.val_sets.empty()) info.training["val_sets"] = validationSetsToJson(report.val_sets);
+  if (!report.val_set_scores.empty())
+    info.training["val_set_scores"] = validationSetsToJson(report.val_set_scores);
   info.training["moving_threshold"] = thresholdToJson(report);
   saveModel(out_model, net, info);
   report.model_training = info.training.dump();

@@ -186,7 +186,7 @@ struct TrainReport {
   float moving_threshold = 0.5f;
   ValidationScore threshold_val;
   /// Each validation set's score there (those ScanSource::set_names names).
-  std::vector<ValidationSetReport> val_sets;
+  std::vector<ValidationSetReport> val_set_scores;
   /// The same with the validation scans averaged with their mirror images (see
   /// ModelInfo::flip_average_threshold); without validation scans the starting model's, or the
   /// plain one, and no score.

@@ -533,7 +533,7 @@ TEST(CliLearning, EachValidationSetIsScoredAsEvalScoresItsSequence) {
               "--variant", "tiny", "--epochs", "2", "--out", (tmp / "tiny.pt").string(), "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json trained = json::parse(run.out);
-  const json& sets = trained["val_sets"];
+  const json& sets = trained["val_set_scores"];
   ASSERT_EQ(sets.size(), 2u) << trained.dump();
   // Named by set id, sequence and set name (imported sets of many sequences are named alike):
   // the location given at import, else the dataset's folder and the sequence.
@@ -570,10 +570,12 @@ TEST(CliLearning, EachValidationSetIsScoredAsEvalScoresItsSequence) {
   const double pooled = trained["moving_threshold"]["val_iou"].get<double>();
   EXPECT_GE(pooled, std::min(by_eval[0], by_eval[1]) - 0.002);
   EXPECT_LE(pooled, std::max(by_eval[0], by_eval[1]) + 0.002);
-  // The model file keeps the record.
+  // The model file keeps the record, beside the ids of the sets it was validated on.
   learning::ModelInfo model;
   learning::loadModel((tmp / "tiny.pt").string(), model);
-  EXPECT_EQ(model.training["val_sets"], sets);
+  EXPECT_EQ(model.training["val_set_scores"], sets);
+  EXPECT_EQ(model.training["val_sets"],
+            json::array({crowd["label_set_id"], street["label_set_id"]}));
 }
 
 TEST(CliLearning, ASequenceThatTrainsAndValidatesHasItsPosesRefinedOnce) {

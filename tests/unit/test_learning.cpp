@@ -805,25 +805,25 @@ TEST(Trainer, ScoresEachValidationSetAsIfItWereTheOnlyOne) {
   }
   // At the written threshold the set where something moves is found, and the one where
   // nothing does gets false alarms (IoU 0) that pull the pooled figure below the first set's.
-  ASSERT_EQ(pooled.val_sets.size(), 2u);
-  EXPECT_GT(pooled.val_sets[0].val.iou, pooled.threshold_val.iou);
-  EXPECT_EQ(pooled.val_sets[1].val.iou, 0.0);
-  EXPECT_EQ(pooled.val_sets[0].name, "side");
-  EXPECT_EQ(pooled.val_sets[0].scans, 4u);
-  EXPECT_EQ(pooled.val_sets[1].name, "still");
-  EXPECT_EQ(pooled.val_sets[1].scans, 3u);
+  ASSERT_EQ(pooled.val_set_scores.size(), 2u);
+  EXPECT_GT(pooled.val_set_scores[0].val.iou, pooled.threshold_val.iou);
+  EXPECT_EQ(pooled.val_set_scores[1].val.iou, 0.0);
+  EXPECT_EQ(pooled.val_set_scores[0].name, "side");
+  EXPECT_EQ(pooled.val_set_scores[0].scans, 4u);
+  EXPECT_EQ(pooled.val_set_scores[1].name, "still");
+  EXPECT_EQ(pooled.val_set_scores[1].scans, 3u);
   EXPECT_EQ(pooled.val_scans, 7u);
-  EXPECT_TRUE(side.val_sets.empty());
+  EXPECT_TRUE(side.val_set_scores.empty());
 
   // The record: each set at the written threshold, in the model file as in the report, and the
   // epochs' scores by set read back from it (a resumed run's history).
   ModelInfo info;
   loadModel((tmp / "both.pt").string(), info);
-  const nlohmann::json recorded = info.training["val_sets"];
+  const nlohmann::json recorded = info.training["val_set_scores"];
   ASSERT_EQ(recorded.size(), 2u);
   EXPECT_EQ(recorded[1]["name"], "still");
   EXPECT_EQ(recorded[1]["scans"], 3);
-  EXPECT_EQ(recorded[0]["val_iou"], pooled.val_sets[0].val.iou);
+  EXPECT_EQ(recorded[0]["val_iou"], pooled.val_set_scores[0].val.iou);
   const EpochReport last = epochFromJson(info.training["epochs"].back());
   ASSERT_EQ(last.val_by_set.size(), 2u);
   EXPECT_EQ(last.val_by_set[0].iou, pooled.epochs.back().val_by_set[0].iou);

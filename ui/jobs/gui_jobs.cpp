@@ -75,9 +75,9 @@ JobRunner::Work trainJob(const QString& project_path, std::vector<std::int64_t> 
                           .arg(config.val_min_range_m)
                           .arg(config.val_max_range_m)
                           .arg(report.epochs.size());
-    if (report.val_sets.size() > 1) {
+    if (report.val_set_scores.size() > 1) {
       QStringList sets;
-      for (const auto& set : report.val_sets)
+      for (const auto& set : report.val_set_scores)
         sets << QStringLiteral("%1 %2")
                     .arg(QString::fromStdString(set.name))
                     .arg(set.val.iou, 0, 'f', 3);
