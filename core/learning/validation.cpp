@@ -15,8 +15,7 @@ namespace {
 // pixel's probability, or with the sample's voters the k-NN vote at that threshold, stored as a
 // byte.
 void count(const Sample& s, const torch::Tensor& probability, const std::vector<float>& thresholds,
-           const std::vector<int>& static_up_to, std::vector<evaluation::Confusion>& out,
-           std::vector<evaluation::Confusion>* of_set = nullptr) {
+           const std::vector<int>& static_up_to, std::vector<evaluation::Confusion>& out) {
   const torch::Tensor flat = probability.flatten().contiguous();
   const float* p = flat.data_ptr<float>();
   const bool vote = s.hasVoters();
@@ -33,9 +32,7 @@ void count(const Sample& s, const torch::Tensor& probability, const std::vector<
     for (std::size_t t = 0; t < thresholds.size(); ++t) {
       const float moving =
           vote ? knnVote(p, voters, voting, own, thresholds[t], static_up_to[t]) : own;
-      const bool said_moving = storedProbability(moving) > static_up_to[t];
-      out[t].add(said_moving, truth);
-      if (of_set != nullptr) (*of_set)[t].add(said_moving, truth);
+      out[t].add(storedProbability(moving) > static_up_to[t], truth);
     }
   }
 }
@@ -63,7 +60,7 @@ ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
   for (const auto& s : samples) {
     const torch::Tensor image = s.floatImage(), mask = s.floatMask();
     const torch::Tensor plain = movingProbability(net, image, mask, class_weights, nullptr);
-    count(s, plain, thresholds, static_up_to, out.plain, &out.plain_by_set[s.set]);
+    count(s, plain, thresholds, static_up_to, out.plain_by_set[s.set]);
     if (mirror_average != nullptr)
       count(s,
             mirrorAveraged(plain,
@@ -71,6 +68,9 @@ ThresholdConfusions validate(MiniNet3D& net, const std::vector<Sample>& samples,
             thresholds, static_up_to, out.mirror_averaged);
   }
   net->train();
+  // The pooled counts are the sets' added up.
+  for (const auto& of_set : out.plain_by_set)
+    for (std::size_t t = 0; t < thresholds.size(); ++t) out.plain[t] += of_set[t];
   return out;
 }
 

@@ -105,11 +105,8 @@ TEST(Validation, EachSetIsCountedAsIfItWereValidatedAlone) {
     expectSame(got.plain_by_set[0][t], first.plain[t], "set 0" + at);
     expectSame(got.plain_by_set[1][t], Confusion{}, "set 1" + at);
     expectSame(got.plain_by_set[2][t], third.plain[t], "set 2" + at);
-    Confusion pooled = got.plain_by_set[0][t];
-    pooled.tp += got.plain_by_set[2][t].tp;
-    pooled.fp += got.plain_by_set[2][t].fp;
-    pooled.fn += got.plain_by_set[2][t].fn;
-    pooled.tn += got.plain_by_set[2][t].tn;
+    Confusion pooled = first.plain[t];
+    pooled += third.plain[t];
     expectSame(got.plain[t], pooled, "the sets pooled" + at);
   }
   // Scores by set: the set without scans and a fourth one no sample is of score nothing, not
