@@ -368,6 +368,10 @@
         <source>Tracks: standing still is static, even if validated</source>
         <translation>Spuren: Stillstand ist statisch, auch wenn bestätigt</translation>
     </message>
+    <message>
+        <source>Validation leaves out points next to the ground</source>
+        <translation>Validierung lässt Punkte neben dem Boden aus</translation>
+    </message>
 </context>
 <context>
     <name>RecallByDistance</name>

@@ -1,11 +1,61 @@
 #include "core/occupancy/dynamic_clusters.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+
+#include "core/geometry/voxel_key.hpp"
 #include "core/segmentation/euclidean_clustering.hpp"
 #include "core/segmentation/range_image_clustering.hpp"
 
 namespace dynalabel::occupancy {
 using segmentation::Surface;
 namespace flag = segmentation::flag;
+namespace {
+
+/// Per point of a grown cluster: its voxel is within one voxel of the ground beside it.
+/// Blocking (of the neighbours of occupied voxels) keeps such voxels from being seen free
+/// whenever the ground next to them is seen, so their points cannot become candidates, moving or
+/// not. The ground's height is the lowest ground voxel of the 3 x 3 columns around, of ground
+/// points that are not candidates themselves: a walker's feet, or a close walker's shoulders
+/// taken for ground, do not lift it.
+std::vector<std::uint8_t> groundBlockedPoints(const PreparedScan& p,
+                                              const std::vector<std::uint8_t>& candidates,
+                                              const std::vector<Surface>& surface,
+                                              const std::vector<std::int32_t>& grown) {
+  struct Column {
+    std::uint64_t key;
+    int ground_z;
+  };
+  std::vector<Column> columns;
+  for (std::size_t i = 0; i < p.points.size(); ++i)
+    if (p.in_range[i] && surface[i] == Surface::Ground && !candidates[i])
+      columns.push_back({voxelKey(p.voxel[i].x(), p.voxel[i].y(), 0), p.voxel[i].z()});
+  const auto byKeyThenHeight = [](const Column& a, const Column& b) {
+    return a.key != b.key ? a.key < b.key : a.ground_z < b.ground_z;
+  };
+  std::sort(columns.begin(), columns.end(), byKeyThenHeight);
+  // The lowest ground voxel of each column comes first.
+  columns.erase(std::unique(columns.begin(), columns.end(),
+                            [](const Column& a, const Column& b) { return a.key == b.key; }),
+                columns.end());
+  std::vector<std::uint8_t> blocked(p.points.size(), 0);
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (grown[i] < 0) continue;
+    const VoxelIndex& v = p.voxel[i];
+    for (int dx = -1; dx <= 1 && !blocked[i]; ++dx)
+      for (int dy = -1; dy <= 1 && !blocked[i]; ++dy) {
+        const Column probe{voxelKey(v.x() + dx, v.y() + dy, 0), 0};
+        const auto c =
+            std::lower_bound(columns.begin(), columns.end(), probe,
+                             [](const Column& a, const Column& b) { return a.key < b.key; });
+        blocked[i] =
+            c != columns.end() && c->key == probe.key && std::abs(v.z() - c->ground_z) <= 1;
+      }
+  }
+  return blocked;
+}
+
+}  // namespace
 
 DynamicSegmentation segmentDynamicObjects(const PreparedScan& p,
                                           const std::vector<std::uint8_t>& candidates,
@@ -55,20 +105,40 @@ DynamicSegmentation segmentDynamicObjects(const PreparedScan& p,
       static_cast<float>(config.segmentation_angle_deg), p.scan.ring, p.scan.column);
   std::int32_t count = 0;
   for (auto g : grown) count = std::max(count, g + 1);
+  const std::vector<std::uint8_t> ground_blocked =
+      config.validation_skips_ground_blocked ? groundBlockedPoints(p, candidates, surface, grown)
+                                             : std::vector<std::uint8_t>(n, 0);
+  // Per grown cluster: its points and its candidates; those that could have been candidates,
+  // and the candidates among them.
   std::vector<std::size_t> size(static_cast<std::size_t>(count), 0),
+      all_candidates(static_cast<std::size_t>(count), 0),
+      evidence(static_cast<std::size_t>(count), 0),
       candidate_count(static_cast<std::size_t>(count), 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (grown[i] < 0) continue;
-    ++size[static_cast<std::size_t>(grown[i])];
-    candidate_count[static_cast<std::size_t>(grown[i])] +=
-        (out.flags[i] & flag::kCandidate) ? 1 : 0;
+    const auto g = static_cast<std::size_t>(grown[i]);
+    ++size[g];
+    const bool candidate = out.flags[i] & flag::kCandidate;
+    all_candidates[g] += candidate ? 1 : 0;
+    if (ground_blocked[i]) continue;
+    ++evidence[g];
+    candidate_count[g] += candidate ? 1 : 0;
   }
-  // Validation: most points of a moving object are candidates.
+  // Validation: most points of a moving object are candidates, of those that could be. Where
+  // those are not the cluster's majority (an object lower than the ground's neighbours, or one so
+  // close that its body was taken for ground), the paper's ratio over all its points decides.
+  const auto min_points = static_cast<std::size_t>(config.min_cluster_points);
   std::vector<std::int32_t> object_of(static_cast<std::size_t>(count), -1);
   for (std::size_t g = 0; g < size.size(); ++g) {
-    const bool valid = size[g] >= static_cast<std::size_t>(config.min_cluster_points) &&
-                       static_cast<double>(candidate_count[g]) >=
-                           config.min_candidate_ratio * static_cast<double>(size[g]);
+    const bool weigh_evidence = evidence[g] >= min_points && 2 * evidence[g] >= size[g];
+    std::size_t weighed = size[g], moving = all_candidates[g];
+    if (weigh_evidence) {
+      weighed = evidence[g];
+      moving = candidate_count[g];
+    }
+    const bool valid =
+        size[g] >= min_points &&
+        static_cast<double>(moving) >= config.min_candidate_ratio * static_cast<double>(weighed);
     if (valid)
       object_of[g] = static_cast<std::int32_t>(out.objects++);
     else

@@ -41,6 +41,7 @@ void forEachField(LabelerConfig& c, F&& f) {
   f(kBeyondPaper, "ceiling_min_height_m", c.ceiling_min_height_m);
   f(kBeyondPaper, "ceiling_min_azimuth_deg", c.ceiling_min_azimuth_deg);
   f(kBeyondPaper, "surface_border_needs_candidate", c.surface_border_needs_candidate);
+  f(kBeyondPaper, "validation_skips_ground_blocked", c.validation_skips_ground_blocked);
   f(kBeyondPaper, "tracks", c.tracks);
   f(kBeyondPaper, "track_window_scans", c.track_window_scans);
   f(kBeyondPaper, "track_motion_window_scans", c.track_motion_window_scans);

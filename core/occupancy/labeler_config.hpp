@@ -58,6 +58,13 @@ struct LabelerConfig {
   /// the feet of a walker stand in voxels that were free before, the ground around them not.
   /// On: better on both real clips and the simulated hall crowds.
   bool surface_border_needs_candidate = true;
+  /// Validation counts candidates among the points that could be candidates: a voxel within
+  /// one voxel of the ground is blocked whenever the ground beside it is seen (block_neighbours),
+  /// so it is never seen free, and a walker's lowest half metre is never a candidate while the
+  /// ground's own noise may be. Such points still belong to the object; a cluster with fewer
+  /// than min_cluster_points others is not validated. On: clip 04 0.939 -> 0.959, clip 07
+  /// 0.934 -> 0.955, and better or within 0.005 on every simulated configuration (README).
+  bool validation_skips_ground_blocked = true;
   /// Object tracks: validated clusters are associated from scan to scan, and a track is
   /// followed forwards and backwards into scans where the evidence missed it; there it is
   /// labelled moving when it travels `track_min_displacement_m` within

@@ -241,6 +241,79 @@ TEST(ClusterValidation, GroundJoinsAClusterOnlyWhereItsVoxelIsACandidate) {
   EXPECT_GT(groundInObject(false, false), 0u) << "the paper's rule lets any border ground join";
 }
 
+TEST(ClusterValidation, PointsNextToTheGroundNeitherConfirmNorRefuteMotion) {
+  // Voxels next to the ground are blocked whenever the ground beside them is seen, so a walker's
+  // lowest points are never candidates. Here the ground's lowest voxels lie at -0.3..0 m (range
+  // noise puts half its points below 0), so everything below 0.3 m is next to the ground.
+  test::SyntheticScene scene;
+  scene.addBox({8, 0, 0.9}, {0.5, 0.5, 1.8});     // a walker: 65 % above 0.3 m, none below
+  scene.addBox({-8, 0, 0.9}, {0.5, 0.5, 1.8});    // static: 58 % above, all below
+  scene.addBox({0, -6, 0.12}, {0.6, 0.6, 0.24});  // low and all candidates
+  scene.addBox({0, 9, 0.375}, {1.2, 0.2, 0.75});  // a bench: candidates only above 0.6 m
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  std::vector<Surface> surface(p.points.size(), Surface::None);
+  std::vector<std::uint8_t> candidates(p.points.size(), 0);
+  enum Box { kWalker, kStatic, kLow, kBench, kBoxes };
+  std::size_t points[kBoxes] = {}, marked[kBoxes] = {};
+  std::vector<int> box_of(p.points.size(), -1);
+  auto boxAt = [](const Eigen::Vector3f& q) {
+    if (q.z() < 0.02f) return -1;
+    if (std::abs(q.x() - 8.0f) < 0.4f && std::abs(q.y()) < 0.4f) return int{kWalker};
+    if (std::abs(q.x() + 8.0f) < 0.4f && std::abs(q.y()) < 0.4f) return int{kStatic};
+    if (std::abs(q.x()) < 0.4f && std::abs(q.y() + 6.0f) < 0.4f) return int{kLow};
+    if (std::abs(q.x()) < 0.7f && std::abs(q.y() - 9.0f) < 0.2f) return int{kBench};
+    return -1;
+  };
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (!p.in_range[i]) continue;
+    const auto& q = p.points[i];
+    const int box = boxAt(q);
+    if (box < 0) {  // all else is ground
+      surface[i] = Surface::Ground;
+      continue;
+    }
+    const bool low = q.z() < 0.3f;
+    if (box == kWalker) candidates[i] = !low && (i % 20) < 13;
+    if (box == kStatic) candidates[i] = low || (i % 50) < 29;
+    if (box == kLow) candidates[i] = 1;
+    if (box == kBench) candidates[i] = q.z() >= 0.6f;  // above any ground's neighbours
+    box_of[i] = box;
+    ++points[box];
+    marked[box] += candidates[i];
+  }
+  // The premise: over all their points, the paper's ratio rejects the walker and the bench and
+  // accepts the static box; the bench's candidates, the only points of it that can be more than
+  // a voxel from the ground, are fewer than half of it.
+  const auto share = [&](const std::size_t* count, Box box) {
+    return static_cast<double>(count[box]) / static_cast<double>(points[box]);
+  };
+  ASSERT_LT(share(marked, kWalker), 0.6);
+  ASSERT_GE(share(marked, kStatic), 0.6);
+  ASSERT_LT(share(marked, kBench), 0.5);
+  ASSERT_GE(marked[kBench], 5u);
+  auto dynamicPoints = [&](bool skip_ground_blocked) {
+    occupancy::LabelerConfig config;
+    config.validation_skips_ground_blocked = skip_ground_blocked;
+    const auto seg = occupancy::segmentDynamicObjects(p, candidates, surface, config);
+    std::vector<std::size_t> n(kBoxes, 0);
+    for (std::size_t i = 0; i < p.points.size(); ++i)
+      if (seg.object[i] >= 0 && box_of[i] >= 0) ++n[static_cast<std::size_t>(box_of[i])];
+    return n;
+  };
+  const auto paper = dynamicPoints(false), skipping = dynamicPoints(true);
+  EXPECT_EQ(paper[kWalker], 0u);
+  EXPECT_GT(paper[kStatic], 0u);
+  EXPECT_EQ(skipping[kWalker], points[kWalker]) << "the whole walker, its feet included";
+  EXPECT_EQ(skipping[kStatic], 0u) << "candidates next to the ground do not count either";
+  // Where most of an object lies next to the ground, the paper's ratio over all of it decides:
+  // a low object's few points above are not enough to call it moving, nor too few to.
+  EXPECT_GT(paper[kLow], 0u);
+  EXPECT_EQ(skipping[kLow], paper[kLow]);
+  EXPECT_EQ(paper[kBench], 0u);
+  EXPECT_EQ(skipping[kBench], 0u) << "a bench is not called moving by its top alone";
+}
+
 TEST(GroundParams, TheLabelersDefaultsAreThePapersGroundParameters) {
   const GroundParams paper;
   occupancy::LabelerConfig config;

@@ -59,7 +59,7 @@ TEST(Tracks, FollowAWalkerGoingAwayAlongTheBeamsThroughAShortClip) {
   const auto tracked = labelAndScore(*seq, withTracks(true));
   std::cout << "walker going away: recall " << paper.recall() << " without tracks, "
             << tracked.recall() << " with; false rate " << tracked.falseRate() << "\n";
-  EXPECT_LT(paper.recall(), 0.7);
+  EXPECT_GT(tracked.recall(), paper.recall() + 0.2) << "the evidence alone misses most scans";
   EXPECT_GT(tracked.recall(), 0.9);
   EXPECT_LT(tracked.falseRate(), 0.001);
 }
