@@ -61,9 +61,10 @@ struct LabelerConfig {
   /// Validation counts candidates among the points that could be candidates: a voxel within
   /// one voxel of the ground is blocked whenever the ground beside it is seen (block_neighbours),
   /// so it is never seen free, and a walker's lowest half metre is never a candidate while the
-  /// ground's own noise may be. Such points still belong to the object; a cluster with fewer
-  /// than min_cluster_points others is not validated. On: clip 04 0.939 -> 0.959, clip 07
-  /// 0.934 -> 0.955, and better or within 0.005 on every simulated configuration (README).
+  /// ground's own noise may be. Such points still belong to the object. Where the others are
+  /// fewer than half the cluster or than min_cluster_points (a low object, or one so close that
+  /// its body was taken for ground), the paper's ratio over all points decides. On: better or
+  /// the same on every simulated configuration and both real clips (README).
   bool validation_skips_ground_blocked = true;
   /// Object tracks: validated clusters are associated from scan to scan, and a track is
   /// followed forwards and backwards into scans where the evidence missed it; there it is
