@@ -9,12 +9,24 @@
 #include <nlohmann/json.hpp>
 
 #include "core/learning/model_file.hpp"
+#include "core/occupancy/labeler_config.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace dynalabel {
 namespace {
 using nlohmann::json;
 using test::runJson;
+
+// The recipe labels with models/starter-labeler.json, the labeller the shipped weights learnt
+// from: today's defaults less the rules that came after them. A rule added to the defaults must
+// be added there too (off), or the recipe would no longer make the shipped weights.
+TEST(StarterModel, ItsRecipeLabelsWithTheLabellerItsWeightsWereMadeWith) {
+  const auto pinned =
+      occupancy::LabelerConfig::fromFile(DYNALABEL_SOURCE_DIR "/models/starter-labeler.json");
+  occupancy::LabelerConfig then;
+  then.validation_skips_ground_blocked = false;
+  EXPECT_EQ(pinned.toJson(), then.toJson());
+}
 
 TEST(StarterModel, ShipsSmallAndBeatsTheTrivialPredictorOnANewSequence) {
   for (const char* name : {"starter-tiny.pt", "starter-tiny-compare.pt"}) {
