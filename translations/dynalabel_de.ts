@@ -369,6 +369,10 @@
         <translation>Spuren: Stillstand ist statisch, auch wenn bestätigt</translation>
     </message>
     <message>
+        <source>Ground growth keeps near the fitted plane</source>
+        <translation>Bodenwachstum bleibt nahe der angepassten Ebene</translation>
+    </message>
+    <message>
         <source>Validation leaves out points next to the ground</source>
         <translation>Validierung lässt Punkte neben dem Boden aus</translation>
     </message>

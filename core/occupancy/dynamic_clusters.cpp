@@ -124,20 +124,21 @@ DynamicSegmentation segmentDynamicObjects(const PreparedScan& p,
     ++evidence[g];
     candidate_count[g] += candidate ? 1 : 0;
   }
-  // Validation: most points of a moving object are candidates, of those that could be. Where
-  // those are not the cluster's majority (an object lower than the ground's neighbours, or one so
-  // close that its body was taken for ground), the paper's ratio over all its points decides.
+  // Validation: most points of a moving object are candidates, of those that could be. A cluster
+  // with fewer than min_cluster_points of those has no evidence (a patch of ground noise); where
+  // they are not its majority (an object barely taller than the ground's neighbours), the paper's
+  // ratio over all its points decides.
   const auto min_points = static_cast<std::size_t>(config.min_cluster_points);
   std::vector<std::int32_t> object_of(static_cast<std::size_t>(count), -1);
   for (std::size_t g = 0; g < size.size(); ++g) {
-    const bool weigh_evidence = evidence[g] >= min_points && 2 * evidence[g] >= size[g];
+    const bool weigh_evidence = 2 * evidence[g] >= size[g];
     std::size_t weighed = size[g], moving = all_candidates[g];
     if (weigh_evidence) {
       weighed = evidence[g];
       moving = candidate_count[g];
     }
     const bool valid =
-        size[g] >= min_points &&
+        size[g] >= min_points && evidence[g] >= min_points &&
         static_cast<double>(moving) >= config.min_candidate_ratio * static_cast<double>(weighed);
     if (valid)
       object_of[g] = static_cast<std::int32_t>(out.objects++);

@@ -41,6 +41,7 @@ void forEachField(LabelerConfig& c, F&& f) {
   f(kBeyondPaper, "ceiling_min_height_m", c.ceiling_min_height_m);
   f(kBeyondPaper, "ceiling_min_azimuth_deg", c.ceiling_min_azimuth_deg);
   f(kBeyondPaper, "surface_border_needs_candidate", c.surface_border_needs_candidate);
+  f(kBeyondPaper, "ground_growth_keeps_to_plane", c.ground_growth_keeps_to_plane);
   f(kBeyondPaper, "validation_skips_ground_blocked", c.validation_skips_ground_blocked);
   f(kBeyondPaper, "tracks", c.tracks);
   f(kBeyondPaper, "track_window_scans", c.track_window_scans);
@@ -190,6 +191,7 @@ segmentation::GroundParams LabelerConfig::groundParams(std::uint64_t scan_seed) 
   p.ceiling_min_height_m = ceiling_min_height_m;
   p.ceiling_min_azimuth_deg = ceiling_min_azimuth_deg;
   p.seed = scan_seed;
+  p.growth_keeps_to_plane = ground_growth_keeps_to_plane;
   return p;
 }
 

@@ -58,13 +58,18 @@ struct LabelerConfig {
   /// the feet of a walker stand in voxels that were free before, the ground around them not.
   /// On: better on both real clips and the simulated hall crowds.
   bool surface_border_needs_candidate = true;
+  /// The ground's growth keeps within the slope over the distance from the sensor of the RANSAC
+  /// plane (the platform stands on it): between two rings, ground 20 m off and the shoulders of
+  /// a person a metre from the sensor pass the slope test, and the person became ground. On:
+  /// drive 0.950 -> 0.966, the clips unchanged (README).
+  bool ground_growth_keeps_to_plane = true;
   /// Validation counts candidates among the points that could be candidates: a voxel within
   /// one voxel of the ground is blocked whenever the ground beside it is seen (block_neighbours),
   /// so it is never seen free, and a walker's lowest half metre is never a candidate while the
-  /// ground's own noise may be. Such points still belong to the object. Where the others are
-  /// fewer than half the cluster or than min_cluster_points (a low object, or one so close that
-  /// its body was taken for ground), the paper's ratio over all points decides. On: better or
-  /// the same on every simulated configuration and both real clips (README).
+  /// ground's own noise may be. Such points still belong to the object. A cluster with fewer
+  /// than min_cluster_points others has no evidence (ground noise); where they are fewer than
+  /// half of it (a low object), the paper's ratio over all points decides. On: clip 04 0.939 ->
+  /// 0.959, clip 07 0.934 -> 0.955, the simulated configurations better or within 0.005 (README).
   bool validation_skips_ground_blocked = true;
   /// Object tracks: validated clusters are associated from scan to scan, and a track is
   /// followed forwards and backwards into scans where the evidence missed it; there it is

@@ -217,6 +217,12 @@ std::vector<Surface> detectGroundAndCeiling(const std::vector<Eigen::Vector3f>& 
         // Neighbours in one ring on one surface are centimetres apart even at 100 m; a gap of a
         // metre is a depth jump to another surface (a box top seen against the ground behind).
         if (nb[0] == r && run > kMaxRingGap) continue;
+        // The platform stands on the ground the plane fits, and a walkable slope leaves it by at
+        // most the slope over the distance from the sensor. Between rings a depth jump can pass
+        // the slope test (a person's head a metre away below ground 20 m off): not this one.
+        if (kind == Surface::Ground && params.growth_keeps_to_plane &&
+            plane->distance(points[q]) > threshold + slope * (points[q] - origin).head<2>().norm())
+          continue;
         visited[q] = 1;
         surface[q] = kind;
         queue.emplace_back(nb[0], cc);

@@ -23,6 +23,9 @@ struct GroundParams {
   double ceiling_min_height_m = 0.0;     ///< above the ground plane, measured under the sensor
   double ceiling_min_azimuth_deg = 0.0;  ///< azimuth range the ceiling's RANSAC inliers span
   std::uint64_t seed = 0;                ///< RANSAC randomness, fixed per scan for determinism
+  /// (Added, not the paper's) the growth keeps within the slope over the distance from the
+  /// sensor of the RANSAC plane, so it cannot climb a depth jump between rings.
+  bool growth_keeps_to_plane = true;
 };
 
 /// `points` in a gravity-aligned frame (z up), `origin` the sensor position in it; only points

@@ -24,6 +24,7 @@ TEST(StarterModel, ItsRecipeLabelsWithTheLabellerItsWeightsWereMadeWith) {
   const auto pinned =
       occupancy::LabelerConfig::fromFile(DYNALABEL_SOURCE_DIR "/models/starter-labeler.json");
   occupancy::LabelerConfig then;
+  then.ground_growth_keeps_to_plane = false;
   then.validation_skips_ground_blocked = false;
   EXPECT_EQ(pinned.toJson(), then.toJson());
 }

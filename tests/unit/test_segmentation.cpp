@@ -89,6 +89,41 @@ TEST(GroundRemoval, FindsATiltedGroundButNotTheObjectsOnIt) {
   EXPECT_GT(object_total, 1000u);
 }
 
+TEST(GroundRemoval, APersonBesideTheSensorIsNotGroundThroughADepthJump) {
+  // Between two rings, ground 15-20 m off and the top of a person a metre away pass the slope
+  // test (1.5 m up over 15 m): the ground the platform stands on cannot rise that far that near.
+  test::SyntheticScene empty;
+  const double sensor_z = snapshot(empty).scan.origin.z();
+  test::SyntheticScene scene;
+  const double top = sensor_z - 0.1;
+  scene.addBox({0.9, 0, top / 2}, {0.4, 0.5, top});  // shoulders just below the sensor
+  Snapshot s = snapshot(scene);
+  const auto& p = s.scan;
+  const auto surface =
+      detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, GroundParams{});
+  std::size_t person = 0, person_as_ground = 0, ground = 0, ground_found = 0;
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (!p.in_range[i]) continue;
+    if (p.points[i].z() > 0.4f) {
+      ++person;
+      person_as_ground += surface[i] != Surface::None;
+    } else if (p.points[i].z() < 0.05f) {
+      ++ground;
+      ground_found += surface[i] == Surface::Ground;
+    }
+  }
+  EXPECT_GT(person, 500u);
+  EXPECT_EQ(person_as_ground, 0u);
+  EXPECT_GT(ground_found, 0.95 * static_cast<double>(ground));
+  GroundParams slope_only;
+  slope_only.growth_keeps_to_plane = false;
+  const auto leaked = detectGroundAndCeiling(p.points, p.in_range, p.image, p.origin, slope_only);
+  std::size_t leaked_points = 0;
+  for (std::size_t i = 0; i < p.points.size(); ++i)
+    leaked_points += p.in_range[i] && p.points[i].z() > 0.4f && leaked[i] != Surface::None;
+  EXPECT_GT(leaked_points, 0u) << "the slope test alone lets the growth onto the person";
+}
+
 TEST(GroundRemoval, FindsACeilingAboveTheSensor) {
   test::SyntheticScene scene;
   scene.addBox({0, 0, 3.6}, {30.0, 30.0, 0.2});  // a roof 2 m above the sensor
@@ -306,10 +341,10 @@ TEST(ClusterValidation, PointsNextToTheGroundNeitherConfirmNorRefuteMotion) {
   EXPECT_GT(paper[kStatic], 0u);
   EXPECT_EQ(skipping[kWalker], points[kWalker]) << "the whole walker, its feet included";
   EXPECT_EQ(skipping[kStatic], 0u) << "candidates next to the ground do not count either";
-  // Where most of an object lies next to the ground, the paper's ratio over all of it decides:
-  // a low object's few points above are not enough to call it moving, nor too few to.
+  // Nothing above the ground's neighbours is no evidence; where most of an object lies next to
+  // the ground, the paper's ratio over all of it decides: its top alone does not.
   EXPECT_GT(paper[kLow], 0u);
-  EXPECT_EQ(skipping[kLow], paper[kLow]);
+  EXPECT_EQ(skipping[kLow], 0u) << "candidates next to the ground alone: ground noise";
   EXPECT_EQ(paper[kBench], 0u);
   EXPECT_EQ(skipping[kBench], 0u) << "a bench is not called moving by its top alone";
 }

@@ -67,6 +67,8 @@ const std::map<std::string, Entry>& entries() {
        {QT_TRANSLATE_NOOP("LabelerParameter", "Ceiling: smallest elevation (0: off)"), "°"}},
       {"surface_border_needs_candidate",
        {QT_TRANSLATE_NOOP("LabelerParameter", "Surface borders need candidate evidence"), ""}},
+      {"ground_growth_keeps_to_plane",
+       {QT_TRANSLATE_NOOP("LabelerParameter", "Ground growth keeps near the fitted plane"), ""}},
       {"validation_skips_ground_blocked",
        {QT_TRANSLATE_NOOP("LabelerParameter", "Validation leaves out points next to the ground"),
         ""}},
