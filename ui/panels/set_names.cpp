@@ -6,15 +6,17 @@
 namespace dynalabel::ui {
 namespace {
 
-/// The parameters as "key: value" lines, nested objects flattened with dots.
+/// The parameters as "key: value" lines, nested objects flattened with dots: each level's own
+/// values first, then its groups, the paper's before the others (the keys come sorted, and the
+/// tooltip shows only the first lines: the added rules must not push the method's out of it).
 void describe(const nlohmann::json& j, const std::string& prefix, QStringList& lines) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it->is_object())
-      describe(*it, key, lines);
-    else if (!it->is_array())
-      lines << QString::fromStdString(key + ": " + it->dump());
-  }
+  const auto keyOf = [&](const std::string& k) { return prefix.empty() ? k : prefix + "." + k; };
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!it->is_object() && !it->is_array())
+      lines << QString::fromStdString(keyOf(it.key()) + ": " + it->dump());
+  if (j.contains("paper") && j["paper"].is_object()) describe(j["paper"], keyOf("paper"), lines);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it->is_object() && it.key() != "paper") describe(*it, keyOf(it.key()), lines);
 }
 
 }  // namespace
