@@ -16,8 +16,8 @@ namespace {
 /// Blocking (of the neighbours of occupied voxels) keeps such voxels from being seen free
 /// whenever the ground next to them is seen, so their points cannot become candidates, moving or
 /// not. The ground's height is the lowest ground voxel of the 3 x 3 columns around, of ground
-/// points that are not candidates themselves: a walker's feet, or a close walker's shoulders
-/// taken for ground, do not lift it.
+/// points that are not candidates themselves, so a walker's feet taken for ground do not lift it.
+/// (A close walker's shoulders are kept off the ground by ground growth staying near its plane.)
 std::vector<std::uint8_t> groundBlockedPoints(const PreparedScan& p,
                                               const std::vector<std::uint8_t>& candidates,
                                               const std::vector<Surface>& surface,
@@ -105,9 +105,10 @@ DynamicSegmentation segmentDynamicObjects(const PreparedScan& p,
       static_cast<float>(config.segmentation_angle_deg), p.scan.ring, p.scan.column);
   std::int32_t count = 0;
   for (auto g : grown) count = std::max(count, g + 1);
+  // Empty where the rule is off: every point then counts as evidence.
   const std::vector<std::uint8_t> ground_blocked =
       config.validation_skips_ground_blocked ? groundBlockedPoints(p, candidates, surface, grown)
-                                             : std::vector<std::uint8_t>(n, 0);
+                                             : std::vector<std::uint8_t>{};
   // Per grown cluster: its points and its candidates; those that could have been candidates,
   // and the candidates among them.
   std::vector<std::size_t> size(static_cast<std::size_t>(count), 0),
@@ -120,7 +121,7 @@ DynamicSegmentation segmentDynamicObjects(const PreparedScan& p,
     ++size[g];
     const bool candidate = out.flags[i] & flag::kCandidate;
     all_candidates[g] += candidate ? 1 : 0;
-    if (ground_blocked[i]) continue;
+    if (!ground_blocked.empty() && ground_blocked[i]) continue;
     ++evidence[g];
     candidate_count[g] += candidate ? 1 : 0;
   }
@@ -132,11 +133,8 @@ DynamicSegmentation segmentDynamicObjects(const PreparedScan& p,
   std::vector<std::int32_t> object_of(static_cast<std::size_t>(count), -1);
   for (std::size_t g = 0; g < size.size(); ++g) {
     const bool weigh_evidence = 2 * evidence[g] >= size[g];
-    std::size_t weighed = size[g], moving = all_candidates[g];
-    if (weigh_evidence) {
-      weighed = evidence[g];
-      moving = candidate_count[g];
-    }
+    const std::size_t weighed = weigh_evidence ? evidence[g] : size[g];
+    const std::size_t moving = weigh_evidence ? candidate_count[g] : all_candidates[g];
     const bool valid =
         size[g] >= min_points && evidence[g] >= min_points &&
         static_cast<double>(moving) >= config.min_candidate_ratio * static_cast<double>(weighed);
