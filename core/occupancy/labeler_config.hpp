@@ -81,12 +81,12 @@ struct LabelerConfig {
   int track_motion_window_scans = 5;
   double track_min_displacement_m = 0.3;  ///< one voxel: less is not a measured motion
   int track_min_validated_scans = 2;
-  /// Where a track is at rest (its centroids within `track_motion_window_scans` either side lie
-  /// within `track_min_displacement_m` of each other), its validated points are static: occupancy
-  /// calls a person who walks up and stops, or stands and then walks off, moving while standing,
-  /// because the voxels are seen free before or after; ground truth calls them standing. Off: no
-  /// change on the real clips, and in the hall crowds it also stops slow walkers.
-  bool track_rest_is_static = false;
+  /// Where a track is at rest (its centroid's median step over `track_motion_window_scans`
+  /// either side, and over the scans next to it, goes less than `track_min_displacement_m` in
+  /// that window's time), its validated points are static: occupancy calls a person who walks up
+  /// and stops, or stands and then walks off, moving while standing, because the voxels are seen
+  /// free before or after; ground truth calls them standing.
+  bool track_rest_is_static = true;
 
   // --- Execution ------------------------------------------------------------------------------
   int threads = 0;  ///< 0: all cores; 1: single-threaded (benchmarks)

@@ -275,6 +275,13 @@ std::pair<StepIt, StepIt> stepsAround(const Track& t, std::int64_t s, std::int64
   };
   return {t.steps.cbegin() + index(s - reach), t.steps.cbegin() + index(s + reach) + 1};
 }
+
+/// The window's length in time, `2 w` times the mean step of [a, b): a track cut short by the
+/// sequence's ends or its own start is measured over the same time as one seen throughout.
+double windowSeconds(StepIt a, StepIt b, std::int64_t w) {
+  return static_cast<double>(2 * w) * ((b - 1)->time_s - a->time_s) /
+         std::max<double>(1.0, static_cast<double>(b - 1 - a));
+}
 }  // namespace
 
 bool Tracker::movesWhereFollowed(const Track& t, const TrackStep& step) const {
@@ -284,8 +291,7 @@ bool Tracker::movesWhereFollowed(const Track& t, const TrackStep& step) const {
   // Moving over the window, and still moving at this scan: a walker who stops is at rest
   // within a few scans, not only once the window has passed.
   const auto [la, lb] = stepsAround(t, s, kLocalScans);
-  const double window_s = static_cast<double>(2 * w) * ((b - 1)->time_s - a->time_s) /
-                          std::max<double>(1.0, static_cast<double>(b - 1 - a));
+  const double window_s = windowSeconds(a, b, w);
   const double travelled = medianVelocity(a, b).norm() * window_s;
   const double travelled_now = medianVelocity(la, lb).norm() * window_s;
   return !step.on_old_surface && b - a >= 3 && travelled >= config_.min_displacement_m &&
@@ -293,15 +299,21 @@ bool Tracker::movesWhereFollowed(const Track& t, const TrackStep& step) const {
 }
 
 bool Tracker::atRest(const Track& t, const TrackStep& step) const {
+  const auto s = static_cast<std::int64_t>(step.scan);
   const std::int64_t w = config_.motion_window_scans;
-  const auto [a, b] = stepsAround(t, static_cast<std::int64_t>(step.scan), w);
-  // Its centroids over the window lie within `min_displacement_m` of each other (a walker who
-  // turns round goes nowhere on average, but not within a voxel), seen over at least half the
-  // window (a short track says nothing about rest). Centroids, not the chained positions:
-  // registration of a standing body creeps by a few centimetres a scan.
-  Eigen::AlignedBox3f spread;
-  for (auto it = a; it != b; ++it) spread.extend(it->centroid);
-  return b - a > w && spread.diagonal().norm() < config_.min_displacement_m;
+  const auto [a, b] = stepsAround(t, s, w);
+  if (b - a <= w) return false;  // seen over less than half the window: says nothing about rest
+  // Still over the window and at this scan, as movesWhereFollowed measures motion, but by the
+  // centroids: registration of a standing body creeps by a few centimetres a scan. A median, not
+  // the centroids' spread: two people who stand side by side split and merge, and the track's
+  // centroid jumps between them, or between a head and a body, in single steps.
+  const auto [la, lb] = stepsAround(t, s, kLocalScans);
+  const double window_s = windowSeconds(a, b, w);
+  const auto still = [&](StepIt first, StepIt last) {
+    return medianVelocity(first, last, &TrackStep::centroid).norm() * window_s <
+           config_.min_displacement_m;
+  };
+  return still(a, b) && still(la, lb);
 }
 
 void Tracker::settle(Slot& slot) {

@@ -7,7 +7,7 @@
 //
 // A track moves in a scan when its centroid travels at least `min_displacement_m` within
 // `motion_window_scans` before and after it, and the occupancy evidence validated it in at least
-// `min_validated_scans` scans; optionally, it is at rest where it stays within that distance
+// `min_validated_scans` scans; optionally, it is at rest where it goes less than that distance
 // even if validated. Used by the labeller and by the GUI's track tools.
 #include <cstdint>
 #include <deque>
@@ -27,10 +27,11 @@ struct TrackerConfig {
   int motion_window_scans = 5;  ///< +- scans over which a track's displacement is measured
   float min_displacement_m = 0.3f;  ///< ... and must reach this to count as moving
   int min_validated_scans = 2;      ///< scans the occupancy evidence must have validated it in
-  /// A track at rest in a scan (its centroid stays within `min_displacement_m` of this scan's
-  /// throughout the motion window) is not moving there even where the evidence validated it: a
-  /// person who stands and later walks off, or walks up and stops, stands in voxels seen free
-  /// before or after, so occupancy calls the standing phase moving.
+  /// A track at rest in a scan (its centroid's median step, over the motion window and over the
+  /// scans either side, goes less than `min_displacement_m` in the window's time) is not moving
+  /// there even where the evidence validated it: a person who stands and later walks off, or
+  /// walks up and stops, stands in voxels seen free before or after, so occupancy calls the
+  /// standing phase moving.
   bool rest_overrides_validation = false;
   float segmentation_angle_deg = 10.0f;  ///< range-image growth into unvalidated scans
   int min_points = 5;                    ///< smallest object followed

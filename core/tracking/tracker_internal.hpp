@@ -21,14 +21,16 @@ inline constexpr float kMaxStep_m = 2.0f;
 
 /// The median velocity over the steps of [first, last), component by component: one step that
 /// jumps (two objects taken for one) does not make a standing object move, and a cluster that
-/// flickers back and forth goes nowhere.
+/// flickers back and forth goes nowhere. `where` is what moves: the chained `position` or the
+/// `centroid`.
 inline Eigen::Vector3d medianVelocity(std::vector<TrackStep>::const_iterator first,
-                                      std::vector<TrackStep>::const_iterator last) {
+                                      std::vector<TrackStep>::const_iterator last,
+                                      Eigen::Vector3f TrackStep::*where = &TrackStep::position) {
   std::vector<double> v[3];
   for (auto it = first; it + 1 < last; ++it) {
     const double dt = (it + 1)->time_s - it->time_s;
     if (dt <= 0.0) continue;
-    const Eigen::Vector3d d = ((it + 1)->position - it->position).cast<double>() / dt;
+    const Eigen::Vector3d d = ((*(it + 1)).*where - (*it).*where).cast<double>() / dt;
     for (int k = 0; k < 3; ++k) v[k].push_back(d[k]);
   }
   Eigen::Vector3d out = Eigen::Vector3d::Zero();

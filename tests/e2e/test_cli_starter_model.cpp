@@ -26,6 +26,7 @@ TEST(StarterModel, ItsRecipeLabelsWithTheLabellerItsWeightsWereMadeWith) {
   occupancy::LabelerConfig then;
   then.ground_growth_keeps_to_plane = false;
   then.validation_skips_ground_blocked = false;
+  then.track_rest_is_static = false;  // on by default since, off when the weights were made
   EXPECT_EQ(pinned.toJson(), then.toJson());
 }
 

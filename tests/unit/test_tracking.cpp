@@ -20,10 +20,12 @@ using occupancy::LabelerConfig;
 using test::labelAndScore;
 using test::SyntheticScene;
 
+/// Tracks on or off, and the rest rule off: what tracks alone add.
 LabelerConfig withTracks(bool on) {
   LabelerConfig c;
   c.threads = 1;
   c.tracks = on;
+  c.track_rest_is_static = false;
   return c;
 }
 
@@ -50,6 +52,15 @@ SyntheticScene stopperScene() {
   SyntheticScene scene;
   scene.addBox({14, 0, 2.0}, {0.3, 30, 4});
   scene.addWalker({{{4.0, -3.0}, 0.0}, {{4.0, -0.6}, 10.0}}, 1.2);
+  return scene;
+}
+
+/// Two people stand side by side for 2.5 s, then walk off together: their clusters split and
+/// merge from scan to scan, so a track's centroid jumps between one and both of them.
+SyntheticScene standingPairScene() {
+  SyntheticScene scene;
+  scene.addBox({14, 0, 2.0}, {0.3, 30, 4});
+  for (const double x : {7.0, 7.55}) scene.addWalker({{{x, -2.0}, 2.5}, {{x, 4.0}, 0.0}}, 1.0);
   return scene;
 }
 
@@ -107,7 +118,9 @@ TEST(Tracks, DoNotCarryAwayThePeopleAWalkerPasses) {
 
 /// Labels `scene` with tracks, without and with the rest rule: while a person stands where the
 /// occupancy evidence sees free space before or after, it validates them, their track does not.
-void expectTheStandingPhaseStaticAtRest(const SyntheticScene& scene, const char* what) {
+/// `fewer_by`: how many times fewer standing points the rule leaves moving.
+void expectTheStandingPhaseStaticAtRest(const SyntheticScene& scene, const char* what,
+                                        std::size_t fewer_by) {
   const auto seq = scene.simulate(50);
   LabelerConfig rest = withTracks(true);
   rest.track_rest_is_static = true;
@@ -117,13 +130,19 @@ void expectTheStandingPhaseStaticAtRest(const SyntheticScene& scene, const char*
             << at_rest.false_moving << " at rest; recall " << tracked.recall() << ", "
             << at_rest.recall() << "\n";
   EXPECT_GT(tracked.false_moving, 2000u) << what;  // the evidence alone calls them moving
-  EXPECT_LT(at_rest.false_moving, tracked.false_moving / 5) << what;
+  EXPECT_LT(at_rest.false_moving, tracked.false_moving / fewer_by) << what;
   EXPECT_GT(at_rest.recall(), tracked.recall() - 0.02) << what;  // walking is still moving
 }
 
 TEST(Tracks, AtRestAStarterAndAWalkerWhoStopsAreStaticWhileTheyStand) {
-  expectTheStandingPhaseStaticAtRest(starterScene(), "starter");
-  expectTheStandingPhaseStaticAtRest(stopperScene(), "walker who stops");
+  // Next to the start, the window holds steps that walk: those standing scans stay moving.
+  expectTheStandingPhaseStaticAtRest(starterScene(), "starter", 5);
+  expectTheStandingPhaseStaticAtRest(stopperScene(), "walker who stops", 10);
+}
+
+TEST(Tracks, AtRestTwoWhoStandSideBySideAreStaticWhileTheyStand) {
+  // Their centroids' spread over the window said moving for 12 % of the standing points.
+  expectTheStandingPhaseStaticAtRest(standingPairScene(), "two who stand side by side", 10);
 }
 
 TEST(Tracks, PointsAtRestAreFlaggedCountedAndTheirStepsReadBack) {
