@@ -55,8 +55,8 @@ SyntheticScene stopperScene() {
   return scene;
 }
 
-/// Two people stand side by side for 2.5 s, then walk off together: their clusters split and
-/// merge from scan to scan, so a track's centroid jumps between one and both of them.
+/// Two people stand 0.55 m apart for 2.5 s, then walk off together. In a simulated hall crowd, a
+/// pair like them split and merged from scan to scan, and their tracks' centroids jumped.
 SyntheticScene standingPairScene() {
   SyntheticScene scene;
   scene.addBox({14, 0, 2.0}, {0.3, 30, 4});
