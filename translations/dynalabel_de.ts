@@ -376,6 +376,10 @@
         <source>Validation leaves out points next to the ground</source>
         <translation>Validierung lässt Punkte neben dem Boden aus</translation>
     </message>
+    <message>
+        <source>Free space: scans holding points one free scan outweighs (0: off)</source>
+        <translation>Freiraum: Scans mit Punkten, die ein freier Scan aufwiegt (0: aus)</translation>
+    </message>
 </context>
 <context>
     <name>RecallByDistance</name>

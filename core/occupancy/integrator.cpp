@@ -7,13 +7,16 @@ namespace dynalabel::occupancy {
 void Integrator::integrate(const PreparedScan& p, Pass pass, std::int32_t stamp,
                            std::int32_t scan) {
   const float voxel = static_cast<float>(grid_.voxelSize());
+  const int free_weight = config_.free_space_hits_per_free;
+  const bool votes = pass == Pass::FreeSpace && free_weight > 0;
   // 1. Voxels observed now; their neighbours are blocked against noise in points and poses.
   for (std::int32_t i : p.ray_points) {
     Voxel& x = grid_.at(p.voxel[static_cast<std::size_t>(i)]);
     // A scan without points in it ends a held candidate (stamps of one pass are consecutive).
     if (x.mark_scan != stamp && !x.has(Voxel::kOccupiedNow, stamp - 1))
-      x.history &= static_cast<std::uint8_t>(~Voxel::kHeldCandidate);
+      x.forget(Voxel::kHeldCandidate);
     x.mark(Voxel::kOccupiedNow, stamp);
+    if (votes) x.vote(-1);
   }
   if (config_.block_neighbours)
     for (std::int32_t i : p.ray_points)
@@ -40,10 +43,11 @@ void Integrator::integrate(const PreparedScan& p, Pass pass, std::int32_t stamp,
       if (x.marks & Voxel::kBlockedNow) return true;    // keeps its state
     }
     x.state = VoxelState::Free;
-    x.history |= Voxel::kEverFree;
+    x.remember(Voxel::kEverFree);
     if (!x.has(Voxel::kFreedNow, stamp)) {
       x.mark(Voxel::kFreedNow, stamp);
       if (x.free_streak < 255) ++x.free_streak;
+      if (votes) x.vote(free_weight);
     }
     return true;
   };
@@ -60,12 +64,19 @@ void Integrator::integrate(const PreparedScan& p, Pass pass, std::int32_t stamp,
     if (occupancy) {
       if (x.state == VoxelState::Free) {
         x.candidate_scan = scan;
-        if (x.free_streak >= held_streak) x.history |= Voxel::kHeldCandidate;
+        if (x.free_streak >= held_streak) x.remember(Voxel::kHeldCandidate);
       }
       x.state = VoxelState::Occupied;
     }
     x.free_streak = 0;
   }
+}
+
+void Integrator::endFreeSpacePass() {
+  if (config_.free_space_hits_per_free <= 0) return;
+  grid_.forEachVoxel([](Voxel& x) {
+    if (x.state == VoxelState::Free && x.free_vote < 0) x.state = VoxelState::Unobserved;
+  });
 }
 
 std::vector<std::uint8_t> Integrator::candidatePoints(const PreparedScan& p,
@@ -77,7 +88,8 @@ std::vector<std::uint8_t> Integrator::candidatePoints(const PreparedScan& p,
     const Voxel* v = grid_.find(p.voxel[i]);
     if (!v) continue;
     const bool recent = v->candidate_scan >= 0 && v->candidate_scan >= oldest;
-    const bool still_dynamic = v->dynamic_scan == scan - 1 && v->everFree();
+    // (dynamic_scan is -1 until labelled: no hold at scan 0)
+    const bool still_dynamic = scan > 0 && v->dynamic_scan == scan - 1 && v->everFree();
     const bool held = config_.hold_continuously_occupied && v->heldCandidate();
     candidate[i] = (recent || still_dynamic || held) ? 1 : 0;
   }

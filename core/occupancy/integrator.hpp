@@ -22,6 +22,13 @@ class Integrator {
   /// recorded for candidates in the occupancy pass.
   void integrate(const PreparedScan& p, Pass pass, std::int32_t stamp, std::int32_t scan);
 
+  /// Ends the free-space pass: a voxel the pass saw free counts as free space only where it
+  /// was seen free in one scan per `free_space_hits_per_free` scans that it held points in.
+  /// A static surface holds points whenever it is in view; rays pass through the empty part of
+  /// its voxels only where no point of it lands near (beside its silhouette, from a few
+  /// places). Without the vote, its next sight in the occupancy pass made it a candidate.
+  void endFreeSpacePass();
+
   /// Candidate points of scan `scan` (after integrating it in the occupancy pass): points in
   /// voxels that turned occupied during the last `candidate_window_scans` scans, and points in
   /// voxels labelled dynamic in the previous scan that have been free at least once (in this

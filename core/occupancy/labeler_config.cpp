@@ -43,6 +43,7 @@ void forEachField(LabelerConfig& c, F&& f) {
   f(kBeyondPaper, "surface_border_needs_candidate", c.surface_border_needs_candidate);
   f(kBeyondPaper, "ground_growth_keeps_to_plane", c.ground_growth_keeps_to_plane);
   f(kBeyondPaper, "validation_skips_ground_blocked", c.validation_skips_ground_blocked);
+  f(kBeyondPaper, "free_space_hits_per_free", c.free_space_hits_per_free);
   f(kBeyondPaper, "tracks", c.tracks);
   f(kBeyondPaper, "track_window_scans", c.track_window_scans);
   f(kBeyondPaper, "track_motion_window_scans", c.track_motion_window_scans);
@@ -173,6 +174,8 @@ void LabelerConfig::validate(const std::string& source) const {
   require(min_candidate_ratio >= 0 && min_candidate_ratio <= 1, "min_candidate_ratio in [0, 1]");
   require(min_cluster_points >= 1, "min_cluster_points must be >= 1");
   require(threads >= 0 && threads <= 256, "threads in [0, 256]");
+  require(free_space_hits_per_free >= 0 && free_space_hits_per_free <= 100,
+          "free_space_hits_per_free in [0, 100] (0: off)");
   require(track_window_scans >= 1 && track_window_scans <= 100, "track_window_scans in [1, 100]");
   require(track_motion_window_scans >= 0 && track_motion_window_scans <= track_window_scans,
           "track_motion_window_scans in [0, track_window_scans]");

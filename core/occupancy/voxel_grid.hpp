@@ -3,6 +3,7 @@
 // (voxblox's layout). Each voxel holds its persistent occupancy state and the per-scan marks
 // the integrator needs: marks carry the scan index they belong to, so nothing is cleared
 // between scans.
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -16,24 +17,30 @@ namespace dynalabel::occupancy {
 enum class VoxelState : std::uint8_t { Unobserved = 0, Free = 1, Occupied = 2 };
 
 struct Voxel {
-  std::int32_t mark_scan = -1;       ///< scan the marks below belong to
+  std::int32_t mark_scan = -1;       ///< scan the per-scan marks below belong to
   std::int32_t candidate_scan = -1;  ///< last scan in which it turned free -> occupied
   std::int32_t dynamic_scan = -1;    ///< last scan in which its points were labelled dynamic
   VoxelState state = VoxelState::Unobserved;
-  std::uint8_t marks = 0;        ///< kOccupiedNow | kBlockedNow, valid when mark_scan matches
-  std::uint8_t history = 0;      ///< kEverFree | kHeldCandidate
+  /// Per-scan marks (kOccupiedNow | kBlockedNow | kFreedNow, valid when mark_scan matches) in
+  /// the low bits, the history (kEverFree | kHeldCandidate) kept across scans in the high bits.
+  std::uint8_t marks = 0;
+  /// Free-space pass: scans seen free, each weighed against scans holding points (saturates).
+  std::int8_t free_vote = 0;
   std::uint8_t free_streak = 0;  ///< scans observed free since it last held points (saturates)
 
   static constexpr std::uint8_t kOccupiedNow = 1;
   static constexpr std::uint8_t kBlockedNow = 2;
   static constexpr std::uint8_t kFreedNow = 4;
   /// Set free by a ray in either pass (known free space).
-  static constexpr std::uint8_t kEverFree = 1;
+  static constexpr std::uint8_t kEverFree = 16;
   /// Turned free -> occupied after a free streak and has held points in every scan since.
-  static constexpr std::uint8_t kHeldCandidate = 2;
+  static constexpr std::uint8_t kHeldCandidate = 32;
+  static constexpr std::uint8_t kHistory = kEverFree | kHeldCandidate;
 
-  bool everFree() const { return history & kEverFree; }
-  bool heldCandidate() const { return history & kHeldCandidate; }
+  bool everFree() const { return marks & kEverFree; }
+  bool heldCandidate() const { return marks & kHeldCandidate; }
+  void remember(std::uint8_t history) { marks |= history; }
+  void forget(std::uint8_t history) { marks &= static_cast<std::uint8_t>(~history); }
 
   bool has(std::uint8_t mark, std::int32_t scan) const {
     return mark_scan == scan && (marks & mark);
@@ -41,9 +48,13 @@ struct Voxel {
   void mark(std::uint8_t mark, std::int32_t scan) {
     if (mark_scan != scan) {
       mark_scan = scan;
-      marks = 0;
+      marks &= kHistory;
     }
     marks |= mark;
+  }
+  /// Adds `delta` to the free-space vote, saturating.
+  void vote(int delta) {
+    free_vote = static_cast<std::int8_t>(std::clamp(free_vote + delta, -127, 127));
   }
 };
 
@@ -81,6 +92,12 @@ class VoxelGrid {
   std::size_t blockCount() const { return blocks_.size(); }
   std::size_t memoryBytes() const;
   std::size_t countVoxels(VoxelState state) const;
+  /// Calls f(voxel) for every allocated voxel.
+  template <typename F>
+  void forEachVoxel(F&& f) {
+    for (auto& block : blocks_)
+      for (Voxel& v : block->voxels) f(v);
+  }
 
  private:
   struct Block {

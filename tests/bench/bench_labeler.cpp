@@ -49,12 +49,14 @@ void BM_ReadAndDeskew(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadAndDeskew)->ArgNames({"drive"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-/// Arguments: sequence, threads, tracks (1 on, as by default; 0 the paper's method alone).
+/// Arguments: sequence, threads, tracks (1 on, as by default; 0 the paper's method alone), the
+/// free-space vote (1 as by default, 0 off: what the vote costs).
 void BM_LabelBothPasses(benchmark::State& state) {
   const auto& seq = sequence(state.range(0));
   occupancy::LabelerConfig config;
   config.threads = static_cast<int>(state.range(1));
   config.tracks = state.range(2) != 0;
+  if (state.range(3) == 0) config.free_space_hits_per_free = 0;
   config.refine_poses = "never";  // exact simulated poses: the check would only add its cost
   std::size_t scans = 0;
   for (auto _ : state) {
@@ -65,11 +67,13 @@ void BM_LabelBothPasses(benchmark::State& state) {
   perScan(state, scans);
 }
 BENCHMARK(BM_LabelBothPasses)
-    ->ArgNames({"drive", "threads", "tracks"})
-    ->Args({0, 1, 1})
-    ->Args({1, 1, 1})
-    ->Args({1, 1, 0})
-    ->Args({1, 2, 1})
+    ->ArgNames({"drive", "threads", "tracks", "vote"})
+    ->Args({0, 1, 1, 1})
+    ->Args({0, 1, 1, 0})
+    ->Args({1, 1, 1, 1})
+    ->Args({1, 1, 1, 0})
+    ->Args({1, 1, 0, 1})
+    ->Args({1, 2, 1, 1})
     ->Unit(benchmark::kMillisecond);
 
 /// Pose refinement as `infer` and the labeller's always mode run it (two rounds of ICP between

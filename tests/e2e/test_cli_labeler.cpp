@@ -1,5 +1,6 @@
 // dynalabel-cli label and eval on simulated sequences and the real KITTI scans: the numbers.
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -65,6 +66,19 @@ TEST_F(Simulated, MixedObjectsAreLabelled) {
   const json eval = runJson({"eval", "--pred", out("mixed"), "--gt", seq("mixed"), "--json"});
   EXPECT_GE(eval["mean_iou"].get<double>(), 0.78);
   EXPECT_GE(eval["pooled_iou"].get<double>(), 0.78);
+  // Once seen free is free (the paper): the voxels that the boxes' faces and edges lie in are
+  // mostly empty, rays pass through that part from a few places, and the faces' next sight
+  // made them candidates. The vote keeps them static and costs the movers next to nothing.
+  const std::string once = (*dir_ / "once-free.json").string();
+  std::ofstream(once) << R"({"free_space_hits_per_free": 0})";
+  runJson({"label", seq("mixed"), "--out", out("mixed-once"), "--config", once, "--json"});
+  const json paper = runJson({"eval", "--pred", out("mixed-once"), "--gt", seq("mixed"), "--json"});
+  const auto count = [](const json& e, const char* k) { return e["pooled"][k].get<double>(); };
+  std::cout << "false positives: vote " << count(eval, "fp") << ", once free " << count(paper, "fp")
+            << "; missed: vote " << count(eval, "fn") << ", once free " << count(paper, "fn")
+            << "\n";
+  EXPECT_LT(count(eval, "fp"), 0.85 * count(paper, "fp"));
+  EXPECT_LT(count(eval, "fn"), 1.02 * count(paper, "fn") + 50);
 }
 
 TEST_F(Simulated, StaticSceneGetsAlmostNoMovingLabels) {

@@ -27,6 +27,7 @@ TEST(StarterModel, ItsRecipeLabelsWithTheLabellerItsWeightsWereMadeWith) {
   then.ground_growth_keeps_to_plane = false;
   then.validation_skips_ground_blocked = false;
   then.track_rest_is_static = false;  // on by default since, off when the weights were made
+  then.free_space_hits_per_free = 0;
   EXPECT_EQ(pinned.toJson(), then.toJson());
 }
 

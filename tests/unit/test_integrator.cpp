@@ -143,6 +143,38 @@ TEST(Integrator, AVoxelFilledAfterAFreeStreakStaysACandidateWhileItKeepsItsPoint
   EXPECT_EQ(run(true, 5, 4), 0);
 }
 
+TEST(Integrator, TheFreeSpacePassVouchesOnlyForVoxelsSeenFreeOncePerHitsPerFreeScansHeld) {
+  // A surface at 5 m holds points in `held` scans of the free-space pass; in `freed` scans rays
+  // to a wall at 8 m pass through its voxel. In the occupancy pass it is seen again.
+  const auto wall = scanOf({{31, 1024, 8.0f}});
+  const auto surface = scanOf({{31, 1024, 5.0f}});
+  auto candidateOnFirstSight = [&](int hits_per_free, int held, int freed) {
+    LabelerConfig config = plain();
+    config.free_space_hits_per_free = hits_per_free;
+    VoxelGrid grid(config.voxel_size_m);
+    Integrator integrator(grid, config);
+    const PreparedScan a = prepareScan(*wall, 0, config, Eigen::Vector3d::Zero());
+    const PreparedScan b = prepareScan(*surface, 0, config, Eigen::Vector3d::Zero());
+    int stamp = 0;
+    for (int k = 0; k < held; ++k, ++stamp) integrator.integrate(b, Pass::FreeSpace, stamp, stamp);
+    for (int k = 0; k < freed; ++k, ++stamp) integrator.integrate(a, Pass::FreeSpace, stamp, stamp);
+    integrator.endFreeSpacePass();
+    integrator.integrate(b, Pass::Occupancy, stamp, 0);
+    return integrator.candidatePoints(b, 0)[0];
+  };
+  // A surface seen in 20 scans and passed by in 3 (edge-on): 3 < 20 / 2, not free space.
+  EXPECT_EQ(candidateOnFirstSight(2, 20, 3), 0);
+  EXPECT_EQ(candidateOnFirstSight(0, 20, 3), 1);  // the paper: once free is free
+  // An object that held the voxel for 4 scans and was gone for 20: free space it passed.
+  EXPECT_EQ(candidateOnFirstSight(2, 4, 20), 1);
+  // At the bound: one free scan per two held counts as free.
+  EXPECT_EQ(candidateOnFirstSight(2, 10, 5), 1);
+  EXPECT_EQ(candidateOnFirstSight(2, 10, 4), 0);
+  // The vote saturates, so the latest evidence decides: a wall seen for 400 scans and then gone
+  // (knocked down) for 100 is free space.
+  EXPECT_EQ(candidateOnFirstSight(2, 400, 100), 1);
+}
+
 TEST(Integrator, VoxelsNextToCurrentPointsAreNotFreed) {
   LabelerConfig config = plain();
   config.block_neighbours = true;
