@@ -55,14 +55,15 @@ void Integrator::integrate(const PreparedScan& p, Pass pass, std::int32_t stamp,
     castRay(p.origin, p.points[static_cast<std::size_t>(i)], voxel, false, carve);
   for (const auto& end : p.clearing_ends) castRay(p.origin, end, voxel, true, carve);
 
-  // 4. Occupancy: free -> occupied makes a candidate voxel. It is held while it keeps its
-  // points only where it had been seen free for a while: foliage that a ray once passed flickers
-  // free and occupied from scan to scan.
+  // 4. Occupancy: free -> occupied makes a candidate voxel, unless the free-space pass found
+  // it holding points far more often than free (a static surface, see heldMostly). It is held
+  // while it keeps its points only where it had been seen free for a while: foliage that a ray
+  // once passed flickers free and occupied from scan to scan.
   const int held_streak = config_.candidate_window_scans;
   for (std::int32_t i : p.ray_points) {
     Voxel& x = grid_.at(p.voxel[static_cast<std::size_t>(i)]);
     if (occupancy) {
-      if (x.state == VoxelState::Free) {
+      if (x.state == VoxelState::Free && !x.heldMostly()) {
         x.candidate_scan = scan;
         if (x.free_streak >= held_streak) x.remember(Voxel::kHeldCandidate);
       }
@@ -70,13 +71,6 @@ void Integrator::integrate(const PreparedScan& p, Pass pass, std::int32_t stamp,
     }
     x.free_streak = 0;
   }
-}
-
-void Integrator::endFreeSpacePass() {
-  if (config_.free_space_hits_per_free <= 0) return;
-  grid_.forEachVoxel([](Voxel& x) {
-    if (x.state == VoxelState::Free && x.free_vote < 0) x.state = VoxelState::Unobserved;
-  });
 }
 
 std::vector<std::uint8_t> Integrator::candidatePoints(const PreparedScan& p,

@@ -2,7 +2,8 @@
 // Integrates one prepared scan into the voxel grid (the paper's voxel integration):
 // rays from the sensor to the closest point per voxel stop at voxels occupied by the current
 // scan, leave blocked voxels unchanged and set every other voxel they cross free. In the
-// occupancy pass, voxels holding points turn occupied; those that were free become candidates.
+// occupancy pass, voxels holding points turn occupied; those that were free become candidates,
+// unless the free-space pass saw them hold points far more often than free (Voxel::heldMostly).
 #include <cstdint>
 #include <vector>
 
@@ -21,13 +22,6 @@ class Integrator {
   /// `stamp` must be unique per integration (marks are per-scan); `scan` is the scan index
   /// recorded for candidates in the occupancy pass.
   void integrate(const PreparedScan& p, Pass pass, std::int32_t stamp, std::int32_t scan);
-
-  /// Ends the free-space pass: a voxel the pass saw free counts as free space only where it
-  /// was seen free in one scan per `free_space_hits_per_free` scans that it held points in.
-  /// A static surface holds points whenever it is in view; rays pass through the empty part of
-  /// its voxels only where no point of it lands near (beside its silhouette, from a few
-  /// places). Without the vote, its next sight in the occupancy pass made it a candidate.
-  void endFreeSpacePass();
 
   /// Candidate points of scan `scan` (after integrating it in the occupancy pass): points in
   /// voxels that turned occupied during the last `candidate_window_scans` scans, and points in

@@ -161,7 +161,6 @@ LabelerStats Labeler::run(const jobs::JobContext& context, const Sink& sink) {
                            static_cast<std::int32_t>(i));
       context.report("free space pass", i + 1, n);
     }
-    integrator.endFreeSpacePass();
   }
   stats.free_space_seconds = secondsSince(start);
 

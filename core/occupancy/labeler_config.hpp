@@ -71,12 +71,12 @@ struct LabelerConfig {
   /// half of it (a low object), the paper's ratio over all points decides. On: clip 04 0.939 ->
   /// 0.959, clip 07 0.934 -> 0.955, the simulated configurations better or within 0.005 (README).
   bool validation_skips_ground_blocked = true;
-  /// > 0: the free-space pass vouches for a voxel as free only where it was seen free in at
-  /// least one scan for every this many scans it held points in. A static surface's voxel is
+  /// > 0: a voxel that held points in more than this many scans of the free-space pass for
+  /// each scan it was seen free is a static surface, never a candidate. A surface's voxel is
   /// mostly empty space: rays cross that part unblocked where no point of the surface lands near
-  /// (rays passing a box's silhouette a few centimetres off, 20-30 m away), and its next sight
-  /// in the occupancy pass made it a candidate. A moving object holds a voxel for the few scans
-  /// it takes to pass it. 0: once seen free is free (the paper). 8: README.
+  /// (rays passing a box's silhouette a few centimetres off, or a table's edge on their way to
+  /// the floor), and its next sight made it a candidate. A moving object holds a voxel for the
+  /// few scans it takes to pass it. 0: off (the paper). 8: README.
   int free_space_hits_per_free = 8;
   /// Object tracks: validated clusters are associated from scan to scan, and a track is
   /// followed forwards and backwards into scans where the evidence missed it; there it is

@@ -56,6 +56,10 @@ struct Voxel {
   void vote(int delta) {
     free_vote = static_cast<std::int8_t>(std::clamp(free_vote + delta, -127, 127));
   }
+  /// The free-space pass saw it hold points in more than `free_space_hits_per_free` scans for
+  /// each scan it was seen free: a static surface that rays passed beside, not free space that
+  /// something moved into. (Never without the vote: it stays 0.)
+  bool heldMostly() const { return free_vote < 0; }
 };
 
 // A 1,000-scan sequence allocates a few million voxels: keep each at 16 bytes.
@@ -92,12 +96,6 @@ class VoxelGrid {
   std::size_t blockCount() const { return blocks_.size(); }
   std::size_t memoryBytes() const;
   std::size_t countVoxels(VoxelState state) const;
-  /// Calls f(voxel) for every allocated voxel.
-  template <typename F>
-  void forEachVoxel(F&& f) {
-    for (auto& block : blocks_)
-      for (Voxel& v : block->voxels) f(v);
-  }
 
  private:
   struct Block {

@@ -68,7 +68,8 @@ TEST_F(Simulated, MixedObjectsAreLabelled) {
   EXPECT_GE(eval["pooled_iou"].get<double>(), 0.78);
   // Once seen free is free (the paper): the voxels that the boxes' faces and edges lie in are
   // mostly empty, rays pass through that part from a few places, and the faces' next sight
-  // made them candidates. The vote keeps them static and costs the movers next to nothing.
+  // made them candidates. The free-space vote takes voxels that held points in more than 8
+  // scans per free one for static surfaces, and costs the movers next to nothing.
   const std::string once = (*dir_ / "once-free.json").string();
   std::ofstream(once) << R"({"free_space_hits_per_free": 0})";
   runJson({"label", seq("mixed"), "--out", out("mixed-once"), "--config", once, "--json"});
@@ -77,7 +78,7 @@ TEST_F(Simulated, MixedObjectsAreLabelled) {
   std::cout << "false positives: vote " << count(eval, "fp") << ", once free " << count(paper, "fp")
             << "; missed: vote " << count(eval, "fn") << ", once free " << count(paper, "fn")
             << "\n";
-  EXPECT_LT(count(eval, "fp"), 0.85 * count(paper, "fp"));
+  EXPECT_LT(count(eval, "fp"), 0.5 * count(paper, "fp"));
   EXPECT_LT(count(eval, "fn"), 1.02 * count(paper, "fn") + 50);
 }
 

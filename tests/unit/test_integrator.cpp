@@ -143,12 +143,13 @@ TEST(Integrator, AVoxelFilledAfterAFreeStreakStaysACandidateWhileItKeepsItsPoint
   EXPECT_EQ(run(true, 5, 4), 0);
 }
 
-TEST(Integrator, TheFreeSpacePassVouchesOnlyForVoxelsSeenFreeOncePerHitsPerFreeScansHeld) {
+TEST(Integrator, AVoxelTheFreeSpacePassSawHoldPointsMostlyIsNoCandidate) {
   // A surface at 5 m holds points in `held` scans of the free-space pass; in `freed` scans rays
-  // to a wall at 8 m pass through its voxel. In the occupancy pass it is seen again.
+  // to a wall at 8 m pass through its voxel. In the occupancy pass it is seen again, on its own
+  // (`freed_again` false) or after one more scan of the wall (a free in the occupancy pass).
   const auto wall = scanOf({{31, 1024, 8.0f}});
   const auto surface = scanOf({{31, 1024, 5.0f}});
-  auto candidateOnFirstSight = [&](int hits_per_free, int held, int freed) {
+  auto candidate = [&](int hits_per_free, int held, int freed, bool freed_again = false) {
     LabelerConfig config = plain();
     config.free_space_hits_per_free = hits_per_free;
     VoxelGrid grid(config.voxel_size_m);
@@ -158,21 +159,29 @@ TEST(Integrator, TheFreeSpacePassVouchesOnlyForVoxelsSeenFreeOncePerHitsPerFreeS
     int stamp = 0;
     for (int k = 0; k < held; ++k, ++stamp) integrator.integrate(b, Pass::FreeSpace, stamp, stamp);
     for (int k = 0; k < freed; ++k, ++stamp) integrator.integrate(a, Pass::FreeSpace, stamp, stamp);
-    integrator.endFreeSpacePass();
-    integrator.integrate(b, Pass::Occupancy, stamp, 0);
-    return integrator.candidatePoints(b, 0)[0];
+    int scan = 0;
+    if (freed_again) {
+      integrator.integrate(b, Pass::Occupancy, stamp++, scan++);
+      integrator.integrate(a, Pass::Occupancy, stamp++, scan++);
+    }
+    integrator.integrate(b, Pass::Occupancy, stamp, scan);
+    return integrator.candidatePoints(b, scan)[0];
   };
-  // A surface seen in 20 scans and passed by in 3 (edge-on): 3 < 20 / 2, not free space.
-  EXPECT_EQ(candidateOnFirstSight(2, 20, 3), 0);
-  EXPECT_EQ(candidateOnFirstSight(0, 20, 3), 1);  // the paper: once free is free
+  // A surface seen in 20 scans and passed by in 2: 2 < 20 / 8, a static surface. Neither its
+  // next sight nor its sight after a free in the occupancy pass is a candidate.
+  EXPECT_EQ(candidate(8, 20, 2), 0);
+  EXPECT_EQ(candidate(8, 20, 2, true), 0);
+  EXPECT_EQ(candidate(0, 20, 2), 1);  // the paper: once free is free
+  EXPECT_EQ(candidate(0, 20, 2, true), 1);
   // An object that held the voxel for 4 scans and was gone for 20: free space it passed.
-  EXPECT_EQ(candidateOnFirstSight(2, 4, 20), 1);
-  // At the bound: one free scan per two held counts as free.
-  EXPECT_EQ(candidateOnFirstSight(2, 10, 5), 1);
-  EXPECT_EQ(candidateOnFirstSight(2, 10, 4), 0);
+  EXPECT_EQ(candidate(8, 4, 20), 1);
+  EXPECT_EQ(candidate(8, 4, 20, true), 1);
+  // At the bound: one free scan per 8 held is free space, fewer is not.
+  EXPECT_EQ(candidate(8, 16, 2), 1);
+  EXPECT_EQ(candidate(8, 17, 2), 0);
   // The vote saturates, so the latest evidence decides: a wall seen for 400 scans and then gone
-  // (knocked down) for 100 is free space.
-  EXPECT_EQ(candidateOnFirstSight(2, 400, 100), 1);
+  // (knocked down) for 40 is free space.
+  EXPECT_EQ(candidate(8, 400, 40), 1);
 }
 
 TEST(Integrator, VoxelsNextToCurrentPointsAreNotFreed) {
