@@ -32,6 +32,11 @@ LabelerConfig plain() {
   return c;
 }
 
+/// The sequence's only scan, prepared in the grid frame (no offset).
+PreparedScan prepared(const Sequence& sequence, const LabelerConfig& config) {
+  return prepareScan(sequence, 0, config, Eigen::Vector3d::Zero());
+}
+
 VoxelState stateAt(const VoxelGrid& grid, const Eigen::Vector3f& p) {
   const Voxel* v = grid.find(grid.indexOf(p));
   return v ? v->state : VoxelState::Unobserved;
@@ -42,7 +47,7 @@ TEST(Integrator, RaysFreeSpaceUpToThePointAndStopAtVoxelsOccupiedNow) {
   const auto seq = scanOf({{31, 1024, 6.0f}, {32, 1024, 3.0f}});
   LabelerConfig config = plain();
   config.block_discontinuities = false;
-  const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+  const PreparedScan p = prepared(*seq, config);
   VoxelGrid grid(config.voxel_size_m);
   Integrator integrator(grid, config);
   integrator.integrate(p, Pass::Occupancy, 1, 0);
@@ -60,7 +65,7 @@ TEST(Integrator, ReturnsBeyondMaxRangeClearSpaceButNotTheirOwnSurface) {
   LabelerConfig config = plain();
   config.max_range_m = 10.0;
   const auto seq = scanOf({{31, 1024, 10.1f}, {31, 1000, 25.0f}});
-  const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+  const PreparedScan p = prepared(*seq, config);
   ASSERT_EQ(p.clearing_ends.size(), 2u);
   std::vector<float> ends;
   for (const auto& e : p.clearing_ends) ends.push_back(e.norm());
@@ -77,7 +82,7 @@ TEST(Integrator, ADiscontinuityBlocksTheFarRayBeyondTheNearRange) {
     LabelerConfig config = plain();
     config.block_discontinuities = blocking;
     const auto seq = scanOf({{31, 1023, 4.0f}, {31, 1024, 8.0f}});
-    const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+    const PreparedScan p = prepared(*seq, config);
     EXPECT_EQ(p.blocked_segments.size(), blocking ? 1u : 0u);
     VoxelGrid grid(config.voxel_size_m);
     Integrator integrator(grid, config);
@@ -95,11 +100,11 @@ TEST(Integrator, BlockedVoxelsKeepTheirStateAndFreeToOccupiedMakesCandidates) {
   Integrator integrator(grid, config);
   // Scan A sees a wall at 8 m: the space in front becomes free.
   const auto wall = scanOf({{31, 1024, 8.0f}});
-  const PreparedScan a = prepareScan(*wall, 0, config, Eigen::Vector3d::Zero());
+  const PreparedScan a = prepared(*wall, config);
   integrator.integrate(a, Pass::Occupancy, 1, 0);
   // Scan B sees an object at 5 m on the same ray: a free voxel turns occupied, a candidate.
   const auto object = scanOf({{31, 1024, 5.0f}});
-  const PreparedScan b = prepareScan(*object, 0, config, Eigen::Vector3d::Zero());
+  const PreparedScan b = prepared(*object, config);
   integrator.integrate(b, Pass::Occupancy, 2, 1);
   EXPECT_EQ(integrator.candidatePoints(b, 1), std::vector<std::uint8_t>{1});
   // Still a candidate four scans later (window t-5..t), no longer after six.
@@ -124,9 +129,9 @@ TEST(Integrator, AVoxelFilledAfterAFreeStreakStaysACandidateWhileItKeepsItsPoint
     config.hold_continuously_occupied = hold;
     VoxelGrid grid(config.voxel_size_m);
     Integrator integrator(grid, config);
-    const PreparedScan a = prepareScan(*wall, 0, config, Eigen::Vector3d::Zero());
-    const PreparedScan b = prepareScan(*object, 0, config, Eigen::Vector3d::Zero());
-    const PreparedScan none = prepareScan(*nothing, 0, config, Eigen::Vector3d::Zero());
+    const PreparedScan a = prepared(*wall, config);
+    const PreparedScan b = prepared(*object, config);
+    const PreparedScan none = prepared(*nothing, config);
     int scan = 0;
     for (; scan < free_scans; ++scan) integrator.integrate(a, Pass::Occupancy, scan + 1, scan);
     // The object arrives and stays (an object's side sliding along itself) for 12 scans.
@@ -154,8 +159,8 @@ TEST(Integrator, AVoxelTheFreeSpacePassSawHoldPointsMostlyIsNoCandidate) {
     config.free_space_hits_per_free = hits_per_free;
     VoxelGrid grid(config.voxel_size_m);
     Integrator integrator(grid, config);
-    const PreparedScan a = prepareScan(*wall, 0, config, Eigen::Vector3d::Zero());
-    const PreparedScan b = prepareScan(*surface, 0, config, Eigen::Vector3d::Zero());
+    const PreparedScan a = prepared(*wall, config);
+    const PreparedScan b = prepared(*surface, config);
     int stamp = 0;
     for (int k = 0; k < held; ++k, ++stamp) integrator.integrate(b, Pass::FreeSpace, stamp, stamp);
     for (int k = 0; k < freed; ++k, ++stamp) integrator.integrate(a, Pass::FreeSpace, stamp, stamp);
@@ -190,7 +195,7 @@ TEST(Integrator, VoxelsNextToCurrentPointsAreNotFreed) {
   VoxelGrid grid(config.voxel_size_m);
   Integrator integrator(grid, config);
   const auto seq = scanOf({{31, 1024, 6.0f}});
-  const PreparedScan p = prepareScan(*seq, 0, config, Eigen::Vector3d::Zero());
+  const PreparedScan p = prepared(*seq, config);
   integrator.integrate(p, Pass::FreeSpace, 1, 0);
   const Eigen::Vector3f dir = p.points[0] / p.range[0];
   EXPECT_EQ(stateAt(grid, dir * 5.0f), VoxelState::Free);
